@@ -1,0 +1,25 @@
+// Output conversion: the working-format canvas into the bytes of a screen.
+//
+// This is the last copy of every frame (into a framebuffer's back page, a
+// DRM dumb buffer, a dump), so it also carries the screen rotation of
+// vertical arcade monitors: the destination is the rotated image.
+#pragma once
+
+#include <cstddef>
+
+#include "render/canvas.h"
+
+namespace render {
+
+// Clockwise rotation of the picture on the screen. For 90 and 270 the
+// destination is src.height pixels wide and src.width pixels tall.
+enum class rotation { r0, r90, r180, r270 };
+
+// Writes src into dst (rows dst_stride bytes apart, dst_stride >= the
+// destination width times bytes_per_pixel(format)) in `format`; `dither`
+// applies ordered (Bayer 4x4) dithering when the format has fewer than
+// 8 bits per channel, and is ignored otherwise.
+void convert(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither,
+             rotation rot = rotation::r0);
+
+}  // namespace render
