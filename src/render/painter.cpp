@@ -1,0 +1,91 @@
+// Painter: clears, rectangles, polygon fills and the blending of coverage runs.
+#include "render/painter.h"
+
+#include <algorithm>
+
+namespace render {
+
+namespace {
+
+// out = dst + (src - dst) * a / 256 on the red+blue and green lanes at once;
+// a in 0..256. Lanes hold at most 255*256, so nothing carries across.
+inline std::uint32_t blend(std::uint32_t dst, std::uint32_t src, std::uint32_t a)
+{
+    const std::uint32_t na = 256 - a;
+    const std::uint32_t rb = ((src & 0xff00ffu) * a + (dst & 0xff00ffu) * na) >> 8;
+    const std::uint32_t g = ((src & 0x00ff00u) * a + (dst & 0x00ff00u) * na) >> 8;
+    return (rb & 0xff00ffu) | (g & 0x00ff00u);
+}
+
+// 0..255 opacity to the 0..256 weight of blend().
+inline std::uint32_t weight(std::uint32_t alpha) { return alpha + (alpha >> 7); }
+
+void blend_span(std::uint32_t* p, int length, std::uint32_t rgb, std::uint32_t alpha)
+{
+    if (alpha >= 255) {
+        std::fill_n(p, length, rgb);
+        return;
+    }
+    const std::uint32_t a = weight(alpha);
+    for (int i = 0; i < length; ++i)
+        p[i] = blend(p[i], rgb, a);
+}
+
+}  // namespace
+
+void painter::clear(std::uint32_t rgb)
+{
+    for (int y = 0; y < target_.height; ++y)
+        std::fill_n(target_.row(y), target_.width, rgb & 0xffffffu);
+}
+
+void painter::fill_rect(int x, int y, int w, int h, colour c)
+{
+    const int x0 = std::max(x, 0), y0 = std::max(y, 0);
+    const int x1 = std::min<long long>(static_cast<long long>(x) + w, target_.width);
+    const int y1 = std::min<long long>(static_cast<long long>(y) + h, target_.height);
+    if (c.alpha == 0)
+        return;
+    for (int row = y0; row < y1; ++row)
+        if (x1 > x0)
+            blend_span(target_.row(row) + x0, x1 - x0, c.rgb, c.alpha);
+}
+
+void painter::blend_run(int x, int y, int length, colour c) { blend_span(target_.row(y) + x, length, c.rgb, c.alpha); }
+
+rasterizer& painter::path()
+{
+    return raster_;
+}
+
+// Coverage times the colour's opacity gives each run's alpha; full runs of an
+// opaque colour become plain stores.
+void painter::fill_path(colour c, fill_rule rule)
+{
+    if (c.alpha == 0 || raster_.empty())
+        return;
+    const std::uint32_t rgb = c.rgb & 0xffffffu;
+    const std::int64_t opacity = c.alpha;
+    raster_.sweep(rule, [&](int y, int x, int length, std::int32_t coverage) {
+        const auto alpha = static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
+        if (alpha)
+            blend_span(target_.row(y) + x, length, rgb, alpha);
+    });
+}
+
+void painter::fill_polygon(std::span<const point> contour, colour c, fill_rule rule)
+{
+    raster_.reset(target_.width, target_.height);
+    raster_.add_contour(contour);
+    fill_path(c, rule);
+}
+
+void painter::fill_contours(std::span<const std::span<const point>> contours, colour c, fill_rule rule)
+{
+    raster_.reset(target_.width, target_.height);
+    for (const auto& contour : contours)
+        raster_.add_contour(contour);
+    fill_path(c, rule);
+}
+
+}  // namespace render
