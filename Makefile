@@ -102,3 +102,14 @@ clean:
 	rm -rf $(BUILD)
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+
+# --- render ---
+# Font files may be gzip-compressed (.psf.gz), read through zlib.
+PKGS += zlib
+
+.PHONY: fbdump2png
+fbdump2png: $(BUILD)/fbdump2png
+tests: $(BUILD)/fbdump2png
+fbdump2png_src := $(wildcard tools/fbdump2png/*.cpp)
+$(BUILD)/fbdump2png: $(call obj,$(fbdump2png_src)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)

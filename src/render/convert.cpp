@@ -125,4 +125,55 @@ void convert(const image_view& src, pixel_format format, void* dst, std::size_t 
     }
 }
 
+void unpack(const void* src, std::size_t src_stride, pixel_format format, const image_view& dst)
+{
+    const auto* in = static_cast<const std::uint8_t*>(src);
+    for (int y = 0; y < dst.height; ++y) {
+        const std::uint8_t* s = in + static_cast<std::size_t>(y) * src_stride;
+        std::uint32_t* d = dst.row(y);
+        for (int x = 0; x < dst.width; ++x) {
+            if (bytes_per_pixel(format) == 4) {
+                std::uint32_t v;
+                std::memcpy(&v, s + 4 * x, 4);
+                d[x] = format == pixel_format::xbgr8888 ? swap_red_blue(v) : v & 0x00ffffffu;
+                continue;
+            }
+            std::uint16_t v;
+            std::memcpy(&v, s + 2 * x, 2);
+            const std::uint32_t high = v >> 11, g6 = (v >> 5) & 63, low = v & 31;
+            const std::uint32_t r5 = format == pixel_format::rgb565 ? high : low;
+            const std::uint32_t b5 = format == pixel_format::rgb565 ? low : high;
+            d[x] = ((r5 << 3 | r5 >> 2) << 16) | ((g6 << 2 | g6 >> 4) << 8) | (b5 << 3 | b5 >> 2);
+        }
+    }
+}
+
+namespace {
+
+constexpr pixel_format all_formats[] = {pixel_format::xrgb8888, pixel_format::xbgr8888, pixel_format::rgb565, pixel_format::bgr565};
+
+}  // namespace
+
+const char* format_name(pixel_format format)
+{
+    switch (format) {
+    case pixel_format::xrgb8888: return "xrgb8888";
+    case pixel_format::xbgr8888: return "xbgr8888";
+    case pixel_format::rgb565: return "rgb565";
+    case pixel_format::bgr565: return "bgr565";
+    }
+    return "unknown";
+}
+
+bool parse_format(const char* name, pixel_format& out)
+{
+    for (pixel_format f : all_formats) {
+        if (std::strcmp(name, format_name(f)) == 0) {
+            out = f;
+            return true;
+        }
+    }
+    return false;
+}
+
 }  // namespace render

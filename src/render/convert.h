@@ -22,4 +22,14 @@ enum class rotation { r0, r90, r180, r270 };
 void convert(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither,
              rotation rot = rotation::r0);
 
+// The inverse, for reading dumps back: the bytes of a `format` screen (rows
+// src_stride bytes apart, no rotation) into dst's width x height pixels.
+// 16-bit channels widen by bit replication (31 -> 255, 63 -> 255).
+void unpack(const void* src, std::size_t src_stride, pixel_format format, const image_view& dst);
+
+// Names as in the kernel's fourcc list, lower case: "xrgb8888", "rgb565"...
+const char* format_name(pixel_format format);
+// Parses a name of format_name; false for anything else.
+bool parse_format(const char* name, pixel_format& out);
+
 }  // namespace render
