@@ -113,3 +113,6 @@ tests: $(BUILD)/fbdump2png
 fbdump2png_src := $(wildcard tools/fbdump2png/*.cpp)
 $(BUILD)/fbdump2png: $(call obj,$(fbdump2png_src)) $(platform_lib) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
+# The pixel loops (fills, blends, format conversion, cell sweeps) are written
+# to be vectorised; -O3 turns that on for these files only.
+$(BUILD)/obj/src/render/painter.o $(BUILD)/obj/src/render/convert.o $(BUILD)/obj/src/render/raster.o: CXXFLAGS += -O3

@@ -2,6 +2,7 @@
 #include "render/painter.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace render {
 
@@ -20,10 +21,22 @@ inline std::uint32_t blend(std::uint32_t dst, std::uint32_t src, std::uint32_t a
 // 0..255 opacity to the 0..256 weight of blend().
 inline std::uint32_t weight(std::uint32_t alpha) { return alpha + (alpha >> 7); }
 
+// Stores of four pixels at a time (one 16-byte store once compiled), the
+// clear and the interior of opaque shapes running near memory speed.
+void fill_pixels(std::uint32_t* p, int length, std::uint32_t rgb)
+{
+    const std::uint32_t quad[4] = {rgb, rgb, rgb, rgb};
+    int i = 0;
+    for (; i + 4 <= length; i += 4)
+        std::memcpy(p + i, quad, sizeof quad);
+    for (; i < length; ++i)
+        p[i] = rgb;
+}
+
 void blend_span(std::uint32_t* p, int length, std::uint32_t rgb, std::uint32_t alpha)
 {
     if (alpha >= 255) {
-        std::fill_n(p, length, rgb);
+        fill_pixels(p, length, rgb);
         return;
     }
     const std::uint32_t a = weight(alpha);
@@ -36,7 +49,7 @@ void blend_span(std::uint32_t* p, int length, std::uint32_t rgb, std::uint32_t a
 void painter::clear(std::uint32_t rgb)
 {
     for (int y = 0; y < target_.height; ++y)
-        std::fill_n(target_.row(y), target_.width, rgb & 0xffffffu);
+        fill_pixels(target_.row(y), target_.width, rgb & 0xffffffu);
 }
 
 void painter::fill_rect(int x, int y, int w, int h, colour c)

@@ -115,70 +115,91 @@ void rasterizer::add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, 
         walk_line(x0, y0, x1, y1, sign);
 }
 
-// Splits a top-to-bottom edge (16.16, inside the canvas) at row boundaries.
-// x at each boundary is the floor of the exact value, computed from the
-// edge's ends only, so both polygons sharing the edge get the same points.
+// An exact floor((num + k * step) / den) for k = 0, 1, 2..., den > 0,
+// advanced by additions only.
+struct stepper {
+    std::int64_t q = 0, r = 0, dq = 0, dr = 0, den = 1;
+
+    void start(std::int64_t num, std::int64_t step, std::int64_t denominator)
+    {
+        den = denominator;
+        q = floor_div(num, den);
+        r = num - q * den;
+        dq = floor_div(step, den);
+        dr = step - dq * den;
+    }
+    void next()
+    {
+        q += dq;
+        r += dr;
+        if (r >= den) {
+            ++q;
+            r -= den;
+        }
+    }
+};
+
+// Walks a top-to-bottom edge (16.16, inside the canvas) through the pixel
+// cells it crosses, in order. The crossings with row boundaries (x at each
+// y = k*ONE) and with column boundaries (y at each x = k*ONE) are the floors
+// of the exact values, stepped from the edge's ends by two steppers, so two
+// polygons sharing the edge deposit bit-identical pieces.
 void rasterizer::walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign)
 {
-    const int first = static_cast<int>(y0 >> grid_bits);
-    const int last = static_cast<int>((y1 - 1) >> grid_bits);
     const std::int64_t dx = x1 - x0, dy = y1 - y0;
-    std::int64_t xa = x0, ya = y0;
-    for (int row = first; row <= last; ++row) {
-        const std::int64_t base = std::int64_t{row} << grid_bits;
-        std::int64_t yb, xb;
-        if (row == last) {
-            yb = y1;
-            xb = x1;
-        } else {
-            yb = base + grid_one;
-            xb = dx == 0 ? x0 : x0 + floor_div(dx * (yb - y0), dy);
+    std::int64_t row = y0 >> grid_bits;
+    const std::int64_t last_row = (y1 - 1) >> grid_bits;
+    std::int64_t col, last_col, boundary;  // the next column boundary crossed
+    stepper ycross, xcross;
+    if (dx > 0) {
+        col = x0 >> grid_bits;
+        last_col = (x1 - 1) >> grid_bits;
+        boundary = (col + 1) << grid_bits;
+        ycross.start((boundary - x0) * dy, grid_one * dy, dx);
+    } else if (dx < 0) {
+        col = (x0 - 1) >> grid_bits;
+        last_col = x1 >> grid_bits;
+        boundary = col << grid_bits;
+        ycross.start((x0 - boundary) * dy, grid_one * dy, -dx);
+    } else {
+        col = last_col = x0 >> grid_bits;
+        boundary = 0;
+    }
+    const std::int64_t col_step = dx > 0 ? grid_one : -grid_one;
+    std::int64_t next_y = (row + 1) << grid_bits;
+    xcross.start((next_y - y0) * dx, grid_one * dx, dy);
+    std::int64_t x = x0, y = y0;
+    for (;;) {
+        const bool last = row == last_row;
+        const std::int64_t row_end_x = last ? x1 : x0 + xcross.q, row_end_y = last ? y1 : next_y;
+        const std::int64_t base_x = col << grid_bits, base_y = row << grid_bits;
+        if (col != last_col) {
+            const std::int64_t yc = std::min(std::max(y0 + ycross.q, y), row_end_y);
+            if (yc < row_end_y || last) {
+                deposit(static_cast<int>(row), col, x - base_x, boundary - base_x, (yc - base_y) - (y - base_y), sign);
+                x = boundary;
+                y = yc;
+                col += dx > 0 ? 1 : -1;
+                boundary += col_step;
+                ycross.next();
+                continue;
+            }
         }
-        walk_row(row, xa, ya - base, xb, yb - base, sign);
-        xa = xb;
-        ya = yb;
+        deposit(static_cast<int>(row), col, x - base_x, row_end_x - base_x, row_end_y - y, sign);
+        if (last)
+            return;
+        x = row_end_x;
+        y = row_end_y;
+        ++row;
+        next_y += grid_one;
+        xcross.next();
     }
 }
 
-// One row's piece of an edge, rows-relative y in [0, ONE]: split at pixel
-// column boundaries and deposited into cells.
-void rasterizer::walk_row(int row, std::int64_t xa, std::int64_t ya, std::int64_t xb, std::int64_t yb, int sign)
+void rasterizer::deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign)
 {
-    if (ya == yb)
-        return;
-    auto deposit = [&](std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy) {
-        if (col < width_)
-            add_cell(row, static_cast<std::int32_t>(col), sign * dy, sign * dy * (fx0 + fx1));
-    };
-    if (xa == xb) {
-        const std::int64_t col = xa >> grid_bits;
-        const std::int64_t fx = xa - (col << grid_bits);
-        deposit(col, fx, fx, yb - ya);
-        return;
-    }
-    const std::int64_t dx = xb - xa, dy = yb - ya;
-    std::int64_t x = xa, y = ya;
-    if (dx > 0) {
-        const std::int64_t c0 = xa >> grid_bits, c1 = (xb - 1) >> grid_bits;
-        for (std::int64_t col = c0; col <= c1; ++col) {
-            const std::int64_t left = col << grid_bits;
-            const std::int64_t xn = col == c1 ? xb : left + grid_one;
-            const std::int64_t yn = col == c1 ? yb : ya + floor_div(dy * (xn - xa), dx);
-            deposit(col, x - left, xn - left, yn - y);
-            x = xn;
-            y = yn;
-        }
-    } else {
-        const std::int64_t c0 = (xa - 1) >> grid_bits, c1 = xb >> grid_bits;
-        for (std::int64_t col = c0; col >= c1; --col) {
-            const std::int64_t left = col << grid_bits;
-            const std::int64_t xn = col == c1 ? xb : left;
-            const std::int64_t yn = col == c1 ? yb : ya + floor_div(dy * (xa - xn), -dx);
-            deposit(col, x - left, xn - left, yn - y);
-            x = xn;
-            y = yn;
-        }
-    }
+    if (dy != 0 && col < width_)
+        add_cell(row, static_cast<std::int32_t>(col), sign * dy, sign * dy * (fx0 + fx1));
 }
 
 // Inserts into the row's list, kept sorted by x. Edges move monotonically

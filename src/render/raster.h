@@ -64,7 +64,7 @@ private:
 
     void add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign);
     void walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign);
-    void walk_row(int row, std::int64_t xa, std::int64_t ya, std::int64_t xb, std::int64_t yb, int sign);
+    void deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign);
     void add_cell(int row, std::int32_t x, std::int64_t cover, std::int64_t area);
     static std::int32_t coverage(std::int64_t v, fill_rule rule);
 

@@ -101,12 +101,20 @@ bool visible_arcs(double cx, double cy, double r, const box& b, std::vector<inte
 void push(std::vector<point>& pts, double x, double y) { pts.push_back(pt(x, y)); }
 
 // Points of the arc from `from` to `to` (either direction), ends included.
+// The point is rotated by the step's (cos, sin) rather than recomputed: two
+// trigonometric pairs per arc, and the drift after the at most 2^15 steps
+// stays below 1e-11 of the radius.
 void append_arc(std::vector<point>& pts, double cx, double cy, double r, double from, double to)
 {
     const int n = steps_for(std::abs(to - from), r);
+    const double step = (to - from) / n;
+    const double cs = std::cos(step), sn = std::sin(step);
+    double ux = std::cos(from), uy = std::sin(from);
     for (int i = 0; i <= n; ++i) {
-        const double a = from + (to - from) * i / n;
-        push(pts, cx + r * std::cos(a), cy + r * std::sin(a));
+        push(pts, cx + r * ux, cy + r * uy);
+        const double nx = ux * cs - uy * sn;
+        uy = ux * sn + uy * cs;
+        ux = nx;
     }
 }
 
