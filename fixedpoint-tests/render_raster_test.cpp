@@ -56,7 +56,7 @@ double pixel_area(const std::vector<dpoint>& poly, int px, int py)
 }
 
 // Dense coverage (in units of 1/coverage_one) of the rasterizer's current path.
-std::vector<std::int64_t> coverage_of(const render::rasterizer& r, int w, int h, fill_rule rule)
+std::vector<std::int64_t> coverage_of(render::rasterizer& r, int w, int h, fill_rule rule)
 {
     std::vector<std::int64_t> cov(static_cast<std::size_t>(w * h), 0);
     int last_y = -1, last_end = 0;

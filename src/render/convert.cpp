@@ -2,6 +2,7 @@
 // any destination stride, ordered dithering for 16 bpp, four rotations.
 #include "render/convert.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -90,6 +91,45 @@ void row_565(const std::uint32_t* s, std::ptrdiff_t along, int width, std::uint8
     }
 }
 
+// The unrotated 16-bit row, written so the compiler vectorises it: the
+// same quantisation as the tables, with the threshold of each pixel read
+// from a row of the Bayer pattern and x / 255 computed exactly as
+// (x + 1 + (x >> 8)) >> 8 (exact for x < 65535; here x < 16384).
+constexpr int chunk = 512;
+
+// All intermediate values are below 2^16, so 16-bit lanes suffice (eight
+// pixels per 128-bit vector on x86 and on the Pi's NEON).
+inline std::uint16_t div255(std::uint16_t x)
+{
+    const auto high = static_cast<std::uint16_t>(x >> 8);
+    const auto sum = static_cast<std::uint16_t>(x + 1 + high);
+    return static_cast<std::uint16_t>(sum >> 8);
+}
+
+inline std::uint16_t level(std::uint32_t channel, std::uint16_t max, std::uint16_t t)
+{
+    const auto v = static_cast<std::uint16_t>(channel & 0xff);
+    const auto scaled = static_cast<std::uint16_t>(v * max);
+    return div255(static_cast<std::uint16_t>(scaled + t));
+}
+
+template <bool red_high>
+void row_565_straight(const std::uint32_t* s, int width, std::uint8_t* d, const std::uint16_t* threshold)
+{
+    std::uint16_t out[chunk];
+    for (int x0 = 0; x0 < width; x0 += chunk) {
+        const int n = std::min(chunk, width - x0);
+        const std::uint32_t* in = s + x0;
+        for (int i = 0; i < n; ++i) {
+            const std::uint32_t c = in[i];
+            const std::uint16_t t = threshold[i];
+            const std::uint16_t r = level(c >> 16, 31, t), g = level(c >> 8, 63, t), b = level(c, 31, t);
+            out[i] = static_cast<std::uint16_t>(red_high ? (r << 11 | g << 5 | b) : (b << 11 | g << 5 | r));
+        }
+        std::memcpy(d + 2 * x0, out, static_cast<std::size_t>(n) * 2);
+    }
+}
+
 void row_8888(const std::uint32_t* s, std::ptrdiff_t along, int width, std::uint8_t* d, bool swap)
 {
     if (along == 1 && !swap) {
@@ -111,6 +151,13 @@ void convert(const image_view& src, pixel_format format, void* dst, std::size_t 
     const int height = quarter ? src.width : src.height;
     const walk w = make_walk(src, rot);
     auto* out = static_cast<std::uint8_t*>(dst);
+    // Per-pixel thresholds of the four Bayer rows, and the rounding one.
+    std::uint16_t thresholds[5][chunk];
+    for (int i = 0; i < chunk; ++i) {
+        for (int k = 0; k < 4; ++k)
+            thresholds[k][i] = static_cast<std::uint16_t>(16 * bayer4[k][i & 3] + 8);
+        thresholds[4][i] = 127;
+    }
     for (int y = 0; y < height; ++y) {
         const std::uint32_t* s = w.origin + y * w.down;
         std::uint8_t* d = out + static_cast<std::size_t>(y) * dst_stride;
@@ -119,7 +166,12 @@ void convert(const image_view& src, pixel_format format, void* dst, std::size_t 
         case pixel_format::xbgr8888: row_8888(s, w.along, width, d, true); break;
         case pixel_format::rgb565:
         case pixel_format::bgr565:
-            row_565(s, w.along, width, d, format == pixel_format::rgb565, dither ? bayer4[y & 3] : nullptr);
+            if (w.along == 1 && format == pixel_format::rgb565)
+                row_565_straight<true>(s, width, d, thresholds[dither ? (y & 3) : 4]);
+            else if (w.along == 1)
+                row_565_straight<false>(s, width, d, thresholds[dither ? (y & 3) : 4]);
+            else
+                row_565(s, w.along, width, d, format == pixel_format::rgb565, dither ? bayer4[y & 3] : nullptr);
             break;
         }
     }

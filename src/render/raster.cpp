@@ -41,19 +41,8 @@ std::int64_t lerp_to_grid(std::int64_t u0, std::int64_t u1, std::int64_t t0, std
 
 void rasterizer::reset(int width, int height)
 {
-    if (static_cast<int>(heads_.size()) != height) {
-        heads_.assign(static_cast<std::size_t>(height), -1);
-        hints_.assign(static_cast<std::size_t>(height), -1);
-    } else {
-        for (int y = min_row_; y <= max_row_; ++y) {
-            heads_[static_cast<std::size_t>(y)] = -1;
-            hints_[static_cast<std::size_t>(y)] = -1;
-        }
-    }
     width_ = width;
     height_ = height;
-    min_row_ = height;
-    max_row_ = -1;
     cells_.clear();
 }
 
@@ -196,50 +185,57 @@ void rasterizer::walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, st
     }
 }
 
+// Consecutive pieces in one pixel (an edge leaving the pixel it entered, two
+// edges meeting at a vertex) merge into the last cell.
 void rasterizer::deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign)
 {
-    if (dy != 0 && col < width_)
-        add_cell(row, static_cast<std::int32_t>(col), sign * dy, sign * dy * (fx0 + fx1));
+    if (dy == 0 || col >= width_)
+        return;
+    const std::int64_t cover = sign * dy, area = sign * dy * (fx0 + fx1);
+    if (!cells_.empty() && cells_.back().x == col && cells_.back().row == row) {
+        cells_.back().cover += cover;
+        cells_.back().area += area;
+        return;
+    }
+    cells_.push_back({static_cast<std::int32_t>(col), row, cover, area});
 }
 
-// Inserts into the row's list, kept sorted by x. Edges move monotonically
-// in x within a row, so the search starts at the row's last touched cell.
-void rasterizer::add_cell(int row, std::int32_t x, std::int64_t cover, std::int64_t area)
+// Counting sort by row, then each row by x: rows hold few cells (insertion
+// sort) except under long shallow edges (std::sort).
+void rasterizer::sort_cells()
 {
-    if (cover == 0 && area == 0)
-        return;
-    const auto r = static_cast<std::size_t>(row);
-    std::int32_t prev = -1, cur = heads_[r];
-    const std::int32_t hint = hints_[r];
-    if (hint >= 0 && cells_[static_cast<std::size_t>(hint)].x <= x) {
-        prev = hint;
-        cur = hint;
-        if (cells_[static_cast<std::size_t>(hint)].x < x)
-            cur = cells_[static_cast<std::size_t>(hint)].next;
-        else
-            prev = -2;  // found: the hint itself
+    min_row_ = height_;
+    max_row_ = -1;
+    for (const cell& c : cells_) {
+        min_row_ = std::min(min_row_, c.row);
+        max_row_ = std::max(max_row_, c.row);
     }
-    if (prev != -2) {
-        while (cur >= 0 && cells_[static_cast<std::size_t>(cur)].x < x) {
-            prev = cur;
-            cur = cells_[static_cast<std::size_t>(cur)].next;
+    const std::size_t rows = static_cast<std::size_t>(max_row_ - min_row_ + 1);
+    row_start_.assign(rows + 1, 0);
+    for (const cell& c : cells_)
+        ++row_start_[static_cast<std::size_t>(c.row - min_row_ + 1)];
+    for (std::size_t r = 1; r <= rows; ++r)
+        row_start_[r] += row_start_[r - 1];
+    sorted_.resize(cells_.size());
+    std::vector<std::int32_t>& fill = scatter_;
+    fill.assign(row_start_.begin(), row_start_.end() - 1);
+    for (const cell& c : cells_)
+        sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c.row - min_row_)]++)] = c;
+    for (std::size_t r = 0; r < rows; ++r) {
+        cell* first = sorted_.data() + row_start_[r];
+        cell* last = sorted_.data() + row_start_[r + 1];
+        if (last - first > 24) {
+            std::sort(first, last, [](const cell& a, const cell& b) { return a.x < b.x; });
+            continue;
+        }
+        for (cell* i = first + 1; i < last; ++i) {
+            const cell v = *i;
+            cell* j = i;
+            for (; j > first && (j - 1)->x > v.x; --j)
+                *j = *(j - 1);
+            *j = v;
         }
     }
-    if (cur >= 0 && cells_[static_cast<std::size_t>(cur)].x == x) {
-        cells_[static_cast<std::size_t>(cur)].cover += cover;
-        cells_[static_cast<std::size_t>(cur)].area += area;
-        hints_[r] = cur;
-        return;
-    }
-    const auto index = static_cast<std::int32_t>(cells_.size());
-    cells_.push_back({x, cur, cover, area});
-    if (prev < 0)
-        heads_[r] = index;
-    else
-        cells_[static_cast<std::size_t>(prev)].next = index;
-    hints_[r] = index;
-    min_row_ = std::min(min_row_, row);
-    max_row_ = std::max(max_row_, row);
 }
 
 }  // namespace render

@@ -47,17 +47,18 @@ public:
     void add_contour(std::span<const point> contour);
     void add_edge(point a, point b);
 
-    bool empty() const { return min_row_ > max_row_; }
+    bool empty() const { return cells_.empty(); }
 
     // Calls sink(y, x, length, coverage) for every run of pixels with equal
-    // non-zero coverage, rows in increasing y, runs in increasing x.
+    // non-zero coverage, rows in increasing y, runs in increasing x. Sorts
+    // the cells first, so it is not const; the path stays as it was.
     template <class Sink>
-    void sweep(fill_rule rule, Sink&& sink) const;
+    void sweep(fill_rule rule, Sink&& sink);
 
 private:
     struct cell {
         std::int32_t x;
-        std::int32_t next;  // index in cells_, -1 ends the row
+        std::int32_t row;
         std::int64_t cover;
         std::int64_t area;
     };
@@ -65,16 +66,18 @@ private:
     void add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign);
     void walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign);
     void deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign);
-    void add_cell(int row, std::int32_t x, std::int64_t cover, std::int64_t area);
+    // Orders cells_ by row (counting sort into sorted_) and each row by x.
+    void sort_cells();
     static std::int32_t coverage(std::int64_t v, fill_rule rule);
 
     int width_ = 0;
     int height_ = 0;
     int min_row_ = 0;
     int max_row_ = -1;
-    std::vector<cell> cells_;
-    std::vector<std::int32_t> heads_;  // first cell of each row, -1 if none
-    std::vector<std::int32_t> hints_;  // last cell touched in each row
+    std::vector<cell> cells_;   // in the order the edges deposit them
+    std::vector<cell> sorted_;  // by row, then x
+    std::vector<std::int32_t> row_start_;  // sorted_ index of each row from min_row_, one past the end last
+    std::vector<std::int32_t> scatter_;    // next free slot of each row while sorting
 };
 
 inline std::int32_t rasterizer::coverage(std::int64_t v, fill_rule rule)
@@ -93,25 +96,35 @@ inline std::int32_t rasterizer::coverage(std::int64_t v, fill_rule rule)
 }
 
 template <class Sink>
-void rasterizer::sweep(fill_rule rule, Sink&& sink) const
+void rasterizer::sweep(fill_rule rule, Sink&& sink)
 {
+    if (cells_.empty())
+        return;
+    sort_cells();
     constexpr std::int64_t two_one = std::int64_t{2} << 16;
+    const cell* c = sorted_.data();
     for (int y = min_row_; y <= max_row_; ++y) {
+        const cell* end = sorted_.data() + row_start_[static_cast<std::size_t>(y - min_row_ + 1)];
         std::int64_t acc = 0;
         int x = 0;
-        for (std::int32_t i = heads_[static_cast<std::size_t>(y)]; i >= 0;) {
-            const cell& c = cells_[static_cast<std::size_t>(i)];
-            if (c.x > x && acc != 0) {
+        while (c < end) {
+            // Cells of one pixel may come from several edges: merge them.
+            const int cx = c->x;
+            std::int64_t cover = c->cover, area = c->area;
+            for (++c; c < end && c->x == cx; ++c) {
+                cover += c->cover;
+                area += c->area;
+            }
+            if (cx > x && acc != 0) {
                 const std::int32_t cov = coverage(acc * two_one, rule);
                 if (cov)
-                    sink(y, x, c.x - x, cov);
+                    sink(y, x, cx - x, cov);
             }
-            const std::int32_t cov = coverage((acc + c.cover) * two_one - c.area, rule);
+            const std::int32_t cov = coverage((acc + cover) * two_one - area, rule);
             if (cov)
-                sink(y, c.x, 1, cov);
-            acc += c.cover;
-            x = c.x + 1;
-            i = c.next;
+                sink(y, cx, 1, cov);
+            acc += cover;
+            x = cx + 1;
         }
         if (acc != 0 && x < width_) {
             const std::int32_t cov = coverage(acc * two_one, rule);
