@@ -66,8 +66,9 @@ void painter::fill_rect(int x, int y, int w, int h, colour c)
 
 void painter::blend_run(int x, int y, int length, colour c) { blend_span(target_.row(y) + x, length, c.rgb, c.alpha); }
 
-rasterizer& painter::path()
+rasterizer& painter::begin_path()
 {
+    raster_.reset(target_.width, target_.height);
     return raster_;
 }
 
@@ -88,14 +89,13 @@ void painter::fill_path(colour c, fill_rule rule)
 
 void painter::fill_polygon(std::span<const point> contour, colour c, fill_rule rule)
 {
-    raster_.reset(target_.width, target_.height);
-    raster_.add_contour(contour);
+    begin_path().add_contour(contour);
     fill_path(c, rule);
 }
 
 void painter::fill_contours(std::span<const std::span<const point>> contours, colour c, fill_rule rule)
 {
-    raster_.reset(target_.width, target_.height);
+    begin_path();
     for (const auto& contour : contours)
         raster_.add_contour(contour);
     fill_path(c, rule);

@@ -50,8 +50,9 @@ public:
     void stroke_circle(point centre, fixed radius, fixed width, colour c);
     void arc(point centre, fixed radius, double from, double to, fixed width, colour c);
 
-    // Custom paths: reset, add contours to path(), then fill_path().
-    rasterizer& path();
+    // Custom paths: begin_path() empties the path (clipped to the target)
+    // and returns it; add contours or edges to it, then fill_path().
+    rasterizer& begin_path();
     void fill_path(colour c, fill_rule rule);
 
     // Blends one pixel run (used by text and by the sweep); no clipping.

@@ -109,6 +109,20 @@ void bench_size(int w, int h, int runs)
     render::canvas frame(w, h);
     render::painter p(frame.view());
     const scene s = make_scene(w, h);
+    // The same polygons with one vertex each pushed 5000 px out, and pushed
+    // 10^7 px out in the same direction (what the Poincare projection yields
+    // near the rim): the visible parts are nearly the same, and so should be
+    // the times if clipping comes first.
+    auto pushed = [&](double distance) {
+        scene out = s;
+        for (std::size_t i = 0; i < out.polygons.size(); ++i) {
+            render::point& v = out.polygons[i][0];
+            const double a = 0.37 * static_cast<double>(i);
+            v = render::pt(v.x.to_double() + distance * std::cos(a), v.y.to_double() + distance * std::sin(a));
+        }
+        return out;
+    };
+    const scene near = pushed(5e3), far = pushed(1e7);
     const std::size_t bytes = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4;
     std::vector<std::uint8_t> src(bytes, 1), dst(bytes, 2), out(bytes);
     const double copy = median_ms(runs, [&] {
@@ -128,6 +142,8 @@ void bench_size(int w, int h, int runs)
         if (f != render::pixel_format::xrgb8888)
             continue;
         row("500 AA polygons", median_ms(runs, [&] { draw_polygons(p, s); }), copy);
+        row("500 polygons, a vertex 5000 px out", median_ms(runs, [&] { draw_polygons(p, near); }), copy);
+        row("500 polygons, a vertex 10^7 px out", median_ms(runs, [&] { draw_polygons(p, far); }), copy);
         row("2000 AA segments", median_ms(runs, [&] { draw_segments(p, s); }), copy);
         row("100 lines of text", median_ms(runs, [&] { draw_text_lines(p, s, h); }), copy);
         for (render::pixel_format g : {render::pixel_format::xrgb8888, render::pixel_format::rgb565}) {
