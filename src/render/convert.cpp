@@ -1,0 +1,231 @@
+// Output conversion: working format to XRGB8888/XBGR8888/RGB565/BGR565,
+// any destination stride, ordered dithering for 16 bpp, four rotations.
+#include "render/convert.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
+
+namespace render {
+
+namespace {
+
+// Bayer 4x4 threshold matrix (values 0..15), indexed [y & 3][x & 3] in
+// destination coordinates so the pattern is fixed on the screen.
+constexpr int bayer4[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+
+// Quantisation of an 8-bit channel to `levels`-1 steps. Without dithering it
+// rounds to nearest: q = (v*(L-1) + 127) / 255. With dithering the added
+// threshold t = 16*b + 8 spans [8, 248], uniform over the 4x4 cell, so the
+// average of q over a cell is v*(L-1)/255: the mean colour is preserved.
+struct channel_tables {
+    std::array<std::uint8_t, 256> plain5, plain6;
+    std::array<std::array<std::uint8_t, 256>, 16> dither5, dither6;
+};
+
+constexpr std::uint8_t quantise(int v, int max, int threshold) { return static_cast<std::uint8_t>((v * max + threshold) / 255); }
+
+constexpr channel_tables make_tables()
+{
+    channel_tables t{};
+    for (int v = 0; v < 256; ++v) {
+        t.plain5[v] = quantise(v, 31, 127);
+        t.plain6[v] = quantise(v, 63, 127);
+        for (int b = 0; b < 16; ++b) {
+            t.dither5[b][v] = quantise(v, 31, 16 * b + 8);
+            t.dither6[b][v] = quantise(v, 63, 16 * b + 8);
+        }
+    }
+    return t;
+}
+
+constexpr channel_tables tables = make_tables();
+
+// The source pixel that lands on destination (dx, dy) is src(x0 + dx*step_x
+// + dy*step_y): for each rotation a start and two pointer steps.
+struct walk {
+    const std::uint32_t* origin;
+    std::ptrdiff_t along;  // per destination pixel
+    std::ptrdiff_t down;   // per destination row
+};
+
+walk make_walk(const image_view& src, rotation rot)
+{
+    const std::ptrdiff_t s = src.stride;
+    const std::uint32_t* p = src.pixels;
+    const int w = src.width, h = src.height;
+    switch (rot) {
+    case rotation::r0: return {p, 1, s};
+    // Clockwise: destination (dx, dy) shows source (dy, h-1-dx).
+    case rotation::r90: return {p + (h - 1) * s, -s, 1};
+    case rotation::r180: return {p + (h - 1) * s + (w - 1), -1, -s};
+    // Counter-clockwise: destination (dx, dy) shows source (w-1-dy, dx).
+    case rotation::r270: return {p + (w - 1), s, -1};
+    }
+    return {p, 1, s};
+}
+
+inline std::uint32_t swap_red_blue(std::uint32_t c) { return (c & 0x0000ff00u) | ((c >> 16) & 0xffu) | ((c & 0xffu) << 16); }
+
+// One destination row of 16-bit pixels; `red_high` says RGB565 (red in the
+// top five bits) or BGR565.
+void row_565(const std::uint32_t* s, std::ptrdiff_t along, int width, std::uint8_t* d, bool red_high, const int* bayer_row)
+{
+    for (int x = 0; x < width; ++x, s += along) {
+        const std::uint32_t c = *s;
+        const int r8 = (c >> 16) & 0xff, g8 = (c >> 8) & 0xff, b8 = c & 0xff;
+        int r, g, b;
+        if (bayer_row) {
+            const int k = bayer_row[x & 3];
+            r = tables.dither5[k][r8];
+            g = tables.dither6[k][g8];
+            b = tables.dither5[k][b8];
+        } else {
+            r = tables.plain5[r8];
+            g = tables.plain6[g8];
+            b = tables.plain5[b8];
+        }
+        const std::uint16_t out = static_cast<std::uint16_t>(red_high ? (r << 11) | (g << 5) | b : (b << 11) | (g << 5) | r);
+        std::memcpy(d + 2 * x, &out, 2);
+    }
+}
+
+// The unrotated 16-bit row, written so the compiler vectorises it: the
+// same quantisation as the tables, with the threshold of each pixel read
+// from a row of the Bayer pattern and x / 255 computed exactly as
+// (x + 1 + (x >> 8)) >> 8 (exact for x < 65535; here x < 16384).
+constexpr int chunk = 512;
+
+// All intermediate values are below 2^16, so 16-bit lanes suffice (eight
+// pixels per 128-bit vector on x86 and on the Pi's NEON).
+inline std::uint16_t div255(std::uint16_t x)
+{
+    const auto high = static_cast<std::uint16_t>(x >> 8);
+    const auto sum = static_cast<std::uint16_t>(x + 1 + high);
+    return static_cast<std::uint16_t>(sum >> 8);
+}
+
+inline std::uint16_t level(std::uint32_t channel, std::uint16_t max, std::uint16_t t)
+{
+    const auto v = static_cast<std::uint16_t>(channel & 0xff);
+    const auto scaled = static_cast<std::uint16_t>(v * max);
+    return div255(static_cast<std::uint16_t>(scaled + t));
+}
+
+template <bool red_high>
+void row_565_straight(const std::uint32_t* s, int width, std::uint8_t* d, const std::uint16_t* threshold)
+{
+    std::uint16_t out[chunk];
+    for (int x0 = 0; x0 < width; x0 += chunk) {
+        const int n = std::min(chunk, width - x0);
+        const std::uint32_t* in = s + x0;
+        for (int i = 0; i < n; ++i) {
+            const std::uint32_t c = in[i];
+            const std::uint16_t t = threshold[i];
+            const std::uint16_t r = level(c >> 16, 31, t), g = level(c >> 8, 63, t), b = level(c, 31, t);
+            out[i] = static_cast<std::uint16_t>(red_high ? (r << 11 | g << 5 | b) : (b << 11 | g << 5 | r));
+        }
+        std::memcpy(d + 2 * x0, out, static_cast<std::size_t>(n) * 2);
+    }
+}
+
+void row_8888(const std::uint32_t* s, std::ptrdiff_t along, int width, std::uint8_t* d, bool swap)
+{
+    if (along == 1 && !swap) {
+        std::memcpy(d, s, static_cast<std::size_t>(width) * 4);
+        return;
+    }
+    for (int x = 0; x < width; ++x, s += along) {
+        const std::uint32_t c = swap ? swap_red_blue(*s) : (*s & 0x00ffffffu);
+        std::memcpy(d + 4 * x, &c, 4);
+    }
+}
+
+}  // namespace
+
+void convert(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither, rotation rot)
+{
+    const bool quarter = rot == rotation::r90 || rot == rotation::r270;
+    const int width = quarter ? src.height : src.width;
+    const int height = quarter ? src.width : src.height;
+    const walk w = make_walk(src, rot);
+    auto* out = static_cast<std::uint8_t*>(dst);
+    // Per-pixel thresholds of the four Bayer rows, and the rounding one.
+    std::uint16_t thresholds[5][chunk];
+    for (int i = 0; i < chunk; ++i) {
+        for (int k = 0; k < 4; ++k)
+            thresholds[k][i] = static_cast<std::uint16_t>(16 * bayer4[k][i & 3] + 8);
+        thresholds[4][i] = 127;
+    }
+    for (int y = 0; y < height; ++y) {
+        const std::uint32_t* s = w.origin + y * w.down;
+        std::uint8_t* d = out + static_cast<std::size_t>(y) * dst_stride;
+        switch (format) {
+        case pixel_format::xrgb8888: row_8888(s, w.along, width, d, false); break;
+        case pixel_format::xbgr8888: row_8888(s, w.along, width, d, true); break;
+        case pixel_format::rgb565:
+        case pixel_format::bgr565:
+            if (w.along == 1 && format == pixel_format::rgb565)
+                row_565_straight<true>(s, width, d, thresholds[dither ? (y & 3) : 4]);
+            else if (w.along == 1)
+                row_565_straight<false>(s, width, d, thresholds[dither ? (y & 3) : 4]);
+            else
+                row_565(s, w.along, width, d, format == pixel_format::rgb565, dither ? bayer4[y & 3] : nullptr);
+            break;
+        }
+    }
+}
+
+void unpack(const void* src, std::size_t src_stride, pixel_format format, const image_view& dst)
+{
+    const auto* in = static_cast<const std::uint8_t*>(src);
+    for (int y = 0; y < dst.height; ++y) {
+        const std::uint8_t* s = in + static_cast<std::size_t>(y) * src_stride;
+        std::uint32_t* d = dst.row(y);
+        for (int x = 0; x < dst.width; ++x) {
+            if (bytes_per_pixel(format) == 4) {
+                std::uint32_t v;
+                std::memcpy(&v, s + 4 * x, 4);
+                d[x] = format == pixel_format::xbgr8888 ? swap_red_blue(v) : v & 0x00ffffffu;
+                continue;
+            }
+            std::uint16_t v;
+            std::memcpy(&v, s + 2 * x, 2);
+            const std::uint32_t high = v >> 11, g6 = (v >> 5) & 63, low = v & 31;
+            const std::uint32_t r5 = format == pixel_format::rgb565 ? high : low;
+            const std::uint32_t b5 = format == pixel_format::rgb565 ? low : high;
+            d[x] = ((r5 << 3 | r5 >> 2) << 16) | ((g6 << 2 | g6 >> 4) << 8) | (b5 << 3 | b5 >> 2);
+        }
+    }
+}
+
+namespace {
+
+constexpr pixel_format all_formats[] = {pixel_format::xrgb8888, pixel_format::xbgr8888, pixel_format::rgb565, pixel_format::bgr565};
+
+}  // namespace
+
+const char* format_name(pixel_format format)
+{
+    switch (format) {
+    case pixel_format::xrgb8888: return "xrgb8888";
+    case pixel_format::xbgr8888: return "xbgr8888";
+    case pixel_format::rgb565: return "rgb565";
+    case pixel_format::bgr565: return "bgr565";
+    }
+    return "unknown";
+}
+
+bool parse_format(const char* name, pixel_format& out)
+{
+    for (pixel_format f : all_formats) {
+        if (std::strcmp(name, format_name(f)) == 0) {
+            out = f;
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace render

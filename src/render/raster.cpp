@@ -1,0 +1,241 @@
+// Rasterizer: clipping in 26.6 with 64-bit products, edge walking in 16.16,
+// and the sorted per-row cell lists the sweep reads (see raster.h).
+#include "render/raster.h"
+
+#include <algorithm>
+
+namespace render {
+
+namespace {
+
+constexpr int grid_bits = 16;                      // internal 16.16 grid
+constexpr std::int64_t grid_one = std::int64_t{1} << grid_bits;
+constexpr int up_shift = grid_bits - fixed::frac_bits;  // 26.6 -> 16.16
+
+// Floor division for a positive denominator.
+inline std::int64_t floor_div(std::int64_t num, std::int64_t den)
+{
+    std::int64_t q = num / den;
+    if ((num % den) < 0)
+        --q;
+    return q;
+}
+
+// u0 + (u1 - u0) * (t - t0) / (t1 - t0), the coordinates in 26.6 and the
+// result in 16.16: the 26.6 product is below 2^62 (fixed.h's overflow rule)
+// and the remainder is refined separately so no product exceeds 2^42.
+std::int64_t lerp_to_grid(std::int64_t u0, std::int64_t u1, std::int64_t t0, std::int64_t t1, std::int64_t t)
+{
+    std::int64_t num = (u1 - u0) * (t - t0);
+    std::int64_t den = t1 - t0;
+    if (den < 0) {
+        num = -num;
+        den = -den;
+    }
+    const std::int64_t q = floor_div(num, den);
+    const std::int64_t r = num - q * den;
+    return ((u0 + q) << up_shift) + ((r << up_shift) / den);
+}
+
+}  // namespace
+
+void rasterizer::reset(int width, int height)
+{
+    width_ = width;
+    height_ = height;
+    cells_.clear();
+}
+
+void rasterizer::add_contour(std::span<const point> contour)
+{
+    const std::size_t n = contour.size();
+    if (n < 2)
+        return;
+    for (std::size_t i = 0; i < n; ++i)
+        add_edge(contour[i], contour[i + 1 == n ? 0 : i + 1]);
+}
+
+// Cuts the edge to the rows of the canvas and splits it where it crosses the
+// left and right borders; the pieces outside are then flattened onto those
+// borders by clamping x.
+void rasterizer::add_edge(point a, point b)
+{
+    std::int64_t x0 = a.x.raw, y0 = a.y.raw, x1 = b.x.raw, y1 = b.y.raw;
+    if (y0 == y1)
+        return;
+    int sign = 1;
+    if (y0 > y1) {
+        std::swap(x0, x1);
+        std::swap(y0, y1);
+        sign = -1;
+    }
+    const std::int64_t bottom = std::int64_t{height_} << fixed::frac_bits;
+    const std::int64_t right = std::int64_t{width_} << fixed::frac_bits;
+    if (y1 <= 0 || y0 >= bottom)
+        return;
+
+    struct vertex {
+        std::int64_t x, y;
+    };
+    vertex pts[4];
+    int count = 0;
+    const std::int64_t ya = std::max<std::int64_t>(y0, 0), yb = std::min(y1, bottom);
+    pts[count++] = {ya == y0 ? x0 << up_shift : lerp_to_grid(x0, x1, y0, y1, ya), ya << up_shift};
+    for (std::int64_t border : {std::int64_t{0}, right}) {
+        if ((x0 - border) * (x1 - border) >= 0)
+            continue;  // the edge does not cross this border
+        const std::int64_t yc = lerp_to_grid(y0, y1, x0, x1, border);
+        if (yc > (ya << up_shift) && yc < (yb << up_shift))
+            pts[count++] = {border << up_shift, yc};
+    }
+    pts[count++] = {yb == y1 ? x1 << up_shift : lerp_to_grid(x0, x1, y0, y1, yb), yb << up_shift};
+    if (count == 4 && pts[1].y > pts[2].y)
+        std::swap(pts[1], pts[2]);
+    const std::int64_t max_x = right << up_shift;
+    for (int i = 0; i + 1 < count; ++i) {
+        add_clipped(std::clamp<std::int64_t>(pts[i].x, 0, max_x), pts[i].y, std::clamp<std::int64_t>(pts[i + 1].x, 0, max_x),
+                    pts[i + 1].y, sign);
+    }
+}
+
+void rasterizer::add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign)
+{
+    if (y0 < y1)
+        walk_line(x0, y0, x1, y1, sign);
+}
+
+// An exact floor((num + k * step) / den) for k = 0, 1, 2..., den > 0,
+// advanced by additions only.
+struct stepper {
+    std::int64_t q = 0, r = 0, dq = 0, dr = 0, den = 1;
+
+    void start(std::int64_t num, std::int64_t step, std::int64_t denominator)
+    {
+        den = denominator;
+        q = floor_div(num, den);
+        r = num - q * den;
+        dq = floor_div(step, den);
+        dr = step - dq * den;
+    }
+    void next()
+    {
+        q += dq;
+        r += dr;
+        if (r >= den) {
+            ++q;
+            r -= den;
+        }
+    }
+};
+
+// Walks a top-to-bottom edge (16.16, inside the canvas) through the pixel
+// cells it crosses, in order. The crossings with row boundaries (x at each
+// y = k*ONE) and with column boundaries (y at each x = k*ONE) are the floors
+// of the exact values, stepped from the edge's ends by two steppers, so two
+// polygons sharing the edge deposit bit-identical pieces.
+void rasterizer::walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign)
+{
+    const std::int64_t dx = x1 - x0, dy = y1 - y0;
+    std::int64_t row = y0 >> grid_bits;
+    const std::int64_t last_row = (y1 - 1) >> grid_bits;
+    std::int64_t col, last_col, boundary;  // the next column boundary crossed
+    stepper ycross, xcross;
+    if (dx > 0) {
+        col = x0 >> grid_bits;
+        last_col = (x1 - 1) >> grid_bits;
+        boundary = (col + 1) << grid_bits;
+        ycross.start((boundary - x0) * dy, grid_one * dy, dx);
+    } else if (dx < 0) {
+        col = (x0 - 1) >> grid_bits;
+        last_col = x1 >> grid_bits;
+        boundary = col << grid_bits;
+        ycross.start((x0 - boundary) * dy, grid_one * dy, -dx);
+    } else {
+        col = last_col = x0 >> grid_bits;
+        boundary = 0;
+    }
+    const std::int64_t col_step = dx > 0 ? grid_one : -grid_one;
+    std::int64_t next_y = (row + 1) << grid_bits;
+    xcross.start((next_y - y0) * dx, grid_one * dx, dy);
+    std::int64_t x = x0, y = y0;
+    for (;;) {
+        const bool last = row == last_row;
+        const std::int64_t row_end_x = last ? x1 : x0 + xcross.q, row_end_y = last ? y1 : next_y;
+        const std::int64_t base_x = col << grid_bits, base_y = row << grid_bits;
+        if (col != last_col) {
+            const std::int64_t yc = std::min(std::max(y0 + ycross.q, y), row_end_y);
+            if (yc < row_end_y || last) {
+                deposit(static_cast<int>(row), col, x - base_x, boundary - base_x, (yc - base_y) - (y - base_y), sign);
+                x = boundary;
+                y = yc;
+                col += dx > 0 ? 1 : -1;
+                boundary += col_step;
+                ycross.next();
+                continue;
+            }
+        }
+        deposit(static_cast<int>(row), col, x - base_x, row_end_x - base_x, row_end_y - y, sign);
+        if (last)
+            return;
+        x = row_end_x;
+        y = row_end_y;
+        ++row;
+        next_y += grid_one;
+        xcross.next();
+    }
+}
+
+// Consecutive pieces in one pixel (an edge leaving the pixel it entered, two
+// edges meeting at a vertex) merge into the last cell.
+void rasterizer::deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign)
+{
+    if (dy == 0 || col >= width_)
+        return;
+    const std::int64_t cover = sign * dy, area = sign * dy * (fx0 + fx1);
+    if (!cells_.empty() && cells_.back().x == col && cells_.back().row == row) {
+        cells_.back().cover += cover;
+        cells_.back().area += area;
+        return;
+    }
+    cells_.push_back({static_cast<std::int32_t>(col), row, cover, area});
+}
+
+// Counting sort by row, then each row by x: rows hold few cells (insertion
+// sort) except under long shallow edges (std::sort).
+void rasterizer::sort_cells()
+{
+    min_row_ = height_;
+    max_row_ = -1;
+    for (const cell& c : cells_) {
+        min_row_ = std::min(min_row_, c.row);
+        max_row_ = std::max(max_row_, c.row);
+    }
+    const std::size_t rows = static_cast<std::size_t>(max_row_ - min_row_ + 1);
+    row_start_.assign(rows + 1, 0);
+    for (const cell& c : cells_)
+        ++row_start_[static_cast<std::size_t>(c.row - min_row_ + 1)];
+    for (std::size_t r = 1; r <= rows; ++r)
+        row_start_[r] += row_start_[r - 1];
+    sorted_.resize(cells_.size());
+    std::vector<std::int32_t>& fill = scatter_;
+    fill.assign(row_start_.begin(), row_start_.end() - 1);
+    for (const cell& c : cells_)
+        sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c.row - min_row_)]++)] = c;
+    for (std::size_t r = 0; r < rows; ++r) {
+        cell* first = sorted_.data() + row_start_[r];
+        cell* last = sorted_.data() + row_start_[r + 1];
+        if (last - first > 24) {
+            std::sort(first, last, [](const cell& a, const cell& b) { return a.x < b.x; });
+            continue;
+        }
+        for (cell* i = first + 1; i < last; ++i) {
+            const cell v = *i;
+            cell* j = i;
+            for (; j > first && (j - 1)->x > v.x; --j)
+                *j = *(j - 1);
+            *j = v;
+        }
+    }
+}
+
+}  // namespace render
