@@ -1,0 +1,36 @@
+// The terminal sink and the terminal keyboard (see term.cpp).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "host/video.h"
+#include "input/actions.h"
+#include "term/screen.h"
+
+namespace platform {
+
+struct term_options {
+    int out_fd = 1;              // the terminal drawn on
+    int in_fd = 0;               // its keyboard; -1 for none
+    term::color_mode colors = term::color_mode::truecolor;
+    bool kitty_keys = true;      // ask for key release events (CSI > 3 u)
+};
+
+// The colours this terminal says it has: 24-bit when COLORTERM is
+// "truecolor" or "24bit" (or TERM names a direct-colour entry), else 256.
+term::color_mode detect_colors();
+
+class term_sink : public host::frame_sink {
+public:
+    ~term_sink() override = default;
+    // Keys pressed since the last call, as the command for the next tick.
+    virtual input::tick_command poll_keys(std::int64_t now_ns) = 0;
+};
+
+// Opens the terminal sink: raw mode, alternate screen, hidden cursor.
+// Returns null and sets `error` (one line) when out_fd is no terminal.
+std::unique_ptr<term_sink> open_term(const term_options& options, std::string& error);
+
+}  // namespace platform
