@@ -102,3 +102,7 @@ clean:
 	rm -rf $(BUILD)
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+
+# --- output ---
+# DRM/KMS dumb buffers (platform/drm.cpp) through libdrm.
+PKGS += libdrm

@@ -3,7 +3,11 @@
 
 #include <unistd.h>
 
+#include "drm.h"
+#include "fbdev.h"
+#include "headless.h"
 #include "null.h"
+#include "vt.h"
 
 namespace platform {
 namespace {
@@ -24,8 +28,40 @@ bool open_one(output_kind kind, const options& o, opened_output& out, std::strin
     case output_kind::null:
         out.sink = open_null(o.width, o.height);
         break;
-    default:
-        error = "this output is not built in yet";
+    case output_kind::png:
+    case output_kind::raw: {
+        dump_options d;
+        d.dir = o.dump_dir;
+        d.every = o.dump_every;
+        d.width = o.width;
+        d.height = o.height;
+        d.rotate = o.rotate;
+        d.png = kind == output_kind::png;
+        d.raw_format = o.raw_format;
+        d.dither = o.dither;
+        out.sink = open_dump(d, error);
+        break;
+    }
+    case output_kind::fb: {
+        fb_options f;
+        f.device = o.fb_device;
+        f.rotate = o.rotate;
+        f.dither = o.dither;
+        f.vsync = o.vsync;
+        f.console = o.console;
+        out.sink = open_fbdev(f, error);
+        break;
+    }
+    case output_kind::drm: {
+        drm_options d;
+        d.device = o.drm_device;
+        d.rotate = o.rotate;
+        d.console = o.console;
+        out.sink = open_drm(d, error);
+        break;
+    }
+    case output_kind::automatic:
+        error = "no output chosen";
         break;
     }
     return out.sink != nullptr;
@@ -43,6 +79,8 @@ bool open_output(const options& o, opened_output& out, std::string& error)
     if (o.output != output_kind::automatic)
         return open_one(o.output, o, out, error);
     std::string ignored;
+    if (is_vt(STDIN_FILENO) && open_one(output_kind::fb, o, out, ignored))
+        return true;
     if (isatty(STDOUT_FILENO) && open_one(output_kind::term, o, out, ignored))
         return true;
     return open_one(output_kind::png, o, out, error);
