@@ -106,3 +106,13 @@ clean:
 # --- output ---
 # DRM/KMS dumb buffers (platform/drm.cpp) through libdrm.
 PKGS += libdrm
+# tools/relhell-restore-console: text mode back after a SIGKILL.
+all: $(BUILD)/relhell-restore-console
+tests: $(BUILD)/relhell-restore-console
+$(BUILD)/relhell-restore-console: $(call obj,tools/relhell-restore-console/main.cpp)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+install: install-restore-console
+.PHONY: install-restore-console
+install-restore-console: $(BUILD)/relhell-restore-console
+	install -d $(DESTDIR)$(BINDIR)
+	install -m 755 $(BUILD)/relhell-restore-console $(DESTDIR)$(BINDIR)/

@@ -1,7 +1,9 @@
-// The demonstration scene: integer geometry, a sine table built at compile
-// time (constexpr arithmetic is exact IEEE, so the table is the same
-// everywhere).
+// The demonstration scene: integer positions (a sine table built at compile
+// time; constexpr arithmetic is exact IEEE, so it is the same everywhere),
+// drawn anti-aliased with the renderer's painter.
 #include "demo/scene.h"
+
+#include "render/painter.h"
 
 #include <algorithm>
 #include <array>
@@ -49,45 +51,13 @@ std::uint32_t mix(std::uint32_t h)
 // Maps scene coordinates (16.16, disc radius one) to pixels.
 struct viewport {
     int cx, cy, radius;
-    int px(std::int64_t x) const { return cx + static_cast<int>((x * radius) >> 16); }
-    int py(std::int64_t y) const { return cy - static_cast<int>((y * radius) >> 16); }
-};
-
-void fill_disc(const render::image_view& t, int cx, int cy, int r, std::uint32_t color)
-{
-    int y0 = std::max(cy - r, 0), y1 = std::min(cy + r, t.height - 1);
-    for (int y = y0; y <= y1; ++y) {
-        std::int64_t dy = y - cy;
-        std::uint32_t* row = t.row(y);
-        for (int x = std::max(cx - r, 0); x <= std::min(cx + r, t.width - 1); ++x) {
-            std::int64_t dx = x - cx;
-            if (dx * dx + dy * dy <= static_cast<std::int64_t>(r) * r)
-                row[x] = color;
-        }
+    // The same in 26.6 sub-pixel units, to the centre of pixel (cx, cy).
+    render::point at(std::int64_t x, std::int64_t y) const
+    {
+        return {render::fixed::from_raw(cx * 64 + 32 + ((x * radius) >> 10)),
+                render::fixed::from_raw(cy * 64 + 32 - ((y * radius) >> 10))};
     }
-}
-
-// Triangle by edge functions with a top-left-inclusive test on pixel centres.
-void fill_triangle(const render::image_view& t, const int (&x)[3], const int (&y)[3], std::uint32_t color)
-{
-    auto edge = [](int ax, int ay, int bx, int by, int px, int py) {
-        return static_cast<std::int64_t>(bx - ax) * (py - ay) - static_cast<std::int64_t>(by - ay) * (px - ax);
-    };
-    std::int64_t area = edge(x[0], y[0], x[1], y[1], x[2], y[2]);
-    if (area == 0)
-        return;
-    int x0 = std::max(std::min({x[0], x[1], x[2]}), 0), x1 = std::min(std::max({x[0], x[1], x[2]}), t.width - 1);
-    int y0 = std::max(std::min({y[0], y[1], y[2]}), 0), y1 = std::min(std::max({y[0], y[1], y[2]}), t.height - 1);
-    for (int py = y0; py <= y1; ++py)
-        for (int px = x0; px <= x1; ++px) {
-            std::int64_t w0 = edge(x[1], y[1], x[2], y[2], px, py);
-            std::int64_t w1 = edge(x[2], y[2], x[0], y[0], px, py);
-            std::int64_t w2 = edge(x[0], y[0], x[1], y[1], px, py);
-            bool inside = area > 0 ? (w0 >= 0 && w1 >= 0 && w2 >= 0) : (w0 <= 0 && w1 <= 0 && w2 <= 0);
-            if (inside)
-                t.row(py)[px] = color;
-        }
-}
+};
 
 void draw_background(const state& s, const render::image_view& t, const viewport& v)
 {
@@ -149,30 +119,37 @@ void draw(const state& s, const render::image_view& t)
         return;
     viewport v{t.width / 2, t.height / 2, std::max(std::min(t.width, t.height) / 2 - 1, 1)};
     draw_background(s, t, v);
+    render::painter paint(t);
+    const render::fixed one_px = render::fixed::from_int(1);
+    paint.stroke_circle(v.at(0, 0), render::fixed::from_int(v.radius), one_px + one_px, {0x7090d0, 255});
 
     // Seven bodies on one rotating ring (the heptagons of the {7,3} map to
-    // come), each also spinning a small moon.
+    // come), joined by a heptagon, each spinning a small moon.
     static constexpr std::uint32_t colors[7] = {0xff5050, 0xffb040, 0xf0f040, 0x50e060,
                                                 0x40c0ff, 0x8070ff, 0xff60d0};
+    render::point ring[7];
     for (int i = 0; i < 7; ++i) {
         std::int64_t a = s.tick * 3 + i * turn / 7;
-        std::int64_t rx = cos_of(a) * 5 / 8, ry = sin_of(a) * 5 / 8;
-        int body = std::max(v.radius / 10, 1);
-        fill_disc(t, v.px(rx), v.py(ry), body, colors[i]);
-        std::int64_t m = -s.tick * 11 + i * 97;
-        fill_disc(t, v.px(rx + cos_of(m) / 6), v.py(ry + sin_of(m) / 6), std::max(body / 3, 1), 0xe0e0e0);
+        ring[i] = v.at(cos_of(a) * 5 / 8, sin_of(a) * 5 / 8);
+    }
+    paint.polyline(ring, one_px + render::fixed::from_raw(32), {0x4060b0, 200}, true);
+    render::fixed body = render::fixed::from_raw(std::max<std::int64_t>(v.radius * 64 / 10, 64));
+    for (int i = 0; i < 7; ++i) {
+        std::int64_t a = s.tick * 3 + i * turn / 7, m = -s.tick * 11 + i * 97;
+        paint.fill_circle(ring[i], body, {colors[i], 255});
+        render::point moon = v.at(cos_of(a) * 5 / 8 + cos_of(m) / 6, sin_of(a) * 5 / 8 + sin_of(m) / 6);
+        paint.fill_circle(moon, render::fixed::from_raw(std::max(body.raw / 3, 40)), {0xe0e0e0, 255});
     }
 
     // The ship: a triangle pointing along its heading.
-    int x[3], y[3];
     constexpr int corner[3] = {0, turn * 3 / 8, turn * 5 / 8};
     constexpr int length[3] = {8, 5, 5};  // in 1/64 of the radius
+    render::point ship[3];
     for (int k = 0; k < 3; ++k) {
         std::int64_t a = s.ship_heading + corner[k];
-        x[k] = v.px(s.ship_x + cos_of(a) * length[k] / 64);
-        y[k] = v.py(s.ship_y + sin_of(a) * length[k] / 64);
+        ship[k] = v.at(s.ship_x + cos_of(a) * length[k] / 64, s.ship_y + sin_of(a) * length[k] / 64);
     }
-    fill_triangle(t, x, y, 0xffffff);
+    paint.fill_polygon(ship, {0xffffff, 255});
 }
 
 std::uint32_t frame_hash(const render::image_view& frame)
