@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -16,7 +17,9 @@
 #include <vector>
 
 #include "../platform/fbdev.h"
+#include "../platform/headless.h"
 #include "../platform/vsync.h"
+#include "demo/scene.h"
 #include "host/clock.h"
 
 namespace {
@@ -307,6 +310,66 @@ TEST(OutputVsync, HangIsCutShortAndDisablesIt)
     EXPECT_LT(host::now_ns() - start, 1'000'000'000);  // bounded: not the 3 s of the hang
     EXPECT_FALSE(w.enabled());
     EXPECT_EQ(w.reason(), "no return within 30 ms");
+}
+
+}  // namespace
+
+namespace {
+
+std::string read_all(const std::string& path)
+{
+    std::string out;
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (f == nullptr)
+        return out;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
+        out.append(buf, n);
+    std::fclose(f);
+    return out;
+}
+
+TEST(OutputFbdev, ReadbackEqualsTheHeadlessRawDumpOfTheSameScene)
+{
+    // What a guest test does on a real /dev/fb0: the screen's bytes after a
+    // frame must equal a headless raw dump of the same scene and format
+    // (dithering included: its pattern is fixed to screen coordinates).
+    char dir_template[] = "/tmp/relhell-readback-XXXXXX";
+    ASSERT_NE(mkdtemp(dir_template), nullptr);
+    std::string dir = dir_template;
+    platform::fb_geometry g = geometry(16, {11, 5}, {5, 6}, {0, 5});
+    fb_file file(g.smem_len);
+    platform::fb_options o = quiet_options();
+    o.dither = true;
+    o.rotate = render::rotation::r180;
+    o.readback_dir = dir + "/fb";
+    auto sink = open_on(file, g, o);
+    ASSERT_NE(sink, nullptr);
+    demo::state scene = demo::start(9);
+    render::canvas frame(7, 5);
+    demo::draw(scene, frame.view());
+    sink->present(frame.view());
+
+    platform::dump_options d;
+    d.dir = dir + "/raw";
+    d.png = false;
+    d.raw_format = render::pixel_format::rgb565;
+    d.width = 7;
+    d.height = 5;
+    d.rotate = render::rotation::r180;
+    std::string error;
+    auto dump = platform::open_dump(d, error);
+    ASSERT_NE(dump, nullptr) << error;
+    dump->present(frame.view());
+
+    std::string from_screen = read_all(dir + "/fb/frame-000000.raw");
+    EXPECT_EQ(from_screen.size(), 7u * 5u * 2u);
+    EXPECT_EQ(from_screen, read_all(dir + "/raw/frame-000000.raw"));
+    EXPECT_EQ(read_all(dir + "/fb/banner.txt"), sink->banner() + "\n");
+    EXPECT_NE(sink->banner().find("-> rgb565"), std::string::npos);
+    EXPECT_NE(sink->banner().find("line_length 24"), std::string::npos);
+    std::system(("rm -rf '" + dir + "'").c_str());
 }
 
 }  // namespace

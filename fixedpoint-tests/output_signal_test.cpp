@@ -41,8 +41,13 @@ enum class ending { signal, fatal, normal_exit };
     sink->present(frame.view());
     if (how == ending::fatal)
         host::fatal("test fatal path", 7);
-    if (how == ending::normal_exit)
-        std::exit(5);  // without closing the sink: the atexit hook restores
+    if (how == ending::normal_exit) {
+        // Without closing the sink: the atexit hook restores. The sink stays
+        // reachable from a global, so the leak checker has nothing to say.
+        static platform::term_sink* kept = sink.release();
+        (void)kept;
+        std::exit(5);
+    }
     char ok = 'r';
     if (write(ready_fd, &ok, 1) != 1)
         _exit(101);

@@ -49,6 +49,10 @@ bool open_one(output_kind kind, const options& o, opened_output& out, std::strin
         f.dither = o.dither;
         f.vsync = o.vsync;
         f.console = o.console;
+        if (o.dump_given) {
+            f.readback_dir = o.dump_dir;
+            f.readback_every = o.dump_every;
+        }
         out.sink = open_fbdev(f, error);
         break;
     }

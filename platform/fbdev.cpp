@@ -19,6 +19,8 @@
 #include <cstring>
 #include <vector>
 
+#include "headless.h"
+#include "host/system.h"
 #include "vsync.h"
 #include "vt.h"
 
@@ -167,8 +169,22 @@ public:
     {
         if (frame.width != mode_.width || frame.height != mode_.height || (vt_ != nullptr && !vt_->active()))
             return;
+        present_frame(frame);
+        if (!o_.readback_dir.empty() && frames_ % o_.readback_every == 0) {
+            std::string error;
+            if ((frames_ == 0 && !start_readback(o_.readback_dir, banner(), error)) ||
+                !write_readback(o_.readback_dir, frames_, at(shown_y_), static_cast<std::size_t>(g_.line_length),
+                                static_cast<std::size_t>(g_.xres) * bytes_, g_.yres, error))
+                host::fatal(error.c_str());
+        }
+        ++frames_;
+    }
+
+private:
+    void present_frame(const render::image_view& frame)
+    {
         if (flipping_) {
-            int hidden_y = shown_y_ == g_.yoffset ? page_other() : g_.yoffset;
+            int hidden_y = shown_y_ >= g_.yres ? 0 : g_.yres;
             render::convert(frame, format_, at(hidden_y), static_cast<std::size_t>(g_.line_length), o_.dither,
                             o_.rotate);
             wait_for_frame();
@@ -187,16 +203,13 @@ public:
             std::memcpy(at(shown_y_ + y), back_.data() + static_cast<std::size_t>(y) * row_bytes, row_bytes);
     }
 
-private:
-    // The first byte of the visible columns of virtual line y.
+    // The first byte of the visible columns of virtual line y. When flipping,
+    // the two pages start at lines 0 and yres.
     unsigned char* at(int y) const
     {
         return memory_ + static_cast<std::size_t>(y) * static_cast<std::size_t>(g_.line_length) +
                static_cast<std::size_t>(g_.xoffset) * bytes_;
     }
-
-    // The second page: below the first when it fits there, else above.
-    int page_other() const { return g_.yoffset + 2 * g_.yres <= g_.yres_virtual ? g_.yoffset + g_.yres : g_.yoffset - g_.yres; }
 
     bool pan_to(int y)
     {
@@ -239,6 +252,7 @@ private:
     frame_timer timer_;
     int shown_y_;
     int original_y_;
+    long long frames_ = 0;
     std::unique_ptr<vt_console> vt_;
 };
 

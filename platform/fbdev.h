@@ -46,6 +46,8 @@ struct fb_options {
     bool vsync = true;
     bool console = true;                      // take over the VT (graphics mode)
     std::int64_t vsync_timeout_ns = 100'000'000;
+    std::string readback_dir;                 // non-empty: dump the visible memory after frames
+    int readback_every = 1;                   //   0, every, 2*every, ... (headless.h)
 };
 
 // Opens the framebuffer device: ioctls, mmap, the VT. Returns null with a

@@ -61,6 +61,13 @@ bool write_file(const std::string& path, const void* data, std::size_t size, std
     return ok;
 }
 
+std::string frame_path(const std::string& dir, long long n, const char* ext)
+{
+    char name[40];
+    std::snprintf(name, sizeof name, "/frame-%06lld.%s", n, ext);
+    return dir + name;
+}
+
 class dump_sink final : public host::frame_sink {
 public:
     explicit dump_sink(const dump_options& o) : o_(o)
@@ -85,9 +92,7 @@ public:
         long long n = count_++;
         if (n % o_.every != 0 || frame.width != o_.width || frame.height != o_.height)
             return;
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame-%06lld.%s", n, o_.png ? "png" : "raw");
-        std::string path = o_.dir + name, error;
+        std::string path = frame_path(o_.dir, n, o_.png ? "png" : "raw"), error;
         bool ok;
         if (o_.png) {
             if (rotated_.width() != out_w_ || rotated_.height() != out_h_)
@@ -119,6 +124,22 @@ private:
 };
 
 }  // namespace
+
+bool start_readback(const std::string& dir, const std::string& banner, std::string& error)
+{
+    std::string line = banner + "\n";
+    return make_dirs(dir, error) && write_file(dir + "/banner.txt", line.data(), line.size(), error);
+}
+
+bool write_readback(const std::string& dir, long long frame, const unsigned char* first, std::size_t stride,
+                    std::size_t row_bytes, int rows, std::string& error)
+{
+    std::vector<unsigned char> bytes(row_bytes * static_cast<std::size_t>(rows));
+    for (int y = 0; y < rows; ++y)
+        std::memcpy(bytes.data() + static_cast<std::size_t>(y) * row_bytes, first + static_cast<std::size_t>(y) * stride,
+                    row_bytes);
+    return write_file(frame_path(dir, frame, "raw"), bytes.data(), bytes.size(), error);
+}
 
 std::unique_ptr<host::frame_sink> open_dump(const dump_options& o, std::string& error)
 {

@@ -25,4 +25,14 @@ struct dump_options {
 // cannot be made.
 std::unique_ptr<host::frame_sink> open_dump(const dump_options& o, std::string& error);
 
+// Screen read-back for the fb and DRM sinks: creates `dir` and writes
+// `banner` into DIR/banner.txt. False with a one-line `error` on failure.
+bool start_readback(const std::string& dir, const std::string& banner, std::string& error);
+
+// Writes DIR/frame-NNNNNN.raw: `rows` rows of `row_bytes` bytes taken
+// `stride` bytes apart from `first` (the visible area of a screen), so it
+// compares byte for byte with a raw dump of the same format.
+bool write_readback(const std::string& dir, long long frame, const unsigned char* first, std::size_t stride,
+                    std::size_t row_bytes, int rows, std::string& error);
+
 }  // namespace platform

@@ -88,7 +88,7 @@ bool apply_valued(std::string_view name, std::string_view v, options& o)
     if (name == "--size")
         return parse_size(v, o.width, o.height);
     if (name == "--dump-dir")
-        return o.dump_dir = v, !v.empty();
+        return o.dump_dir = v, o.dump_given = true, !v.empty();
     if (name == "--dump-every")
         return parse_number(v, 1, 1 << 30, o.dump_every);
     if (name == "--raw-format")
@@ -179,7 +179,8 @@ const char* usage_text()
            "  --fps N             frame rate of the terminal and dumps (default 30 / 60)\n"
            "headless and test runs:\n"
            "  --size WxH          picture size for png/raw/null (default 640x480)\n"
-           "  --dump-dir DIR      where png/raw frames go (default relhell-frames)\n"
+           "  --dump-dir DIR      where png/raw frames go (default relhell-frames); with fb/drm,\n"
+           "                      the screen memory after each kept frame, as raw bytes\n"
            "  --dump-every N      keep every Nth frame (default 1)\n"
            "  --raw-format F      xrgb8888|xbgr8888|rgb565|bgr565 (default xrgb8888)\n"
            "  --frames N          stop after N frames; one tick per frame (reproducible)\n"

@@ -24,6 +24,7 @@ struct options {
     int width = 640;                 // picture size of png/raw/null
     int height = 480;
     std::string dump_dir = "relhell-frames";
+    bool dump_given = false;         // --dump-dir given: fb/drm also dump what the screen holds
     int dump_every = 1;
     render::pixel_format raw_format = render::pixel_format::xrgb8888;
     int fps = 0;                     // frame rate of unpaced sinks; 0: 30 in a terminal, else 60
