@@ -61,6 +61,10 @@ bool open_one(output_kind kind, const options& o, opened_output& out, std::strin
         d.device = o.drm_device;
         d.rotate = o.rotate;
         d.console = o.console;
+        if (o.dump_given) {
+            d.readback_dir = o.dump_dir;
+            d.readback_every = o.dump_every;
+        }
         out.sink = open_drm(d, error);
         break;
     }

@@ -21,6 +21,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "headless.h"
+#include "host/system.h"
 #include "restore.h"
 #include "vt.h"
 
@@ -197,9 +199,23 @@ public:
             drmModeSetCrtc(fd_, out_.crtc, buffers_[back].fb_id, 0, 0, &out_.connector, 1, &out_.mode);
         }
         front_ = back;
+        if (!o_.readback_dir.empty() && frames_ % o_.readback_every == 0)
+            read_back();
+        ++frames_;
     }
 
 private:
+    void read_back()
+    {
+        wait_flip();  // the buffer is on the screen now
+        std::string error;
+        const dumb_buffer& b = buffers_[front_];
+        if ((frames_ == 0 && !start_readback(o_.readback_dir, banner(), error)) ||
+            !write_readback(o_.readback_dir, frames_, b.pixels, b.pitch, std::size_t{out_.mode.hdisplay} * 4,
+                            out_.mode.vdisplay, error))
+            host::fatal(error.c_str());
+    }
+
     static void drop_master(void* self) { drmDropMaster(static_cast<drm_sink*>(self)->fd_); }
 
     static void on_flip(int, unsigned, unsigned, unsigned, void* self) { static_cast<drm_sink*>(self)->flip_pending_ = false; }
@@ -264,6 +280,7 @@ private:
     host::video_mode mode_;
     dumb_buffer buffers_[2];
     int front_ = 0;
+    long long frames_ = 0;
     bool flips_ = true;
     bool flip_pending_ = false;
     int undo_ = -1;

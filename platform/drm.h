@@ -13,6 +13,8 @@ struct drm_options {
     std::string device = "/dev/dri/card0";
     render::rotation rotate = render::rotation::r0;
     bool console = true;  // take over the VT (graphics mode, keyboard off)
+    std::string readback_dir;  // non-empty: dump the shown buffer after frames (headless.h)
+    int readback_every = 1;
 };
 
 // Opens the card, picks the first connected connector and its preferred

@@ -1,6 +1,7 @@
 // Half-block cell encoding with per-cell diffing.
 #include "term/screen.h"
 
+#include <array>
 #include <cstdlib>
 
 namespace term {
@@ -13,14 +14,21 @@ int red(std::uint32_t c) { return static_cast<int>((c >> 16) & 0xff); }
 int green(std::uint32_t c) { return static_cast<int>((c >> 8) & 0xff); }
 int blue(std::uint32_t c) { return static_cast<int>(c & 0xff); }
 
-int nearest_cube_step(int v)
+// nearest_step[v]: the cube level (0..5) nearest to channel value v.
+constexpr std::array<std::uint8_t, 256> make_nearest_step()
 {
-    int best = 0;
-    for (int i = 1; i < 6; ++i)
-        if (std::abs(cube_level[i] - v) < std::abs(cube_level[best] - v))
-            best = i;
-    return best;
+    std::array<std::uint8_t, 256> t{};
+    for (int v = 0; v < 256; ++v) {
+        int best = 0;
+        for (int i = 1; i < 6; ++i)
+            if ((cube_level[i] > v ? cube_level[i] - v : v - cube_level[i]) <
+                (cube_level[best] > v ? cube_level[best] - v : v - cube_level[best]))
+                best = i;
+        t[static_cast<std::size_t>(v)] = static_cast<std::uint8_t>(best);
+    }
+    return t;
 }
+constexpr std::array<std::uint8_t, 256> nearest_step = make_nearest_step();
 
 int distance2(std::uint32_t a, std::uint32_t b)
 {
@@ -65,12 +73,15 @@ constexpr const char* full_block = "\xe2\x96\x88";
 
 std::uint8_t palette_index(std::uint32_t rgb)
 {
-    int r = nearest_cube_step(red(rgb)), g = nearest_cube_step(green(rgb)), b = nearest_cube_step(blue(rgb));
-    auto cube = static_cast<std::uint8_t>(16 + 36 * r + 6 * g + b);
+    int r = nearest_step[static_cast<std::size_t>(red(rgb))], g = nearest_step[static_cast<std::size_t>(green(rgb))],
+        b = nearest_step[static_cast<std::size_t>(blue(rgb))];
+    auto cube_rgb = static_cast<std::uint32_t>(cube_level[r] << 16 | cube_level[g] << 8 | cube_level[b]);
     int grey_step = ((red(rgb) + green(rgb) + blue(rgb)) / 3 - 3) / 10;
     grey_step = grey_step < 0 ? 0 : grey_step > 23 ? 23 : grey_step;
-    auto grey = static_cast<std::uint8_t>(232 + grey_step);
-    return distance2(palette_rgb(grey), rgb) < distance2(palette_rgb(cube), rgb) ? grey : cube;
+    auto grey_value = static_cast<std::uint32_t>(8 + 10 * grey_step);
+    std::uint32_t grey_rgb = grey_value << 16 | grey_value << 8 | grey_value;
+    return distance2(grey_rgb, rgb) < distance2(cube_rgb, rgb) ? static_cast<std::uint8_t>(232 + grey_step)
+                                                               : static_cast<std::uint8_t>(16 + 36 * r + 6 * g + b);
 }
 
 std::uint32_t palette_rgb(std::uint8_t i)
