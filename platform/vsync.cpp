@@ -9,6 +9,7 @@
 #include <cstring>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "host/clock.h"
 
@@ -44,14 +45,18 @@ vsync_waiter::vsync_waiter(std::function<int()> wait_once, std::int64_t timeout_
     : state_(std::make_shared<shared>()), timeout_ns_(timeout_ns)
 {
     state_->wait_once = std::move(wait_once);
-    std::thread(run, state_).detach();
+    thread_ = std::thread(run, state_);
 }
 
 vsync_waiter::~vsync_waiter()
 {
-    std::lock_guard<std::mutex> lock(state_->mutex);
-    state_->stop = true;
-    state_->cv.notify_all();
+    {
+        std::lock_guard<std::mutex> lock(state_->mutex);
+        state_->stop = true;
+        state_->cv.notify_all();
+    }
+    if (thread_.joinable())
+        thread_.join();
 }
 
 bool vsync_waiter::wait()
@@ -64,6 +69,12 @@ bool vsync_waiter::wait()
     bool returned = state_->cv.wait_for(lock, std::chrono::nanoseconds(timeout_ns_),
                                         [&] { return state_->done >= ticket; });
     if (!returned) {
+        // The helper thread is stuck in the driver for good: let it go, and
+        // keep its state referenced from here for the rest of the process
+        // (never destroyed; one per sink whose driver hangs).
+        static auto* abandoned = new std::vector<std::shared_ptr<shared>>;
+        abandoned->push_back(state_);
+        thread_.detach();
         enabled_ = false;
         reason_ = "no return within " + std::to_string(timeout_ns_ / 1'000'000) + " ms";
         return false;

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <thread>
 
 namespace platform {
 
@@ -34,6 +35,7 @@ private:
     struct shared;
     static void run(std::shared_ptr<shared> s);  // the helper thread's loop
     std::shared_ptr<shared> state_;
+    std::thread thread_;  // joined on destruction unless stuck in the driver
     std::int64_t timeout_ns_;
     bool enabled_ = true;
     std::string reason_;
