@@ -116,3 +116,16 @@ $(BUILD)/fbdump2png: $(call obj,$(fbdump2png_src)) $(platform_lib) $(core_lib)
 # The pixel loops (fills, blends, format conversion, cell sweeps) are written
 # to be vectorised; -O3 turns that on for these files only.
 $(BUILD)/obj/src/render/painter.o $(BUILD)/obj/src/render/convert.o $(BUILD)/obj/src/render/raster.o: CXXFLAGS += -O3
+# --- output ---
+# DRM/KMS dumb buffers (platform/drm.cpp) through libdrm.
+PKGS += libdrm
+# tools/relhell-restore-console: text mode back after a SIGKILL.
+all: $(BUILD)/relhell-restore-console
+tests: $(BUILD)/relhell-restore-console
+$(BUILD)/relhell-restore-console: $(call obj,tools/relhell-restore-console/main.cpp)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+install: install-restore-console
+.PHONY: install-restore-console
+install-restore-console: $(BUILD)/relhell-restore-console
+	install -d $(DESTDIR)$(BINDIR)
+	install -m 755 $(BUILD)/relhell-restore-console $(DESTDIR)$(BINDIR)/
