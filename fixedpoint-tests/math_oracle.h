@@ -1,0 +1,120 @@
+// The slow reference for the AdS cover: follow each factor's path in many small steps and
+// unwrap the time angle step by step, so that no step turns it by more than a small amount.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "math/factor.h"
+
+namespace oracle {
+
+using math::factor;
+using math::factor_kind;
+using math::mat4;
+using math::vec4;
+
+// A point of R^4 with its unwrapped angle.
+struct event {
+    vec4 x;
+    double angle;
+};
+
+inline double small_turn(const vec4& a, const vec4& b)
+{
+    return std::atan2(a[3] * b[2] - a[2] * b[3], a[3] * b[3] + a[2] * b[2]);
+}
+
+// Moves e along s -> F(s) base for s from s0 to s1, halving any step that turns by more
+// than 0.05 (a path the fast code never sees: it only knows the end points).
+inline void march(factor_kind kind, const vec4& base, double s0, double s1, event& e, int depth = 0)
+{
+    vec4 q = math::factor_matrix(kind, s1) * base;
+    double d = small_turn(e.x, q);
+    if (std::fabs(d) > 0.05 && depth < 40) {
+        double mid = 0.5 * (s0 + s1);
+        march(kind, base, s0, mid, e, depth + 1);
+        march(kind, base, mid, s1, e, depth + 1);
+        return;
+    }
+    e.angle += d;
+    e.x = q;
+}
+
+// The cover image of the event `start` under F1 F2 ... Fn, each along its own path: first
+// Fn's path acts on the start, then F(n-1)'s on the result, and so on.
+inline event image(const std::vector<factor>& fs, event start)
+{
+    for (auto f = fs.rbegin(); f != fs.rend(); ++f) {
+        vec4 base = start.x;
+        int steps = 1 + static_cast<int>(std::fabs(f->value) / 0.02);
+        for (int k = 0; k < steps; ++k)
+            march(f->kind, base, f->value * k / steps, f->value * (k + 1) / steps, start);
+    }
+    return start;
+}
+
+inline event image(const std::vector<factor>& fs) { return image(fs, {math::ads_origin, 0}); }
+
+// A random AdS factor list: rotations and clocks up to +-4, boosts up to +-2.
+inline std::vector<factor> random_ads_factors(std::mt19937_64& rng, int max_len = 6)
+{
+    static constexpr factor_kind kinds[] = {factor_kind::r12, factor_kind::r34, factor_kind::l13, factor_kind::l14,
+                                            factor_kind::l23, factor_kind::l24, factor_kind::m};
+    std::uniform_int_distribution<int> len(1, max_len), which(0, 6);
+    std::uniform_real_distribution<double> angle(-4, 4), rapidity(-2, 2);
+    std::vector<factor> fs;
+    for (int n = len(rng); n > 0; --n) {
+        factor_kind k = kinds[which(rng)];
+        bool is_boost = k == factor_kind::l13 || k == factor_kind::l14 || k == factor_kind::l23 || k == factor_kind::l24;
+        fs.push_back({k, is_boost ? rapidity(rng) : angle(rng)});
+    }
+    return fs;
+}
+
+// The inverse list: reversed, each value negated.
+inline std::vector<factor> inverse_factors(const std::vector<factor>& fs)
+{
+    std::vector<factor> r(fs.rbegin(), fs.rend());
+    for (factor& f : r) f.value = -f.value;
+    return r;
+}
+
+inline std::vector<factor> concat(std::vector<factor> a, const std::vector<factor>& b)
+{
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+inline double max_entry(const mat4& a)
+{
+    double m = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) m = std::fmax(m, std::fabs(a[i][j]));
+    return m;
+}
+
+// Largest entry difference relative to the size of the entries.
+inline double matrix_gap(const mat4& a, const mat4& b)
+{
+    double gap = 0, size = 1;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            gap = std::fmax(gap, std::fabs(a[i][j] - b[i][j]));
+            size = std::fmax(size, std::fabs(b[i][j]));
+        }
+    return gap / size;
+}
+
+inline double point_gap(const vec4& a, const vec4& b)
+{
+    double gap = 0, size = 1;
+    for (int i = 0; i < 4; ++i) {
+        gap = std::fmax(gap, std::fabs(a[i] - b[i]));
+        size = std::fmax(size, std::fabs(b[i]));
+    }
+    return gap / size;
+}
+
+}  // namespace oracle
