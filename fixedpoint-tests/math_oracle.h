@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -94,6 +95,84 @@ inline double max_entry(const mat4& a)
         for (int j = 0; j < 4; ++j) m = std::fmax(m, std::fabs(a[i][j]));
     return m;
 }
+
+// The closed causal past / future of O, read off the unwrapped angle: everything at angle
+// beyond pi/2, and nearer than that whatever is timelike or null from O (x3 <= 1).
+inline bool in_past(const event& e) { return e.angle < 0 && (e.angle <= -std::numbers::pi / 2 || e.x[3] <= 1); }
+inline bool in_future(const event& e) { return e.angle > 0 && (e.angle >= std::numbers::pi / 2 || e.x[3] <= 1); }
+
+// The worldline F1...Fn M^t O: the oracle's image of O, then on along P M^s O (P the product
+// matrix) in small unwrapped steps; F's lift maps the path M^s O to exactly this path.
+struct worldline {
+    mat4 p;
+    event start;
+
+    explicit worldline(const std::vector<factor>& fs) : p(math::product_matrix(fs)), start(image(fs)) {}
+
+    // From the event e at proper time s0 on to s1.
+    event walk(event e, double s0, double s1, int depth = 0) const
+    {
+        int steps = 1 + static_cast<int>(std::fabs(s1 - s0) / 0.02);
+        for (int k = 0; k < steps; ++k) {
+            double a = s0 + (s1 - s0) * k / steps, b = s0 + (s1 - s0) * (k + 1) / steps;
+            vec4 q = p * (math::time_rotation(b) * math::ads_origin);
+            double d = small_turn(e.x, q);
+            if (std::fabs(d) > 0.05 && depth < 40) {
+                e = walk(e, a, b, depth + 1);
+                continue;
+            }
+            e = {q, e.angle + d};
+        }
+        return e;
+    }
+    event at(double t) const { return walk(start, 0, t); }
+
+    // The last t in [lo, hi] where pred holds, pred being true up to some t and false after:
+    // a scan in short steps, then bisection inside the bracket.
+    template <class Pred>
+    double last_true(Pred pred, double lo, double hi) const
+    {
+        event e = at(lo);
+        double s = lo;
+        while (s < hi) {
+            double next = std::fmin(hi, s + 0.02);
+            event f = walk(e, s, next);
+            if (!pred(f)) break;
+            e = f;
+            s = next;
+        }
+        double a = s, b = std::fmin(hi, s + 0.02);
+        for (int i = 0; i < 60; ++i) {
+            double mid = 0.5 * (a + b);
+            event m = walk(e, a, mid);
+            if (pred(m)) {
+                e = m;
+                a = mid;
+            } else {
+                b = mid;
+            }
+        }
+        return 0.5 * (a + b);
+    }
+
+    // The present crossing: the angle grows, by less than pi within pi of proper time, so the
+    // root lies within pi of -angle(0).
+    double present_time() const
+    {
+        return last_true([](const event& e) { return e.angle < 0; }, -start.angle - 4, -start.angle + 4);
+    }
+    // The cone crossings, within pi of the present crossing.
+    double past_cone_time() const
+    {
+        double t0 = present_time();
+        return last_true([](const event& e) { return in_past(e); }, t0 - 4, t0);
+    }
+    double future_cone_time() const
+    {
+        double t0 = present_time();
+        return last_true([](const event& e) { return !in_future(e); }, t0, t0 + 4);
+    }
+};
 
 // Largest entry difference relative to the size of the entries.
 inline double matrix_gap(const mat4& a, const mat4& b)
