@@ -113,3 +113,21 @@ TEST(MathShift, CompositionIsAssociative)
         EXPECT_LT(oracle::matrix_gap(l.T, r.T), 1e-9);
     }
 }
+
+TEST(MathShift, LeftTranslationsCommuteWithTime)
+{
+    std::mt19937_64 rng(17);
+    for (int n = 0; n < 100; ++n) {
+        vec4 q = apply(product_lift(oracle::random_ads_factors(rng, 4)), shift_point{}).y;
+        mat4 l = left_translation(q);
+        EXPECT_LT(isometry_error(ads_signature, l), 1e-12 * oracle::max_entry(l) * oracle::max_entry(l));
+        EXPECT_LT(oracle::point_gap(l.column(3), q), 1e-15);
+        for (double t : {0.3, 2.0, -5.0}) {
+            EXPECT_LT(oracle::matrix_gap(l * time_rotation(t), time_rotation(t) * l), 1e-12);
+            EXPECT_LT(oracle::matrix_gap(rotation(0, 1, 0.7) * time_rotation(t), time_rotation(t) * rotation(0, 1, 0.7)), 1e-15);
+        }
+    }
+    // A slice translation does not commute with M^t: it is no substitute.
+    mat4 b = slice_translation(vec4{{std::sinh(1.0), 0, 0, std::cosh(1.0)}});
+    EXPECT_GT(oracle::matrix_gap(b * time_rotation(1.0), time_rotation(1.0) * b), 0.1);
+}

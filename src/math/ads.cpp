@@ -216,6 +216,16 @@ mat4 slice_translation(const vec4& y)
     return m;
 }
 
+mat4 left_translation(const vec4& q)
+{
+    mat4 m;
+    m[0] = {q[3], -q[2], q[1], q[0]};
+    m[1] = {q[2], q[3], -q[0], q[1]};
+    m[2] = {q[1], -q[0], q[3], q[2]};
+    m[3] = {q[0], q[1], -q[2], q[3]};
+    return m;
+}
+
 shift_point worldline_event(const shift_matrix& a, const shift& t) { return apply(a, {ads_origin, t}); }
 
 void renormalise(shift_matrix& a)
@@ -227,7 +237,8 @@ void renormalise(shift_matrix& a)
 double drift(const shift_matrix& a)
 {
     vec4 o = a.T.column(3);
-    return std::fmax(std::fabs(inner(ads_signature, o, o) + 1), isometry_error(ads_signature, a.T));
+    double d = std::fmax(std::fabs(inner(ads_signature, o, o) + 1), isometry_error(ads_signature, a.T));
+    return std::isfinite(d) && std::isfinite(a.h.rest) ? d : INFINITY;
 }
 
 }  // namespace math

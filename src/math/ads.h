@@ -83,7 +83,14 @@ shift_matrix ship_clock(const shift& t);
 inline shift_matrix ship_clock(double t) { return ship_clock(shift::of(t)); }
 
 // The translation along S taking O to y in S (a boost in the x0, x1, x3 space, x2 fixed).
+// It fixes e2 but does NOT commute with M^t.
 mat4 slice_translation(const vec4& y);
+
+// Left multiplication by the unit split quaternion q (AdS as SL(2,R)): takes O to q and
+// commutes with M^t for every t, so frames built from it (tiles, rigid objects) may have
+// shifts moved across them freely. With spin(a) = R^a_12 (which also commutes with M^t) these
+// are the lifts of the isometries of the H^2 that the map tiles.
+mat4 left_translation(const vec4& q);
 
 // The event at proper time t on the worldline a M^t O.
 shift_point worldline_event(const shift_matrix& a, const shift& t);
