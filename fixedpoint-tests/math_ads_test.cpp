@@ -61,7 +61,7 @@ TEST(MathShift, TimeShiftMovesOriginAlongItsWorldline)
 TEST(MathShift, ProductsAgreeWithTheOracle)
 {
     std::mt19937_64 rng(7);
-    for (int n = 0; n < 300; ++n) {
+    for (int n = 0; n < 1000; ++n) {
         std::vector<factor> fs = oracle::random_ads_factors(rng);
         oracle::event e = oracle::image(fs);
         expect_same(product_lift(fs), product_matrix(fs), e.angle);
@@ -71,7 +71,7 @@ TEST(MathShift, ProductsAgreeWithTheOracle)
 TEST(MathShift, CompositionAgreesWithTheOracle)
 {
     std::mt19937_64 rng(5);
-    for (int n = 0; n < 300; ++n) {
+    for (int n = 0; n < 3000; ++n) {
         std::vector<factor> a = oracle::random_ads_factors(rng), b = oracle::random_ads_factors(rng);
         std::vector<factor> ab = oracle::concat(a, b);
         oracle::event e = oracle::image(ab);
