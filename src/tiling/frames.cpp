@@ -1,0 +1,88 @@
+// Edge transforms of the {7,3} tiles lifted to the AdS cover (see frames.h for the geometry).
+#include "tiling/frames.h"
+
+#include <array>
+#include <cmath>
+
+namespace tiling {
+
+namespace {
+
+constexpr double pi = 3.141592653589793116;
+
+// All 49 lifted edge transforms, made once. turn(pi - theta_j) = turn_steps(7 - 2 j).
+std::array<math::shift_matrix, sides * sides> make_edge_table()
+{
+    std::array<math::shift_matrix, sides * sides> table;
+    math::mat4 out = slide(centre_distance() / 2);
+    for (int i = 0; i < sides; ++i)
+        for (int j = 0; j < sides; ++j) {
+            math::mat4 t = turn_steps(2 * i) * out * turn_steps(7 - 2 * j);
+            // T O = turn(theta_i) slide O lies in S, so this is canonical with shift 0.
+            table[i * sides + j] = math::canonical(t);
+        }
+    return table;
+}
+
+}  // namespace
+
+double centre_distance()
+{
+    static const double d = 2 * std::acosh(std::cos(pi / 3) / std::sin(pi / 7));
+    return d;
+}
+
+math::mat4 turn_steps(int m)
+{
+    int k = ((m % 14) + 14) % 14;
+    double c, s;
+    if (k == 0) {
+        c = 1, s = 0;
+    } else if (k == 7) {
+        c = -1, s = 0;
+    } else {
+        c = std::cos(k * pi / 7), s = std::sin(k * pi / 7);
+    }
+    // Counter-clockwise by phi: y1 <- y1 cos phi - y2 sin phi, y2 <- y2 cos phi + y1 sin phi,
+    // which is the paper's R^-phi_12.
+    math::mat4 r = math::mat4::identity();
+    r[0][0] = c;
+    r[0][1] = -s;
+    r[1][0] = s;
+    r[1][1] = c;
+    return r;
+}
+
+math::mat4 slide(double s) { return math::boost(0, 3, s) * math::boost(1, 2, -s); }
+
+const math::shift_matrix& edge_transform(int i, int j)
+{
+    static const auto table = make_edge_table();
+    return table[i * sides + j];
+}
+
+math::shift level_shift(std::int32_t n)
+{
+    // n = 14 q + r with 0 <= r < 14: q half turns exactly, plus r pi / 14.
+    std::int32_t q = n >= 0 ? n / 14 : -((-n + 13) / 14);
+    std::int32_t r = n - 14 * q;
+    return math::shift{q, 0} + math::shift::of(r * (pi / 14));
+}
+
+math::shift_matrix crossing(tessellation& tiles, tile_id t, int e)
+{
+    math::shift_matrix a = edge_transform(e, tiles.back_edge(t, e));
+    a.h = a.h + level_shift(tiles.level(t, e));
+    return a;
+}
+
+math::shift_matrix crossing_back(tessellation& tiles, tile_id t, int e)
+{
+    // The inverse of E(e, j) M^l is M^-l E(j, e): M^l commutes with the tile symmetries, and
+    // E(j, e) E(e, j) = turn(theta_j) slide turn(pi) slide turn(-theta_j) = Id in the cover.
+    math::shift_matrix a = edge_transform(tiles.back_edge(t, e), e);
+    a.h = a.h - level_shift(tiles.level(t, e));
+    return a;
+}
+
+}  // namespace tiling

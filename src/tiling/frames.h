@@ -1,0 +1,51 @@
+// Lifted tile frames: the edge transforms of the {7,3} tessellation in the AdS cover.
+//
+// Geometry. The wrapped AdS is SL(2,R), and the isometries that commute with M^t (rotations of S
+// about O, and the translations slide(s) = L^s_14 L^-s_23 (paper indices), which take O to the
+// point of S at distance s along +y1) act on the hyperbolic plane H^2 of which the map is the
+// {7,3} tessellation. A point of S at distance r in direction u stands for the point of H^2 at
+// distance 2r in direction u; a turn of S by phi stands for the turn of H^2 by phi, and slide(s)
+// for the H^2 translation by 2s. Because these maps commute with M^t they move the tube that a
+// heptagon sweeps along M^t onto the tube of another heptagon: they are the tile symmetries.
+//
+// Edge transform. A tile's own frame has its centre at O and its edge i in the direction
+// theta_i = 2 pi i / 7 (counter-clockwise, from +y1 towards +y2). The neighbour across edge i,
+// whose edge j is the shared one, has the frame
+//     edge_transform(i, j) = turn(theta_i) slide(d / 2) turn(pi - theta_j)
+// relative to this one (d = H^2 distance of adjacent centres): its centre is at slice distance
+// d / 2 in direction theta_i, and its direction theta_j points back here. Each factor lifts to
+// the cover along its own path with O kept in S, so the lift has shift 0.
+//
+// Holonomy. Around any vertex the three edge transforms compose to the identity of H^2, but in
+// the cover to the pure time shift M^(H pi / 14), H = vertex_holonomy (tessellation.h): the dual
+// triangle has area pi / 7 and the fibre twists by half the enclosed area, plus whole half turns
+// from the three turns by pi. The frame of a neighbour is therefore
+//     frame(nb) = frame(t) edge_transform(i, j) M^(level(t, i) pi / 14),
+// with the integer levels of tessellation.h, and every closed walk composes to the identity.
+#pragma once
+
+#include "math/ads.h"
+#include "tiling/tessellation.h"
+
+namespace tiling {
+
+// H^2 distance between adjacent tile centres: twice the inradius, cosh(r) = cos(pi/3) / sin(pi/7).
+double centre_distance();
+
+// The counter-clockwise turn of S by m * pi / 7 about O (exact for multiples of pi).
+math::mat4 turn_steps(int m);
+// The tile symmetry taking O to the point of S at distance s along +y1.
+math::mat4 slide(double s);
+
+// The plain lifted edge transform (shift 0) for crossing edge i into a tile entered by edge j.
+const math::shift_matrix& edge_transform(int i, int j);
+
+// n holonomy units, n pi / 14, as an exact count of half turns plus a remainder.
+math::shift level_shift(std::int32_t n);
+
+// The frame of nb(t, e) relative to the frame of t: edge transform and level.
+math::shift_matrix crossing(tessellation& tiles, tile_id t, int e);
+// Its inverse, the frame of t relative to nb(t, e).
+math::shift_matrix crossing_back(tessellation& tiles, tile_id t, int e);
+
+}  // namespace tiling

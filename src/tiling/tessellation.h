@@ -1,0 +1,99 @@
+// The {7,3} tessellation as a lazily grown graph of heptagons, built by exact combinatorial rules.
+//
+// Tiles are numbered in the order they are generated; which tile is which is decided only by
+// the rules below, never by coordinates. Every tile numbers its seven edges 0..6 in the same
+// rotational direction (counter-clockwise: from +y1 towards +y2 at the origin tile). Edge 0 of a
+// tile other than the origin leads to its parent, one step nearer the origin tile.
+//
+// The rings of tiles at equal distance n from the origin (n >= 1) are cycles, and each tile in a
+// ring has one or two neighbours in ring n-1. With "+" the next edge counter-clockwise:
+//
+//   edge  one parent (kind A)     two parents (kind B)
+//   0     parent                  first parent (the one it hangs from in the tree)
+//   1     sibling +               second parent
+//   2     child B shared with +   sibling +
+//   3     child A                 child B shared with +
+//   4     child A                 child A
+//   5     child B shared with -   child B shared with -
+//   6     sibling -               sibling -
+//
+// A child B shared with + hangs from this tile (edge 0) and has the + sibling as its second
+// parent (edge 1). Ring sizes are 1, 7, 21, 56, ... = 7 F(2n) (F the Fibonacci numbers).
+//
+// Around every vertex the three tiles X, Y = nb(X, i), Z close up: with j the edge of Y that
+// leads back to X, nb(X, i - 1) = nb(Y, j + 1) and nb(X, i + 1) = nb(Y, j - 1) (indices mod 7).
+// Every neighbour that is not a new child is found by this rule from a tile one ring nearer the
+// origin, so generation terminates and every tile is generated once.
+//
+// Each directed edge also carries an integer level: the number of holonomy units (see frames.h)
+// that the lifted frame of the far tile differs from the near frame times the plain edge
+// transform. Levels are 0 on tree edges (child to parent) and fixed around every vertex by
+// level(X->Y) + level(Y->Z) + level(Z->X) = -vertex_holonomy for the loop that crosses edges
+// i, j + 1, k + 1 (each next edge one after the edge just entered by).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tiling {
+
+inline constexpr int sides = 7;
+
+using tile_id = std::int32_t;
+inline constexpr tile_id origin_tile = 0;
+
+// The product of the plain lifted edge transforms around any vertex, crossing edges i, j + 1,
+// k + 1 as above, is M^(vertex_holonomy * pi / 14) (derived in frames.cpp, checked in the tests).
+inline constexpr int vertex_holonomy = 1;
+
+enum class tile_kind : std::uint8_t { origin, one_parent, two_parents };
+
+class tessellation {
+public:
+    tessellation();
+
+    // The tile across edge e of t (generated if new), the edge of it that leads back to t, and
+    // the level of the directed edge t -> neighbour.
+    tile_id neighbour(tile_id t, int e);
+    int back_edge(tile_id t, int e);
+    std::int32_t level(tile_id t, int e);
+
+    int distance(tile_id t) const { return at(t).distance; }
+    tile_kind kind(tile_id t) const { return at(t).kind; }
+    // A token naming the tile by its tree path from the origin ("o", "o.0", "o.0.3", ...): equal
+    // exactly for equal tiles, and independent of the order in which tiles were generated.
+    std::string address(tile_id t) const;
+    std::size_t size() const { return count_; }
+
+private:
+    struct tile {
+        std::array<tile_id, sides> nb;         // -1 while not generated
+        std::array<std::int32_t, sides> level;  // level of the edge towards nb
+        std::array<std::uint8_t, sides> back;   // edge of nb that leads back here
+        std::int32_t distance;
+        tile_kind kind;
+    };
+
+    void resolve(tile_id t, int e);
+    tile_id new_child(tile_id parent, int e, tile_kind kind);
+    void link(tile_id a, int ea, tile_id b, int eb, std::int32_t level_ab);
+    void close_before(tile_id x, int i);
+    void close_after(tile_id x, int i);
+
+    // Tiles live in fixed blocks so that growing never moves (or copies) the ones made before.
+    static constexpr int block_bits = 12;
+    tile& at(tile_id t) { return blocks_[t >> block_bits][t & ((1 << block_bits) - 1)]; }
+    const tile& at(tile_id t) const { return blocks_[t >> block_bits][t & ((1 << block_bits) - 1)]; }
+    tile_id add(const tile& t);
+
+    std::vector<std::unique_ptr<tile[]>> blocks_;
+    std::size_t count_ = 0;
+};
+
+// Edge index arithmetic mod 7.
+inline int edge_add(int e, int k) { return ((e + k) % sides + sides) % sides; }
+
+}  // namespace tiling
