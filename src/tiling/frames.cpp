@@ -32,6 +32,23 @@ double centre_distance()
     return d;
 }
 
+namespace {
+
+math::mat4 turn_cs(double c, double s)
+{
+    // y1 <- y1 cos phi - y2 sin phi, y2 <- y2 cos phi + y1 sin phi.
+    math::mat4 r = math::mat4::identity();
+    r[0][0] = c;
+    r[0][1] = -s;
+    r[1][0] = s;
+    r[1][1] = c;
+    return r;
+}
+
+}  // namespace
+
+math::mat4 turn(double phi) { return turn_cs(std::cos(phi), std::sin(phi)); }
+
 math::mat4 turn_steps(int m)
 {
     int k = ((m % 14) + 14) % 14;
@@ -43,14 +60,7 @@ math::mat4 turn_steps(int m)
     } else {
         c = std::cos(k * pi / 7), s = std::sin(k * pi / 7);
     }
-    // Counter-clockwise by phi: y1 <- y1 cos phi - y2 sin phi, y2 <- y2 cos phi + y1 sin phi,
-    // which is the paper's R^-phi_12.
-    math::mat4 r = math::mat4::identity();
-    r[0][0] = c;
-    r[0][1] = -s;
-    r[1][0] = s;
-    r[1][1] = c;
-    return r;
+    return turn_cs(c, s);
 }
 
 math::mat4 slide(double s) { return math::boost(0, 3, s) * math::boost(1, 2, -s); }

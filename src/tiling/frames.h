@@ -32,7 +32,9 @@ namespace tiling {
 // H^2 distance between adjacent tile centres: twice the inradius, cosh(r) = cos(pi/3) / sin(pi/7).
 double centre_distance();
 
-// The counter-clockwise turn of S by m * pi / 7 about O (exact for multiples of pi).
+// The counter-clockwise turn of S by phi about O (from +y1 towards +y2), the paper's R^-phi_12.
+math::mat4 turn(double phi);
+// The same for phi = m pi / 7, exact for multiples of pi.
 math::mat4 turn_steps(int m);
 // The tile symmetry taking O to the point of S at distance s along +y1.
 math::mat4 slide(double s);
