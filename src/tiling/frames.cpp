@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <unordered_set>
 
 namespace tiling {
 
@@ -93,6 +94,32 @@ math::shift_matrix crossing_back(tessellation& tiles, tile_id t, int e)
     math::shift_matrix a = edge_transform(tiles.back_edge(t, e), e);
     a.h = a.h - level_shift(tiles.level(t, e));
     return a;
+}
+
+math::shift_matrix frame_from_origin(tessellation& tiles, tile_id t)
+{
+    // Up the tree to the origin, then compose the crossings downwards.
+    std::vector<tile_id> path;
+    for (; t != origin_tile; t = tiles.neighbour(t, 0)) path.push_back(t);
+    math::shift_matrix f = math::time_shift(0);
+    for (auto it = path.rbegin(); it != path.rend(); ++it) f = f * crossing_back(tiles, *it, 0);
+    return f;
+}
+
+std::vector<placed_tile> tiles_around(tessellation& tiles, tile_id centre, int radius)
+{
+    std::vector<placed_tile> out{{centre, 0, math::time_shift(0)}};
+    std::unordered_set<tile_id> seen{centre};
+    for (std::size_t next = 0; next < out.size(); ++next) {
+        if (out[next].steps == radius) continue;
+        for (int e = 0; e < sides; ++e) {
+            tile_id u = tiles.neighbour(out[next].tile, e);
+            if (!seen.insert(u).second) continue;
+            placed_tile p = out[next];
+            out.push_back({u, p.steps + 1, p.frame * crossing(tiles, p.tile, e)});
+        }
+    }
+    return out;
 }
 
 }  // namespace tiling

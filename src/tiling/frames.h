@@ -24,6 +24,8 @@
 // with the integer levels of tessellation.h, and every closed walk composes to the identity.
 #pragma once
 
+#include <vector>
+
 #include "math/ads.h"
 #include "tiling/tessellation.h"
 
@@ -49,5 +51,19 @@ math::shift level_shift(std::int32_t n);
 math::shift_matrix crossing(tessellation& tiles, tile_id t, int e);
 // Its inverse, the frame of t relative to nb(t, e).
 math::shift_matrix crossing_back(tessellation& tiles, tile_id t, int e);
+
+// The frame of t relative to the origin tile, composed along its tree path (for tiles near the
+// origin only: far frames have entries of size e^distance).
+math::shift_matrix frame_from_origin(tessellation& tiles, tile_id t);
+
+// The tiles within `radius` steps of `centre`, each with its frame relative to centre's frame,
+// nearest first: what a view centred on `centre` draws. Frames are composed along a
+// breadth-first tree; by the levels they agree with any other path.
+struct placed_tile {
+    tile_id tile;
+    int steps;
+    math::shift_matrix frame;
+};
+std::vector<placed_tile> tiles_around(tessellation& tiles, tile_id centre, int radius);
 
 }  // namespace tiling
