@@ -61,7 +61,7 @@ TEST(MathShift, TimeShiftMovesOriginAlongItsWorldline)
 TEST(MathShift, ProductsAgreeWithTheOracle)
 {
     std::mt19937_64 rng(7);
-    for (int n = 0; n < 300; ++n) {
+    for (int n = 0; n < 1000; ++n) {
         std::vector<factor> fs = oracle::random_ads_factors(rng);
         oracle::event e = oracle::image(fs);
         expect_same(product_lift(fs), product_matrix(fs), e.angle);
@@ -71,7 +71,7 @@ TEST(MathShift, ProductsAgreeWithTheOracle)
 TEST(MathShift, CompositionAgreesWithTheOracle)
 {
     std::mt19937_64 rng(5);
-    for (int n = 0; n < 300; ++n) {
+    for (int n = 0; n < 3000; ++n) {
         std::vector<factor> a = oracle::random_ads_factors(rng), b = oracle::random_ads_factors(rng);
         std::vector<factor> ab = oracle::concat(a, b);
         oracle::event e = oracle::image(ab);
@@ -112,4 +112,22 @@ TEST(MathShift, CompositionIsAssociative)
         EXPECT_NEAR((l.h - r.h).value(), 0, 1e-9);
         EXPECT_LT(oracle::matrix_gap(l.T, r.T), 1e-9);
     }
+}
+
+TEST(MathShift, LeftTranslationsCommuteWithTime)
+{
+    std::mt19937_64 rng(17);
+    for (int n = 0; n < 100; ++n) {
+        vec4 q = apply(product_lift(oracle::random_ads_factors(rng, 4)), shift_point{}).y;
+        mat4 l = left_translation(q);
+        EXPECT_LT(isometry_error(ads_signature, l), 1e-12 * oracle::max_entry(l) * oracle::max_entry(l));
+        EXPECT_LT(oracle::point_gap(l.column(3), q), 1e-15);
+        for (double t : {0.3, 2.0, -5.0}) {
+            EXPECT_LT(oracle::matrix_gap(l * time_rotation(t), time_rotation(t) * l), 1e-12);
+            EXPECT_LT(oracle::matrix_gap(rotation(0, 1, 0.7) * time_rotation(t), time_rotation(t) * rotation(0, 1, 0.7)), 1e-15);
+        }
+    }
+    // A slice translation does not commute with M^t: it is no substitute.
+    mat4 b = slice_translation(vec4{{std::sinh(1.0), 0, 0, std::cosh(1.0)}});
+    EXPECT_GT(oracle::matrix_gap(b * time_rotation(1.0), time_rotation(1.0) * b), 0.1);
 }
