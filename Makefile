@@ -102,3 +102,21 @@ clean:
 	rm -rf $(BUILD)
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+
+# --- shell ---
+# make fuzz-shell: libFuzzer over the replay decoder (needs clang), for
+# FUZZ_SECONDS seconds; finds go to build/fuzz-shell/.
+FUZZ_CXX     ?= clang++
+FUZZ_SECONDS ?= 30
+shell_fuzz_src := fixedpoint-tests/fuzz/shell_replay_fuzz.cpp src/shell/replay.cpp src/shell/bytes.cpp
+
+.PHONY: fuzz-shell
+fuzz-shell: $(BUILD)/fuzz-shell/replay-fuzz
+	@mkdir -p $(BUILD)/fuzz-shell/corpus
+	$(BUILD)/fuzz-shell/replay-fuzz -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(BUILD)/fuzz-shell/ \
+	    $(BUILD)/fuzz-shell/corpus
+
+$(BUILD)/fuzz-shell/replay-fuzz: $(shell_fuzz_src) $(wildcard src/shell/*.h src/input/*.h)
+	@mkdir -p $(@D)
+	$(FUZZ_CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -O1 -g -fsanitize=fuzzer,address,undefined \
+	    -o $@ $(shell_fuzz_src)
