@@ -2,8 +2,12 @@
 // process saves two different tables in turn, as fast as it can, and is
 // sent SIGKILL after a random delay, a thousand times. After every kill the
 // file must read back as exactly one of the two tables, never a broken one.
-// This exercises platform/files.cpp (temporary file, fsync, rename) on the
-// real file system of TMPDIR.
+// This exercises platform/files.cpp (temporary file, fsync, rename) on
+// /dev/shm when there is one, else TMPDIR or /tmp. A killed process loses
+// nothing already written (the page cache survives it), so what is tested
+// is that no reader ever sees a partly written table; tmpfs keeps that
+// fast, where a disk's fsync (which a kill cannot interrupt) can take tens
+// of milliseconds per round on a loaded machine.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -23,8 +27,9 @@ namespace {
 struct temp_dir {
     temp_dir()
     {
-        const char* base = std::getenv("TMPDIR");
-        std::string pattern = std::string(base && *base ? base : "/tmp") + "/relhell-scores-XXXXXX";
+        const char* tmp = std::getenv("TMPDIR");
+        std::string base = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : tmp && *tmp ? tmp : "/tmp";
+        std::string pattern = base + "/relhell-scores-XXXXXX";
         path = mkdtemp(pattern.data()) ? pattern : std::string();
     }
     ~temp_dir()
