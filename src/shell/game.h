@@ -1,0 +1,34 @@
+// What the shell needs of a game (the AdS and dS games implement it): a
+// step function over plain state, its hash, and its trace record. The
+// shell owns everything around it: settings, seed, input, the loop,
+// recording and checking replays, traces.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "input/actions.h"
+#include "shell/settings.h"
+#include "shell/trace.h"
+
+namespace shell {
+
+class game {
+public:
+    virtual ~game() = default;
+    // "ads" or "ds": the settings prefix, the replay's and the trace's game id.
+    virtual std::string_view id() const = 0;
+    // Starts a new game. Everything the simulation does afterwards must be
+    // a function of (the gameplay settings, seed, commands) alone.
+    virtual void reset(const settings& s, std::uint64_t seed) = 0;
+    // Advances one tick with the command of that tick.
+    virtual void step(const input::tick_command& command) = 0;
+    // Hash of the whole simulated state (state_hash.h), gameplay random
+    // stream included, cosmetic state excluded.
+    virtual std::uint64_t state_hash() const = 0;
+    // Fills every field of `r` except tick.
+    virtual void trace(trace_record& r) const = 0;
+    virtual bool over() const = 0;
+};
+
+}  // namespace shell
