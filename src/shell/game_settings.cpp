@@ -22,13 +22,13 @@ struct resources {
     double hp, ammo, fuel, oxygen;
 };
 
-void define_resources(settings& s, const std::string& game, const char* kind, resources r, const char* what)
+void define_resources(settings& s, const std::string& game, const char* kind, resources r, const std::string& what)
 {
-    std::string prefix = game + "." + kind + "_";
-    s.define_real(prefix + "hp", r.hp, 0, 100, play, std::string("hull ") + what);
-    s.define_real(prefix + "ammo", r.ammo, 0, 1000, play, std::string("missiles ") + what);
-    s.define_real(prefix + "fuel", r.fuel, 0, 100 * tau, play, std::string("fuel ") + what + " (proper time of thrust)");
-    s.define_real(prefix + "oxygen", r.oxygen, 0, 100 * tau, play, std::string("oxygen ") + what + " (proper time)");
+    std::string prefix = game + "." + kind + "_", label = game == "ads" ? "AdS: " : "dS: ";
+    s.define_real(prefix + "hp", r.hp, 0, 100, play, label + "hull " + what);
+    s.define_real(prefix + "ammo", r.ammo, 0, 1000, play, label + "missiles " + what);
+    s.define_real(prefix + "fuel", r.fuel, 0, 100 * tau, play, label + "fuel, in proper time of thrust, " + what);
+    s.define_real(prefix + "oxygen", r.oxygen, 0, 100 * tau, play, label + "oxygen, in proper time, " + what);
 }
 
 void define_ads(settings& s)
