@@ -97,6 +97,7 @@ void define_shell(settings& s)
                     "AdS: which treasure orders the high-score table");
     s.define_real("kiosk.attract_after", 60, 5, 3600, view, "kiosk: seconds on the title before the attract mode");
     s.define_real("kiosk.idle_timeout", 90, 10, 3600, view, "kiosk: seconds without input before a game returns to the title");
+    s.define_real("kiosk.scores_page", 10, 2, 120, view, "kiosk: seconds each high-score page shows in the attract mode");
     s.define_bool("kiosk.credits", false, view, "kiosk: a coin is needed to start a game");
 }
 
