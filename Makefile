@@ -120,3 +120,11 @@ $(BUILD)/fuzz-shell/replay-fuzz: $(shell_fuzz_src) $(wildcard src/shell/*.h src/
 	@mkdir -p $(@D)
 	$(FUZZ_CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -O1 -g -fsanitize=fuzzer,address,undefined \
 	    -o $@ $(shell_fuzz_src)
+
+# make check-shell-headers: each header of src/shell and src/host compiles
+# on its own (includes what it uses).
+.PHONY: check-shell-headers
+check-shell-headers:
+	@for h in $(wildcard src/shell/*.h src/host/*.h); do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) $(filter-out -MMD -MP,$(RH_CXXFLAGS)) -x c++ -fsyntax-only - || exit 1; \
+	done; echo "shell headers: each compiles alone"
