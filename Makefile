@@ -129,3 +129,28 @@ install: install-restore-console
 install-restore-console: $(BUILD)/relhell-restore-console
 	install -d $(DESTDIR)$(BINDIR)
 	install -m 755 $(BUILD)/relhell-restore-console $(DESTDIR)$(BINDIR)/
+# --- shell ---
+# make fuzz-shell: libFuzzer over the replay decoder (needs clang), for
+# FUZZ_SECONDS seconds; finds go to build/fuzz-shell/.
+FUZZ_CXX     ?= clang++
+FUZZ_SECONDS ?= 30
+shell_fuzz_src := fixedpoint-tests/fuzz/shell_replay_fuzz.cpp src/shell/replay.cpp src/shell/bytes.cpp
+
+.PHONY: fuzz-shell
+fuzz-shell: $(BUILD)/fuzz-shell/replay-fuzz
+	@mkdir -p $(BUILD)/fuzz-shell/corpus
+	$(BUILD)/fuzz-shell/replay-fuzz -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(BUILD)/fuzz-shell/ \
+	    $(BUILD)/fuzz-shell/corpus
+
+$(BUILD)/fuzz-shell/replay-fuzz: $(shell_fuzz_src) $(wildcard src/shell/*.h src/input/*.h)
+	@mkdir -p $(@D)
+	$(FUZZ_CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -O1 -g -fsanitize=fuzzer,address,undefined \
+	    -o $@ $(shell_fuzz_src)
+
+# make check-shell-headers: each header of src/shell and src/host compiles
+# on its own (includes what it uses).
+.PHONY: check-shell-headers
+check-shell-headers:
+	@for h in $(wildcard src/shell/*.h src/host/*.h); do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) $(filter-out -MMD -MP,$(RH_CXXFLAGS)) -x c++ -fsyntax-only - || exit 1; \
+	done; echo "shell headers: each compiles alone"

@@ -29,3 +29,19 @@ void sleep_until_ns(std::int64_t deadline_ns)
 }
 
 }  // namespace host
+
+namespace {
+
+class monotonic_clock final : public host::clock {
+public:
+    std::int64_t now_ns() override { return host::now_ns(); }
+    void sleep_until_ns(std::int64_t deadline_ns) override { host::sleep_until_ns(deadline_ns); }
+};
+
+}  // namespace
+
+host::clock& host::system_clock()
+{
+    static monotonic_clock clock;
+    return clock;
+}
