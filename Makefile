@@ -102,3 +102,46 @@ clean:
 	rm -rf $(BUILD)
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+
+# --- input ---
+# hidapi's hidraw backend by default; HIDAPI=hidapi-libusb reads pads through
+# libusb instead (it detaches the kernel driver). libgpiod 2.x is used when
+# pkg-config reports it (kernel debounce), else the 1.6 API.
+HIDAPI     ?= hidapi-hidraw
+PKGS       += $(HIDAPI) libusb-1.0 libgpiod
+GPIOD_V2   := $(shell $(PKG_CONFIG) --atleast-version=2 libgpiod && echo yes)
+ifeq ($(GPIOD_V2),yes)
+$(BUILD)/obj/platform/gpiod.o: CPPFLAGS += -DRH_GPIOD_V2
+endif
+
+.PHONY: fuzz fuzz-run input-seeds
+FUZZ_CXX     ?= clang++-14
+FUZZ_SECONDS ?= 60
+fuzz_names   := $(patsubst fixedpoint-tests/fuzz/%.cpp,%,$(wildcard fixedpoint-tests/fuzz/*.cpp))
+input_src    := $(wildcard src/input/*.cpp)
+
+# libFuzzer targets, one per parser (clang only; `make test` does not need them).
+fuzz: $(addprefix $(BUILD)/fuzz/,$(fuzz_names))
+
+$(BUILD)/fuzz/%: fixedpoint-tests/fuzz/%.cpp $(input_src)
+	@mkdir -p $(@D)
+	$(FUZZ_CXX) -std=c++20 -O1 -g -Wall -Wextra -Werror -Isrc -fsanitize=fuzzer,address,undefined \
+	    -fno-sanitize-recover=all -o $@ $^
+
+# Each target for FUZZ_SECONDS, new inputs kept in build/fuzz/work/<parser>.
+fuzz-run: fuzz
+	@for p in $(fuzz_names); do \
+	    mkdir -p $(BUILD)/fuzz/work/$$p; \
+	    $(BUILD)/fuzz/$$p -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	        $(BUILD)/fuzz/work/$$p fixedpoint-tests/corpus/$$p 2>&1 | \
+	        grep -E "stat::number_of_executed_units|ERROR|Done" | sed "s|^|$$p: |" || exit 1; \
+	done
+
+# Rewrites the seed corpora from fixedpoint-tests/input_vectors.h.
+input-seeds: $(BUILD)/input-seeds
+	$(BUILD)/input-seeds fixedpoint-tests/corpus
+
+$(BUILD)/input-seeds: $(call obj,tools/input-seeds/main.cpp)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+
+$(BUILD)/obj/tools/input-seeds/main.o: CPPFLAGS += -Ifixedpoint-tests

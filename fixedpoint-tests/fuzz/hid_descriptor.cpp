@@ -1,0 +1,8 @@
+// libFuzzer target: the hid_descriptor parser (seeds in fixedpoint-tests/corpus/hid_descriptor/).
+#include "input/fuzz_entry.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    input::fuzz_one(input::fuzz_parser::hid_descriptor, data, size);
+    return 0;
+}

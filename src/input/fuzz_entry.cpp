@@ -1,0 +1,207 @@
+// Fuzz entry points: each feeds bytes to one parser and checks its
+// invariants (bounded outputs, debounce ending on the raw level).
+#include "input/fuzz_entry.h"
+
+#include <algorithm>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "input/action_map.h"
+#include "input/debounce.h"
+#include "input/evdev_stream.h"
+#include "input/gamecontrollerdb.h"
+#include "input/hid_descriptor.h"
+#include "input/hid_pads.h"
+#include "input/ini.h"
+
+namespace input {
+
+namespace {
+
+constexpr const char* names[] = {"hid_descriptor", "hid_report", "hid_generic", "evdev_stream",
+                                 "gamecontrollerdb", "config_ini", "debounce"};
+
+void check(bool ok)
+{
+    if (!ok) __builtin_trap();
+}
+
+void check_joystick(const joystick_state& j)
+{
+    check(j.naxes <= max_axes && j.nbuttons <= max_buttons && j.nhats <= max_hats);
+    for (std::int16_t a : j.axes) check(a >= -32767);
+}
+
+bool run_descriptor(std::span<const std::uint8_t> b)
+{
+    hid_layout layout;
+    std::string error;
+    bool ok = parse_hid_descriptor(b, layout, error);
+    check(ok || !error.empty());
+    for (const hid_field& f : layout.inputs) check(f.bit_size >= 1 && f.bit_size <= 32 && f.bit_offset < 8192);
+    return ok;
+}
+
+bool run_report(std::span<const std::uint8_t> b)
+{
+    if (b.empty()) return false;
+    joystick_state j;
+    std::string error;
+    std::span<const std::uint8_t> r = b.subspan(1);
+    bool ok = false;
+    switch (b[0] & 3) {
+    case 0: ok = decode_dualshock4(r, j, error); break;
+    case 1: ok = decode_dualsense(r, j, error); break;
+    case 2: ok = decode_switch_pro(r, j, error); break;
+    default: ok = decode_xbox360(r, j, error); break;
+    }
+    check(ok || !error.empty());
+    check_joystick(j);
+    return ok;
+}
+
+bool run_generic(std::span<const std::uint8_t> b)
+{
+    if (b.size() < 3) return false;
+    std::size_t len = b[0] | std::size_t{b[1]} << 8;
+    b = b.subspan(2);
+    if (len > b.size()) return false;
+    hid_layout layout;
+    std::string error;
+    if (!parse_hid_descriptor(b.first(len), layout, error)) return false;
+    b = b.subspan(len);
+    std::uint32_t max_bits = 0;
+    for (std::uint32_t bits : layout.input_bits) max_bits = bits > max_bits ? bits : max_bits;
+    std::size_t report = (max_bits + 7) / 8 + (layout.uses_report_ids ? 1 : 0);
+    bool any = false;
+    for (std::size_t at = 0; report > 0 && at < b.size(); at += report) {
+        joystick_state j;
+        std::span<const std::uint8_t> r = b.subspan(at, std::min(report, b.size() - at));
+        bool ok = decode_generic(r, layout, j, error);
+        check(ok || !error.empty());
+        check_joystick(j);
+        any |= ok;
+    }
+    return any;
+}
+
+evdev_caps gamepad_caps()
+{
+    evdev_caps c;
+    for (int k = 0x130; k <= 0x13e; ++k) c.keys[k] = true;
+    for (int a : {0, 1, 2, 3, 4, 5, 0x10, 0x11}) {
+        c.abs[a] = true;
+        c.ranges[a] = a >= 0x10 ? axis_range{-1, 1, 0, 0} : axis_range{0, 255, 15, 0};
+    }
+    c.events[ev::key] = c.events[ev::abs] = true;
+    return c;
+}
+
+bool run_evdev(std::span<const std::uint8_t> b)
+{
+    if (b.empty()) return false;
+    event_layout layout = b[0] & 1 ? event_layout::time32 : event_layout::time64;
+    std::vector<raw_event> events;
+    std::size_t used = decode_events(b.subspan(1), layout, events);
+    check(used <= b.size() - 1 && used % static_cast<std::size_t>(layout) == 0);
+    evdev_decoder d(gamepad_caps());
+    std::string error;
+    bool all_ok = true;
+    for (const raw_event& e : events) all_ok &= d.feed(e, error);
+    if (d.needs_resync()) {
+        std::int32_t abs[ev::abs_count] = {};
+        d.resync({}, abs);
+    }
+    check_joystick(d.joystick());
+    return all_ok && d.frames() > 0;
+}
+
+bool run_db(std::span<const std::uint8_t> b)
+{
+    std::string_view text(reinterpret_cast<const char*>(b.data()), b.size());
+    controller_db db;
+    std::vector<std::string> errors;
+    int added = db.add_text(text, "fuzz", errors);
+    joystick_state j;
+    j.buttons = 0x5555aaaa;
+    j.hats[0] = hat_up | hat_left;
+    for (int a = 0; a < max_axes; ++a) j.axes[a] = static_cast<std::int16_t>(a % 2 ? -32767 : 32767);
+    for (const pad_mapping& m : db.mappings()) {
+        gamepad_state g = apply_mapping(m, j);
+        for (int a = 0; a < pad_axis_count; ++a) check(g.axes[a] >= -32767);
+        check(g.buttons < 1u << pad_button_count);
+    }
+    return added > 0 && errors.empty();
+}
+
+bool run_config(std::span<const std::uint8_t> b)
+{
+    std::string_view text(reinterpret_cast<const char*>(b.data()), b.size());
+    std::vector<std::string> errors;
+    std::vector<ini_entry> entries = parse_ini(text, "fuzz", errors);
+    input_config config = default_config();
+    apply_config(entries, "fuzz", config, errors);
+    check(config.gpio.pins.size() <= 64);
+    for (const gpio_pin& p : config.gpio.pins) check(p.line >= -1 && p.line <= 1023 && p.label.size() <= 31);
+    check(config.map.dead_zone_permille >= 0 && config.map.dead_zone_permille <= 900);
+    return errors.empty() && !entries.empty();
+}
+
+// Replays edges at the given gaps and checks the debounced level ends equal
+// to the last raw level, with presses and releases alternating.
+bool run_debounce(std::span<const std::uint8_t> b)
+{
+    debouncer d(5'000'000);
+    std::int64_t t = 0;
+    bool raw = false;
+    int presses = 0, releases = 0;
+    for (std::size_t i = 0; i + 1 < b.size(); i += 2) {
+        t += std::int64_t{b[i]} * 100'000;
+        raw = b[i + 1] & 1;
+        d.edge(t, raw);
+        debouncer::counts c = d.take();
+        presses += c.presses;
+        releases += c.releases;
+        check(presses - releases == (d.level() ? 1 : 0));
+    }
+    d.update(t + 5'000'000);
+    debouncer::counts c = d.take();
+    presses += c.presses;
+    releases += c.releases;
+    check(d.level() == raw);
+    check(presses - releases == (raw ? 1 : 0));
+    return b.size() >= 2;
+}
+
+}  // namespace
+
+bool fuzz_one(fuzz_parser p, const std::uint8_t* data, std::size_t size)
+{
+    std::span<const std::uint8_t> b(data, size);
+    switch (p) {
+    case fuzz_parser::hid_descriptor: return run_descriptor(b);
+    case fuzz_parser::hid_report: return run_report(b);
+    case fuzz_parser::hid_generic: return run_generic(b);
+    case fuzz_parser::evdev_stream: return run_evdev(b);
+    case fuzz_parser::gamecontrollerdb: return run_db(b);
+    case fuzz_parser::config_ini: return run_config(b);
+    case fuzz_parser::debounce: return run_debounce(b);
+    case fuzz_parser::count: break;
+    }
+    return false;
+}
+
+const char* fuzz_parser_name(fuzz_parser p)
+{
+    return p < fuzz_parser::count ? names[static_cast<int>(p)] : "?";
+}
+
+int fuzz_parser_of_name(std::string_view name)
+{
+    for (int i = 0; i < static_cast<int>(fuzz_parser::count); ++i)
+        if (name == names[i]) return i;
+    return -1;
+}
+
+}  // namespace input
