@@ -145,3 +145,4 @@ $(BUILD)/input-seeds: $(call obj,tools/input-seeds/main.cpp)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
 
 $(BUILD)/obj/tools/input-seeds/main.o: CPPFLAGS += -Ifixedpoint-tests
+$(BUILD)/obj/fixedpoint-tests/input_platform_test.o: CPPFLAGS += -Iplatform

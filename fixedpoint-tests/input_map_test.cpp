@@ -192,9 +192,7 @@ TEST(InputConfig, KeyNamesRoundTrip)
     for (const char* name : {"a", "z", "space", "enter", "esc", "up", "f1", "f10", "f12", "left_ctrl", "1", "0"}) {
         int code = key_of_name(name);
         ASSERT_GT(code, 0) << name;
-        if (std::string(name).size() > 1 && name[0] != 'f') {
-            EXPECT_EQ(key_name(code), name);
-        }
+        EXPECT_EQ(key_name(code), name);
     }
     EXPECT_EQ(key_of_name("f1"), 59);
     EXPECT_EQ(key_of_name("f10"), 68);
@@ -202,6 +200,7 @@ TEST(InputConfig, KeyNamesRoundTrip)
     EXPECT_EQ(key_of_name("code:0"), -1);
     EXPECT_EQ(key_of_name("code:768"), -1);
     EXPECT_EQ(key_of_name("F1"), -1);
+    EXPECT_EQ(key_name(240), "code:240");
 }
 
 TEST(InputConfig, RadialDeadZoneRescalesTheStick)

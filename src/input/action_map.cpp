@@ -246,6 +246,9 @@ std::string key_name(int code)
 {
     for (char c = 'a'; c <= 'z'; ++c)
         if (letter_code(c) == code) return std::string(1, c);
+    if (code >= 2 && code <= 10) return std::string(1, static_cast<char>('1' + code - 2));
+    if (code == 11) return "0";
+    if (code >= 59 && code <= 68) return "f" + std::to_string(code - 58);
     for (const named_key& k : special_keys)
         if (k.code == code) return k.name;
     return "code:" + std::to_string(code);

@@ -1,0 +1,153 @@
+// Drives the input backends: reads the configuration and GameControllerDB
+// texts, opens evdev, GPIO, hidapi and libusb in that order (so the HID
+// paths know which pads evdev already reads), polls them once per tick into
+// the hub, and lists devices for --list-inputs.
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <sstream>
+
+#include "input.h"
+#include "input_backends.h"
+
+namespace platform {
+
+namespace {
+
+std::unique_ptr<input_context> context;
+std::unique_ptr<input::hub> the_hub;
+std::uint32_t pad_counter = 0;
+
+std::string config_dir(const input_options& o)
+{
+    if (!o.config_dir.empty()) return o.config_dir;
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::string(xdg) + "/relhell";
+    if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.config/relhell";
+    return ".";
+}
+
+// 0: absent, 1: read, -1: present but unreadable.
+int read_file(const std::string& path, std::string& text)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return std::ifstream(path).good() ? -1 : 0;
+    }
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return in.bad() ? -1 : 1;
+}
+
+bool load(input_context& c, const input_options& o, std::FILE* log)
+{
+    c.log = log;
+    c.use_hid = o.use_hid;
+    c.hid_only = o.hid_only;
+    c.config = input::default_config();
+    c.db.add_builtin();
+    std::string dir = config_dir(o), text;
+    std::vector<std::string> errors;
+    std::string ini = dir + "/relhell.ini";
+    int got = read_file(ini, text);
+    if (got < 0) {
+        std::fprintf(log, "input: %s: cannot read\n", ini.c_str());
+        return false;
+    }
+    if (got > 0) input::apply_config(input::parse_ini(text, ini, errors), ini, c.config, errors);
+    std::string db = dir + "/gamecontrollerdb.txt";
+    if (read_file(db, text) > 0) c.db.add_text(text, db, errors);
+    if (const char* env = std::getenv("SDL_GAMECONTROLLERCONFIG")) c.db.add_text(env, "SDL_GAMECONTROLLERCONFIG", errors);
+    for (const std::string& e : errors) std::fprintf(log, "input: %s\n", e.c_str());
+    return true;
+}
+
+}  // namespace
+
+std::uint32_t next_pad_id(std::uint8_t backend)
+{
+    return std::uint32_t{backend} << 24 | (++pad_counter & 0xffffff);
+}
+
+input::pad_mapping mapping_for(const input_context& c, const input::pad_guid& guid, const input::pad_mapping& fallback)
+{
+    const input::pad_mapping* m = c.db.find(guid);
+    return m ? *m : fallback;
+}
+
+bool input_open(const input_options& options, std::FILE* log)
+{
+    context = std::make_unique<input_context>();
+    if (!load(*context, options, log)) return false;
+    the_hub = std::make_unique<input::hub>(context->config.map);
+    context->hub = the_hub.get();
+    evdev_open(*context);
+    gpio_open(*context);
+    if (context->use_hid) {
+        hid_open(*context);
+        usb_open(*context);
+    }
+    return true;
+}
+
+input::tick_input input_poll(std::int64_t now_ns)
+{
+    if (!context) return input::tick_input{};
+    evdev_poll(*context);
+    gpio_poll(*context);
+    if (context->use_hid) {
+        hid_poll(*context, now_ns);
+        usb_poll(*context, now_ns);
+    }
+    return the_hub->take();
+}
+
+void input_close()
+{
+    if (!context) return;
+    usb_close();
+    hid_close();
+    gpio_close();
+    evdev_close();
+    context.reset();
+    the_hub.reset();
+}
+
+int list_inputs(std::FILE* out, const input_options& options)
+{
+    input_context c;
+    load(c, options, stderr);
+    std::fprintf(out, "configuration: %s/relhell.ini, GameControllerDB: %zu mappings (built-in, %s/gamecontrollerdb.txt, "
+                      "SDL_GAMECONTROLLERCONFIG)\n",
+                 config_dir(options).c_str(), c.db.size(), config_dir(options).c_str());
+    evdev_list(out, c);
+    hid_list(out, c);
+    usb_list(out, c);
+    gpio_list(out, c);
+    std::fprintf(out, "actions: keys");
+    for (int k = 0; k < input::ev::key_count; ++k)
+        if (c.config.map.keys[k]) {
+            std::fprintf(out, " %s=", input::key_name(k).c_str());
+            bool first = true;
+            for (int a = 0; a < static_cast<int>(input::action::count); ++a)
+                if (c.config.map.keys[k] & (1u << a)) {
+                    std::fprintf(out, "%s%s", first ? "" : "+", input::action_name(static_cast<input::action>(a)));
+                    first = false;
+                }
+        }
+    std::fprintf(out, "\nactions: pad");
+    for (int t = 0; t < input::pad_target_count; ++t)
+        if (c.config.map.pad[t]) {
+            std::fprintf(out, " %s=", input::pad_target_name(t));
+            bool first = true;
+            for (int a = 0; a < static_cast<int>(input::action::count); ++a)
+                if (c.config.map.pad[t] & (1u << a)) {
+                    std::fprintf(out, "%s%s", first ? "" : "+", input::action_name(static_cast<input::action>(a)));
+                    first = false;
+                }
+        }
+    std::fprintf(out, "\nactions: stick=%s, dead zone %d%%\n", c.config.map.right_stick ? "right" : "left",
+                 c.config.map.dead_zone_permille / 10);
+    return 0;
+}
+
+}  // namespace platform
