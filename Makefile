@@ -102,3 +102,37 @@ clean:
 	rm -rf $(BUILD)
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+
+# --- guest ---
+# Device tests under a real kernel in a QEMU guest (see README.guest.md). Not part of
+# `make test`: `make device-test` installs the guest packages, builds the programs below and
+# boots the guest. The programs use only kernel uAPI headers, plus libdrm's (header only).
+GUEST_BIN       := $(BUILD)/guest/bin
+guest_lib_src   := $(wildcard fixedpoint-tests/guest/lib/*.cpp)
+guest_prog_src  := $(wildcard fixedpoint-tests/guest/guest_*.cpp)
+guest_programs  := $(patsubst fixedpoint-tests/guest/guest_%.cpp,$(GUEST_BIN)/guest-%,$(guest_prog_src))
+guest_lib       := $(BUILD)/guest/libguest.a
+GUEST_CPPFLAGS   = -Ifixedpoint-tests/guest $(shell $(PKG_CONFIG) --cflags libdrm 2>/dev/null)
+
+.PHONY: guest-programs device-test
+
+guest-programs: $(guest_programs) $(BUILD)/guest/rh-screencheck
+
+device-test:
+	@tools/install-deps --guest
+	@$(MAKE) --no-print-directory guest-programs
+	@tools/guest/run-device-tests
+
+$(call obj,$(guest_lib_src) $(guest_prog_src) tools/guest/host/screencheck.cpp): CPPFLAGS += $(GUEST_CPPFLAGS)
+
+$(guest_lib): $(call obj,$(guest_lib_src))
+	@mkdir -p $(@D)
+	rm -f $@ && $(AR) rcs $@ $^
+
+$(GUEST_BIN)/guest-%: $(BUILD)/obj/fixedpoint-tests/guest/guest_%.o $(guest_lib)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+
+$(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^

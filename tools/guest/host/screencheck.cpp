@@ -1,0 +1,143 @@
+// Host side of the device tests' screen checks: takes a QEMU screendump over QMP, and compares
+// a dump pixel for pixel with the test picture the guest says it put on the screen.
+//
+//   rh-screencheck screendump QMP_SOCKET OUT.ppm
+//   rh-screencheck compare DUMP.ppm WIDTH HEIGHT LAYOUT SEED TAG    prints PASS/FAIL TAG.screendump
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "lib/pattern.h"
+#include "lib/report.h"
+
+namespace {
+
+// Reads QMP replies until one that answers a command ("return" or "error"); false on
+// timeout or a closed socket. Asynchronous events in between are skipped.
+bool await_reply(int fd, std::string& reply) {
+    std::string line;
+    char c = 0;
+    while (read(fd, &c, 1) == 1) {
+        if (c != '\n') {
+            line += c;
+            continue;
+        }
+        if (line.find("\"return\"") != std::string::npos || line.find("\"error\"") != std::string::npos) {
+            reply = line;
+            return true;
+        }
+        line.clear();
+    }
+    return false;
+}
+
+bool send_command(int fd, const std::string& json, std::string& reply) {
+    const std::string out = json + "\n";
+    if (write(fd, out.data(), out.size()) != static_cast<ssize_t>(out.size())) return false;
+    return await_reply(fd, reply);
+}
+
+int screendump(const std::string& socket_path, const std::string& file) {
+    const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    if (fd < 0 || socket_path.size() >= sizeof addr.sun_path) return 1;
+    std::memcpy(addr.sun_path, socket_path.c_str(), socket_path.size() + 1);
+    const timeval limit{10, 0};
+    setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof limit);
+    if (connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
+        std::fprintf(stderr, "rh-screencheck: cannot connect to QMP at %s: %s\n", socket_path.c_str(),
+                     std::strerror(errno));
+        return 1;
+    }
+    std::string reply;
+    // The greeting comes first; it has no "return", so skip it by reading the capabilities reply.
+    const bool ok = send_command(fd, R"({"execute":"qmp_capabilities"})", reply) &&
+                    send_command(fd, R"({"execute":"screendump","arguments":{"filename":")" + file + R"("}})", reply);
+    close(fd);
+    if (!ok || reply.find("\"return\"") == std::string::npos) {
+        std::fprintf(stderr, "rh-screencheck: screendump to %s failed: %s\n", file.c_str(), reply.c_str());
+        return 1;
+    }
+    return 0;
+}
+
+struct ppm {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgb;
+};
+
+// Binary PPM (P6, maxval 255) as QEMU writes it; false with why on anything else.
+bool read_ppm(const std::string& path, ppm& out, std::string& why) {
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    int maxval = 0;
+    if (!(in >> magic >> out.width >> out.height >> maxval) || magic != "P6" || maxval != 255 || out.width <= 0 ||
+        out.height <= 0 || out.width > 16384 || out.height > 16384) {
+        why = path + ": not a P6 PPM with maxval 255";
+        return false;
+    }
+    in.get();
+    out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+    if (!in.read(reinterpret_cast<char*>(out.rgb.data()), static_cast<std::streamsize>(out.rgb.size()))) {
+        why = path + ": truncated pixel data";
+        return false;
+    }
+    return true;
+}
+
+int compare(const std::string& path, int width, int height, const std::string& layout_text, unsigned seed,
+            const std::string& tag) {
+    const std::string name = tag + ".screendump";
+    guest::pixel_layout layout{};
+    if (!layout_from_name(layout_text, layout)) return guest::check(false, name, "unknown layout " + layout_text), 1;
+    ppm dump;
+    std::string why;
+    if (!read_ppm(path, dump, why)) return guest::check(false, name, why), 1;
+    if (dump.width != width || dump.height != height)
+        return guest::check(false, name,
+                            "screen is " + std::to_string(dump.width) + "x" + std::to_string(dump.height) +
+                                ", picture " + std::to_string(width) + "x" + std::to_string(height)),
+               1;
+    long differing = 0;
+    std::string first;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const auto want = guest::shown(guest::pattern(x, y, seed), layout);
+            const std::uint8_t* p = &dump.rgb[(static_cast<std::size_t>(y) * width + x) * 3];
+            const guest::rgb got{p[0], p[1], p[2]};
+            if (got == want) continue;
+            if (differing++ == 0) {
+                char text[96];
+                std::snprintf(text, sizeof text, "at (%d,%d) %02x%02x%02x, wanted %02x%02x%02x", x, y, got.r, got.g,
+                              got.b, want.r, want.g, want.b);
+                first = text;
+            }
+        }
+    }
+    guest::check(differing == 0, name, std::to_string(differing) + " pixels differ, first " + first);
+    return guest::exit_status();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::string cmd = argc > 1 ? argv[1] : "";
+    if (cmd == "screendump" && argc == 4) return screendump(argv[2], argv[3]);
+    if (cmd == "compare" && argc == 8)
+        return compare(argv[2], std::atoi(argv[3]), std::atoi(argv[4]), argv[5],
+                       static_cast<unsigned>(std::strtoul(argv[6], nullptr, 10)), argv[7]);
+    std::fprintf(stderr,
+                 "usage: rh-screencheck screendump QMP_SOCKET OUT.ppm\n"
+                 "       rh-screencheck compare DUMP.ppm WIDTH HEIGHT LAYOUT SEED TAG\n");
+    return 2;
+}
