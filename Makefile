@@ -106,13 +106,13 @@ clean:
 # --- guest ---
 # Device tests under a real kernel in a QEMU guest (see README.guest.md). Not part of
 # `make test`: `make device-test` installs the guest packages, builds the programs below and
-# boots the guest. The programs use only kernel uAPI headers, plus libdrm's (header only).
+# boots the guest. The programs use kernel uAPI headers, libdrm's (header only) and hidapi.
 GUEST_BIN       := $(BUILD)/guest/bin
 guest_lib_src   := $(wildcard fixedpoint-tests/guest/lib/*.cpp)
 guest_prog_src  := $(wildcard fixedpoint-tests/guest/guest_*.cpp)
 guest_programs  := $(patsubst fixedpoint-tests/guest/guest_%.cpp,$(GUEST_BIN)/guest-%,$(guest_prog_src))
 guest_lib       := $(BUILD)/guest/libguest.a
-GUEST_CPPFLAGS   = -Ifixedpoint-tests/guest $(shell $(PKG_CONFIG) --cflags libdrm 2>/dev/null)
+GUEST_CPPFLAGS   = -Ifixedpoint-tests/guest $(shell $(PKG_CONFIG) --cflags libdrm hidapi-hidraw 2>/dev/null)
 
 .PHONY: guest-programs device-test
 
@@ -131,7 +131,10 @@ $(guest_lib): $(call obj,$(guest_lib_src))
 
 $(GUEST_BIN)/guest-%: $(BUILD)/obj/fixedpoint-tests/guest/guest_%.o $(guest_lib)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(GUEST_LIBS)
+
+# The hidraw test also goes through hidapi's hidraw backend (shared: Debian has no libudev.a).
+$(GUEST_BIN)/guest-uhid: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidraw) -pthread
 
 $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
 	@mkdir -p $(@D)
