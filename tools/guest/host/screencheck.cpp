@@ -3,6 +3,9 @@
 //
 //   rh-screencheck screendump QMP_SOCKET OUT.ppm
 //   rh-screencheck compare DUMP.ppm WIDTH HEIGHT LAYOUT SEED TAG    prints PASS/FAIL TAG.screendump
+//   rh-screencheck compare-ppm DUMP.ppm EXPECTED.ppm TAG [TOLERANCE]
+//       the same against any picture (a headless rendering): PASS when no channel of any pixel
+//       differs by more than TOLERANCE (default 0)
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <sys/un.h>
@@ -11,6 +14,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -128,6 +132,33 @@ int compare(const std::string& path, int width, int height, const std::string& l
     return guest::exit_status();
 }
 
+int compare_ppm(const std::string& dump_path, const std::string& expected_path, const std::string& tag,
+                int tolerance) {
+    const std::string name = tag + ".screendump";
+    ppm dump, expected;
+    std::string why;
+    if (!read_ppm(dump_path, dump, why) || !read_ppm(expected_path, expected, why))
+        return guest::check(false, name, why), 1;
+    if (dump.width != expected.width || dump.height != expected.height)
+        return guest::check(false, name, "screen is " + std::to_string(dump.width) + "x" + std::to_string(dump.height) +
+                                             ", expected " + std::to_string(expected.width) + "x" +
+                                             std::to_string(expected.height)),
+               1;
+    long differing = 0;
+    int worst = 0;
+    for (std::size_t i = 0; i < dump.rgb.size(); i += 3) {
+        int pixel_worst = 0;
+        for (std::size_t c = 0; c < 3; ++c)
+            pixel_worst = std::max(pixel_worst, std::abs(int{dump.rgb[i + c]} - int{expected.rgb[i + c]}));
+        if (pixel_worst > tolerance) ++differing;
+        worst = std::max(worst, pixel_worst);
+    }
+    guest::check(differing == 0, name,
+                 std::to_string(differing) + " pixels off by more than " + std::to_string(tolerance) + " (worst " +
+                     std::to_string(worst) + ")");
+    return guest::exit_status();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -136,8 +167,11 @@ int main(int argc, char** argv) {
     if (cmd == "compare" && argc == 8)
         return compare(argv[2], std::atoi(argv[3]), std::atoi(argv[4]), argv[5],
                        static_cast<unsigned>(std::strtoul(argv[6], nullptr, 10)), argv[7]);
+    if (cmd == "compare-ppm" && (argc == 5 || argc == 6))
+        return compare_ppm(argv[2], argv[3], argv[4], argc == 6 ? std::atoi(argv[5]) : 0);
     std::fprintf(stderr,
                  "usage: rh-screencheck screendump QMP_SOCKET OUT.ppm\n"
-                 "       rh-screencheck compare DUMP.ppm WIDTH HEIGHT LAYOUT SEED TAG\n");
+                 "       rh-screencheck compare DUMP.ppm WIDTH HEIGHT LAYOUT SEED TAG\n"
+                 "       rh-screencheck compare-ppm DUMP.ppm EXPECTED.ppm TAG [TOLERANCE]\n");
     return 2;
 }
