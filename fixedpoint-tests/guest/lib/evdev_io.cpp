@@ -1,4 +1,4 @@
-// Small helpers shared by the input device tests.
+// Small functions shared by the input device tests.
 #include "evdev_io.h"
 
 #include <dirent.h>

@@ -1,4 +1,4 @@
-// Small helpers shared by the input device tests: finding the event node of a device and
+// Small functions shared by the input device tests: finding the event node of a device and
 // reading its events with a time limit.
 #pragma once
 
