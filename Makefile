@@ -106,14 +106,14 @@ clean:
 # --- guest ---
 # Device tests under a real kernel in a QEMU guest (see README.guest.md). Not part of
 # `make test`: `make device-test` installs the guest packages, builds the programs below and
-# boots the guest. The programs use kernel uAPI headers, libdrm's (header only), hidapi and
-# libgpiod.
+# boots the guest. The programs use kernel uAPI headers, libdrm's (header only), hidapi,
+# libgpiod and libusb.
 GUEST_BIN       := $(BUILD)/guest/bin
 guest_lib_src   := $(wildcard fixedpoint-tests/guest/lib/*.cpp)
 guest_prog_src  := $(wildcard fixedpoint-tests/guest/guest_*.cpp)
 guest_programs  := $(patsubst fixedpoint-tests/guest/guest_%.cpp,$(GUEST_BIN)/guest-%,$(guest_prog_src))
 guest_lib       := $(BUILD)/guest/libguest.a
-GUEST_CPPFLAGS   = -Ifixedpoint-tests/guest $(shell $(PKG_CONFIG) --cflags libdrm hidapi-hidraw libgpiod 2>/dev/null)
+GUEST_CPPFLAGS   = -Ifixedpoint-tests/guest $(shell $(PKG_CONFIG) --cflags libdrm hidapi-hidraw libgpiod libusb-1.0 2>/dev/null)
 
 .PHONY: guest-programs device-test
 
@@ -137,6 +137,7 @@ $(GUEST_BIN)/guest-%: $(BUILD)/obj/fixedpoint-tests/guest/guest_%.o $(guest_lib)
 # The hidraw test also goes through hidapi's hidraw backend (shared: Debian has no libudev.a).
 $(GUEST_BIN)/guest-uhid: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidraw) -pthread
 $(GUEST_BIN)/guest-gpio: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs libgpiod)
+$(GUEST_BIN)/guest-usbpad: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidraw libusb-1.0)
 
 $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
 	@mkdir -p $(@D)

@@ -25,6 +25,7 @@
 #include "lib/evdev_io.h"
 #include "lib/hid_descriptors.h"
 #include "lib/report.h"
+#include "lib/sysfs.h"
 
 namespace {
 
@@ -190,17 +191,6 @@ std::string hid_sysfs_dir(const pad_spec& spec, std::string& hidraw) {
     return "";
 }
 
-std::string first_line(const std::string& path) {
-    std::string line;
-    if (FILE* f = std::fopen(path.c_str(), "r")) {
-        char buf[256];
-        if (std::fgets(buf, sizeof buf, f)) line = buf;
-        std::fclose(f);
-    }
-    if (!line.empty() && line.back() == '\n') line.pop_back();
-    return line;
-}
-
 // The evdev node the driver made for the pad itself, SYSDIR/input/inputN/eventM with the
 // device's name (hid-sony adds "... Motion Sensors" and "... Touchpad" devices beside it).
 std::string evdev_node(const std::string& sys_dir, const std::string& name) {
@@ -209,7 +199,7 @@ std::string evdev_node(const std::string& sys_dir, const std::string& name) {
             std::string input;
             while (const dirent* e = readdir(d)) {
                 const std::string dir = sys_dir + "/input/" + e->d_name;
-                if (std::string(e->d_name).rfind("input", 0) == 0 && first_line(dir + "/name") == name) input = dir;
+                if (std::string(e->d_name).rfind("input", 0) == 0 && guest::read_line(dir + "/name") == name) input = dir;
             }
             closedir(d);
             if (!input.empty()) return guest::event_node_in(input);

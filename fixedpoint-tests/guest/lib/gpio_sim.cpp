@@ -5,33 +5,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cstdio>
-
 #include "report.h"
+#include "sysfs.h"
 
 namespace guest {
-
-namespace {
-
-bool write_file(const std::string& path, const std::string& text) {
-    const int fd = open(path.c_str(), O_WRONLY | O_CLOEXEC);
-    if (fd < 0) return false;
-    const bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-    return close(fd) == 0 && ok;
-}
-
-std::string read_word(const std::string& path) {
-    char buf[128] = {};
-    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return "";
-    const ssize_t n = read(fd, buf, sizeof buf - 1);
-    close(fd);
-    std::string s(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-    return s;
-}
-
-}  // namespace
 
 bool gpio_sim_chip::create(const std::string& name, const std::string& label, const std::vector<std::string>& lines,
                            std::string& why) {
@@ -46,7 +23,7 @@ bool gpio_sim_chip::create(const std::string& name, const std::string& label, co
         ok = mkdir(line.c_str(), 0755) == 0 && write_file(line + "/name", lines[i]);
     }
     if (!ok || !write_file(config_ + "/live", "1")) return why = errno_text("configuring " + config_), false;
-    const std::string dev = read_word(config_ + "/dev_name"), chip = read_word(bank + "/chip_name");
+    const std::string dev = read_line(config_ + "/dev_name"), chip = read_line(bank + "/chip_name");
     if (dev.empty() || chip.empty()) return why = "no dev_name/chip_name after going live", false;
     sysfs_ = "/sys/devices/platform/" + dev + "/" + chip;
     dev_path_ = "/dev/" + chip;
@@ -72,7 +49,7 @@ bool gpio_sim_chip::pull(int offset, bool high) {
 }
 
 int gpio_sim_chip::driven_value(int offset) {
-    const std::string v = read_word(sim_file(offset, "value"));
+    const std::string v = read_line(sim_file(offset, "value"));
     return v == "1" ? 1 : v == "0" ? 0 : -1;
 }
 
