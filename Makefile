@@ -197,3 +197,42 @@ $(BUILD)/input-seeds: $(call obj,tools/input-seeds/main.cpp)
 
 $(BUILD)/obj/tools/input-seeds/main.o: CPPFLAGS += -Ifixedpoint-tests
 $(BUILD)/obj/fixedpoint-tests/input_platform_test.o: CPPFLAGS += -Iplatform
+# --- guest ---
+# Device tests under a real kernel in a QEMU guest (see README.guest.md). Not part of
+# `make test`: `make device-test` installs the guest packages, builds the programs below and
+# boots the guest. The programs use kernel uAPI headers, libdrm's (header only), hidapi,
+# libgpiod and libusb.
+GUEST_BIN       := $(BUILD)/guest/bin
+guest_lib_src   := $(wildcard fixedpoint-tests/guest/lib/*.cpp)
+guest_prog_src  := $(wildcard fixedpoint-tests/guest/guest_*.cpp)
+guest_programs  := $(patsubst fixedpoint-tests/guest/guest_%.cpp,$(GUEST_BIN)/guest-%,$(guest_prog_src))
+guest_lib       := $(BUILD)/guest/libguest.a
+GUEST_CPPFLAGS   = -Ifixedpoint-tests/guest $(shell $(PKG_CONFIG) --cflags libdrm hidapi-hidraw libgpiod libusb-1.0 2>/dev/null)
+
+.PHONY: guest-programs device-test
+
+guest-programs: $(guest_programs) $(BUILD)/guest/rh-screencheck
+
+device-test:
+	@tools/install-deps --guest
+	@$(MAKE) --no-print-directory guest-programs
+	@tools/guest/run-device-tests
+
+$(call obj,$(guest_lib_src) $(guest_prog_src) tools/guest/host/screencheck.cpp): CPPFLAGS += $(GUEST_CPPFLAGS)
+
+$(guest_lib): $(call obj,$(guest_lib_src))
+	@mkdir -p $(@D)
+	rm -f $@ && $(AR) rcs $@ $^
+
+$(GUEST_BIN)/guest-%: $(BUILD)/obj/fixedpoint-tests/guest/guest_%.o $(guest_lib)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(GUEST_LIBS)
+
+# The hidraw test also goes through hidapi's hidraw backend (shared: Debian has no libudev.a).
+$(GUEST_BIN)/guest-uhid: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidraw) -pthread
+$(GUEST_BIN)/guest-gpio: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs libgpiod)
+$(GUEST_BIN)/guest-usbpad: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidraw libusb-1.0)
+
+$(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
