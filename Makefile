@@ -116,3 +116,12 @@ $(BUILD)/fbdump2png: $(call obj,$(fbdump2png_src)) $(platform_lib) $(core_lib)
 # The pixel loops (fills, blends, format conversion, cell sweeps) are written
 # to be vectorised; -O3 turns that on for these files only.
 $(BUILD)/obj/src/render/painter.o $(BUILD)/obj/src/render/convert.o $(BUILD)/obj/src/render/raster.o: CXXFLAGS += -O3
+# Each public header of the renderer compiles on its own.
+render_headers := $(wildcard src/render/*.h)
+$(BUILD)/render-headers.stamp: $(render_headers)
+	@mkdir -p $(@D)
+	@for h in $(render_headers); do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
+	done
+	@touch $@
+tests: $(BUILD)/render-headers.stamp

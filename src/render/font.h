@@ -52,7 +52,7 @@ const font& builtin_font();
 std::span<const unsigned char> builtin_font_bytes();
 
 // Draws UTF-8 `text` with its top-left corner at pixel (x, y), each font
-// pixel as a scale x scale block; '\n' starts a new line. Malformed UTF-8
+// pixel as a scale x scale block (scale clamped to 1..256); '\n' starts a new line. Malformed UTF-8
 // shows as the replacement glyph. Returns the width of the widest line.
 int draw_text(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale = 1);
 

@@ -60,9 +60,13 @@ void draw_glyph(painter& p, const font& f, int glyph, int x, int y, colour c, in
 
 }  // namespace
 
+// Scales beyond max_scale would make glyphs larger than any screen (and
+// their pixel coordinates overflow int).
+constexpr int max_scale = 256;
+
 int draw_text(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale)
 {
-    scale = std::max(scale, 1);
+    scale = std::clamp(scale, 1, max_scale);
     const int advance = f.width() * scale, line_height = f.height() * scale;
     const image_view& t = p.target();
     int pen = x, widest = 0;
@@ -83,7 +87,7 @@ int draw_text(painter& p, const font& f, int x, int y, std::string_view text, co
 
 std::pair<int, int> text_extent(const font& f, std::string_view text, int scale)
 {
-    scale = std::max(scale, 1);
+    scale = std::clamp(scale, 1, max_scale);
     int columns = 0, widest = 0, lines = text.empty() ? 0 : 1;
     for (std::size_t i = 0; i < text.size();) {
         if (decode(text, i) == '\n') {
