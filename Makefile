@@ -236,3 +236,12 @@ $(GUEST_BIN)/guest-usbpad: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidr
 $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+# Each public header of the renderer compiles on its own.
+render_headers := $(wildcard src/render/*.h)
+$(BUILD)/render-headers.stamp: $(render_headers)
+	@mkdir -p $(@D)
+	@for h in $(render_headers); do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
+	done
+	@touch $@
+tests: $(BUILD)/render-headers.stamp
