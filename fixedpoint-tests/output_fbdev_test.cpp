@@ -18,6 +18,7 @@
 
 #include "../platform/fbdev.h"
 #include "../platform/headless.h"
+#include "../platform/rawdump.h"
 #include "../platform/vsync.h"
 #include "demo/scene.h"
 #include "host/clock.h"
@@ -367,6 +368,12 @@ TEST(OutputFbdev, ReadbackEqualsTheHeadlessRawDumpOfTheSameScene)
     EXPECT_EQ(from_screen.size(), 7u * 5u * 2u);
     EXPECT_EQ(from_screen, read_all(dir + "/raw/frame-000000.raw"));
     EXPECT_EQ(read_all(dir + "/fb/banner.txt"), sink->banner() + "\n");
+    platform::dump_geometry geometry;  // the sidecar fbdump2png reads
+    ASSERT_TRUE(platform::read_geometry(dir + "/fb/frame-000000.raw.geometry", geometry, error)) << error;
+    EXPECT_EQ(geometry.width, 7);
+    EXPECT_EQ(geometry.height, 5);
+    EXPECT_EQ(geometry.stride, 14u);
+    EXPECT_EQ(geometry.format, render::pixel_format::rgb565);
     EXPECT_NE(sink->banner().find("-> rgb565"), std::string::npos);
     EXPECT_NE(sink->banner().find("line_length 24"), std::string::npos);
     std::system(("rm -rf '" + dir + "'").c_str());

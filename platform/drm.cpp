@@ -211,8 +211,8 @@ private:
         std::string error;
         const dumb_buffer& b = buffers_[front_];
         if ((frames_ == 0 && !start_readback(o_.readback_dir, banner(), error)) ||
-            !write_readback(o_.readback_dir, frames_, b.pixels, b.pitch, std::size_t{out_.mode.hdisplay} * 4,
-                            out_.mode.vdisplay, error))
+            !write_readback(o_.readback_dir, frames_, b.pixels, b.pitch, out_.mode.hdisplay, out_.mode.vdisplay,
+                            render::pixel_format::xrgb8888, error))
             host::fatal(error.c_str());
     }
 
