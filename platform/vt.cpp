@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include "restore.h"
@@ -130,11 +131,13 @@ public:
             if (release != nullptr)
                 release(context);
             active_ = false;
-            ioctl(saved.fd, VT_RELDISP, 1);  // allow the switch away
+            if (ioctl(saved.fd, VT_RELDISP, 1) != 0)  // allow the switch away
+                std::fprintf(stderr, "relhell: %s\n", failed("VT_RELDISP 1").c_str());
             return -1;
         }
         if (request > 0 && !active_) {
-            ioctl(saved.fd, VT_RELDISP, VT_ACKACQ);
+            if (ioctl(saved.fd, VT_RELDISP, VT_ACKACQ) != 0)
+                std::fprintf(stderr, "relhell: %s\n", failed("VT_RELDISP VT_ACKACQ").c_str());
             active_ = true;
             return +1;
         }

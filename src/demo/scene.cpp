@@ -3,10 +3,12 @@
 // drawn anti-aliased with the renderer's painter.
 #include "demo/scene.h"
 
+#include "render/font.h"
 #include "render/painter.h"
 
 #include <algorithm>
 #include <array>
+#include <string>
 
 namespace demo {
 namespace {
@@ -150,6 +152,17 @@ void draw(const state& s, const render::image_view& t)
         ship[k] = v.at(s.ship_x + cos_of(a) * length[k] / 64, s.ship_y + sin_of(a) * length[k] / 64);
     }
     paint.fill_polygon(ship, {0xffffff, 255});
+
+    // Captions where there is room for the 10x20 console font (not in a
+    // terminal, whose pixels are cells).
+    const render::font& f = render::builtin_font();
+    if (t.width >= 40 * f.width() && t.height >= 12 * f.height()) {
+        std::string title = "Relative Hell - demonstration, seed " + std::to_string(s.seed) + ", tick " +
+                            std::to_string(s.tick);
+        render::draw_text(paint, f, f.width(), f.height() / 2, title, {0xc0c8e0, 255});
+        render::draw_text(paint, f, f.width(), t.height - 3 * f.height() / 2, "arrows thrust  z/x turn  q quits",
+                          {0x8090b0, 255});
+    }
 }
 
 std::uint32_t frame_hash(const render::image_view& frame)
