@@ -130,3 +130,8 @@ install: install-restore-console
 install-restore-console: $(BUILD)/relhell-restore-console
 	install -d $(DESTDIR)$(BINDIR)
 	install -m 755 $(BUILD)/relhell-restore-console $(DESTDIR)$(BINDIR)/
+# tools/output-guest: the sinks' checks for the QEMU guest (README.output.md).
+.PHONY: output-guest
+output-guest: $(BUILD)/rh-kdmode $(BUILD)/relhell $(BUILD)/relhell-restore-console
+$(BUILD)/rh-kdmode: $(call obj,tools/output-guest/rh-kdmode.cpp)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
