@@ -131,8 +131,13 @@ public:
 
     bool visible() override
     {
-        if (vt_ != nullptr)
-            vt_->poll();
+        if (vt_ != nullptr && vt_->poll() > 0) {
+            // Back on our VT: the console there may have panned; learn
+            // which page is shown before drawing into the "hidden" one.
+            fb_var_screeninfo v{};
+            if (ioctl(fd_, FBIOGET_VSCREENINFO, &v) == 0)
+                shown_y_ = static_cast<int>(v.yoffset);
+        }
         return vt_ == nullptr || vt_->active();
     }
 
