@@ -116,6 +116,7 @@ $(BUILD)/fbdump2png: $(call obj,$(fbdump2png_src)) $(platform_lib) $(core_lib)
 # The pixel loops (fills, blends, format conversion, cell sweeps) are written
 # to be vectorised; -O3 turns that on for these files only.
 $(BUILD)/obj/src/render/painter.o $(BUILD)/obj/src/render/convert.o $(BUILD)/obj/src/render/raster.o: CXXFLAGS += -O3
+
 # --- output ---
 # DRM/KMS dumb buffers (platform/drm.cpp) through libdrm.
 PKGS += libdrm
@@ -245,3 +246,8 @@ $(BUILD)/render-headers.stamp: $(render_headers)
 	done
 	@touch $@
 tests: $(BUILD)/render-headers.stamp
+# tools/output-guest: the sinks' checks for the QEMU guest (README.output.md).
+.PHONY: output-guest
+output-guest: $(BUILD)/rh-kdmode $(BUILD)/relhell $(BUILD)/relhell-restore-console
+$(BUILD)/rh-kdmode: $(call obj,tools/output-guest/rh-kdmode.cpp)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^

@@ -29,17 +29,6 @@ namespace {
 
 bool is(const fb_geometry::field& f, int offset, int length) { return f.offset == offset && f.length == length; }
 
-const char* format_name(render::pixel_format f)
-{
-    switch (f) {
-    case render::pixel_format::xrgb8888: return "xrgb8888";
-    case render::pixel_format::xbgr8888: return "xbgr8888";
-    case render::pixel_format::rgb565: return "rgb565";
-    case render::pixel_format::bgr565: return "bgr565";
-    }
-    return "?";
-}
-
 std::string field_text(char name, const fb_geometry::field& f)
 {
     return std::string(1, name) + std::to_string(f.offset) + ":" + std::to_string(f.length);
@@ -142,8 +131,13 @@ public:
 
     bool visible() override
     {
-        if (vt_ != nullptr)
-            vt_->poll();
+        if (vt_ != nullptr && vt_->poll() > 0) {
+            // Back on our VT: the console there may have panned; learn
+            // which page is shown before drawing into the "hidden" one.
+            fb_var_screeninfo v{};
+            if (ioctl(fd_, FBIOGET_VSCREENINFO, &v) == 0)
+                shown_y_ = static_cast<int>(v.yoffset);
+        }
         return vt_ == nullptr || vt_->active();
     }
 
@@ -161,7 +155,7 @@ public:
                std::to_string(g_.xoffset) + "," + std::to_string(g_.yoffset) + ", line_length " +
                std::to_string(g_.line_length) + ", " + std::to_string(g_.bits_per_pixel) + " bpp " +
                field_text('r', g_.red) + " " + field_text('g', g_.green) + " " + field_text('b', g_.blue) + " " +
-               field_text('a', g_.transp) + " -> " + format_name(format_) + (flipping_ ? ", page flip" : ", copy") +
+               field_text('a', g_.transp) + " -> " + render::format_name(format_) + (flipping_ ? ", page flip" : ", copy") +
                ", vsync " + vsync + " " + period + ", rotation " + std::to_string(90 * static_cast<int>(o_.rotate));
     }
 
@@ -173,8 +167,8 @@ public:
         if (!o_.readback_dir.empty() && frames_ % o_.readback_every == 0) {
             std::string error;
             if ((frames_ == 0 && !start_readback(o_.readback_dir, banner(), error)) ||
-                !write_readback(o_.readback_dir, frames_, at(shown_y_), static_cast<std::size_t>(g_.line_length),
-                                static_cast<std::size_t>(g_.xres) * bytes_, g_.yres, error))
+                !write_readback(o_.readback_dir, frames_, at(shown_y_), static_cast<std::size_t>(g_.line_length), g_.xres,
+                                g_.yres, format_, error))
                 host::fatal(error.c_str());
         }
         ++frames_;

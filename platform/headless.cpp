@@ -1,9 +1,10 @@
 // Dump sinks: PNG (via png.h) or raw frames, every Nth, into a folder.
 //
-// Drives: files. Depends on: render::convert (rotation, raw formats), png.h
-// (libpng). Restores: nothing. A raw frame is exactly the bytes a screen of
-// that format would hold: rows of width * bytes_per_pixel bytes, no header;
-// banner.txt beside the frames gives the size and format, e.g. for
+// Drives: files. Depends on: render::convert (rotation), png.h (libpng),
+// rawdump.h (raw frames and their .geometry sidecars). Restores: nothing. A
+// raw frame is exactly the bytes a screen of that format would hold: rows of
+// width * bytes_per_pixel bytes, no header; the sidecar and banner.txt give
+// the size and format; tools/fbdump2png turns one into a PNG, and so does
 // `ffmpeg -f rawvideo -pixel_format bgr0 -video_size 640x480 -i frame-000000.raw`.
 #include "headless.h"
 
@@ -16,20 +17,10 @@
 
 #include "host/system.h"
 #include "png.h"
+#include "rawdump.h"
 
 namespace platform {
 namespace {
-
-const char* format_name(render::pixel_format f)
-{
-    switch (f) {
-    case render::pixel_format::xrgb8888: return "xrgb8888";
-    case render::pixel_format::xbgr8888: return "xbgr8888";
-    case render::pixel_format::rgb565: return "rgb565";
-    case render::pixel_format::bgr565: return "bgr565";
-    }
-    return "?";
-}
 
 bool make_dirs(const std::string& path, std::string& error)
 {
@@ -81,7 +72,7 @@ public:
 
     std::string banner() const override
     {
-        std::string kind = o_.png ? "png" : std::string("raw ") + format_name(o_.raw_format);
+        std::string kind = o_.png ? "png" : std::string("raw ") + render::format_name(o_.raw_format);
         return kind + " " + o_.dir + "/: " + std::to_string(out_w_) + "x" + std::to_string(out_h_) + ", stride " +
                std::to_string(stride()) + ", every " + std::to_string(o_.every) + " frame(s), rotation " +
                std::to_string(90 * static_cast<int>(o_.rotate));
@@ -93,18 +84,19 @@ public:
         if (n % o_.every != 0 || frame.width != o_.width || frame.height != o_.height)
             return;
         std::string path = frame_path(o_.dir, n, o_.png ? "png" : "raw"), error;
-        bool ok;
-        if (o_.png) {
+        // Rotation first (lossless, into the working format), then the
+        // writer's own conversion: dithering lands in screen coordinates,
+        // exactly as on a rotated framebuffer.
+        render::image_view picture = frame;
+        if (o_.rotate != render::rotation::r0) {
             if (rotated_.width() != out_w_ || rotated_.height() != out_h_)
                 rotated_ = render::canvas(out_w_, out_h_);
             render::convert(frame, render::pixel_format::xrgb8888, rotated_.row(0),
                             static_cast<std::size_t>(rotated_.stride()) * 4, false, o_.rotate);
-            ok = write_png(path, rotated_.view(), error);
-        } else {
-            bytes_.resize(stride() * static_cast<std::size_t>(out_h_));
-            render::convert(frame, o_.raw_format, bytes_.data(), stride(), o_.dither, o_.rotate);
-            ok = write_file(path, bytes_.data(), bytes_.size(), error);
+            picture = rotated_.view();
         }
+        bool ok = o_.png ? write_png(path, picture, error)
+                         : write_raw_dump(path, picture, o_.raw_format, o_.dither, error);
         if (!ok)
             host::fatal(error.c_str());
     }
@@ -120,7 +112,6 @@ private:
     int out_w_ = 0, out_h_ = 0;
     long long count_ = 0;
     render::canvas rotated_;
-    std::vector<unsigned char> bytes_;
 };
 
 }  // namespace
@@ -131,14 +122,20 @@ bool start_readback(const std::string& dir, const std::string& banner, std::stri
     return make_dirs(dir, error) && write_file(dir + "/banner.txt", line.data(), line.size(), error);
 }
 
-bool write_readback(const std::string& dir, long long frame, const unsigned char* first, std::size_t stride,
-                    std::size_t row_bytes, int rows, std::string& error)
+bool write_readback(const std::string& dir, long long frame, const unsigned char* first, std::size_t stride, int width,
+                    int height, render::pixel_format format, std::string& error)
 {
-    std::vector<unsigned char> bytes(row_bytes * static_cast<std::size_t>(rows));
-    for (int y = 0; y < rows; ++y)
+    std::size_t row_bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(render::bytes_per_pixel(format));
+    std::vector<unsigned char> bytes(row_bytes * static_cast<std::size_t>(height));
+    for (int y = 0; y < height; ++y)
         std::memcpy(bytes.data() + static_cast<std::size_t>(y) * row_bytes, first + static_cast<std::size_t>(y) * stride,
                     row_bytes);
-    return write_file(frame_path(dir, frame, "raw"), bytes.data(), bytes.size(), error);
+    std::string path = frame_path(dir, frame, "raw");
+    char sidecar[160];
+    int n = std::snprintf(sidecar, sizeof sidecar, "fbdump width=%d height=%d stride=%zu format=%s\n", width, height,
+                          row_bytes, render::format_name(format));
+    return write_file(path, bytes.data(), bytes.size(), error) &&
+           write_file(path + ".geometry", sidecar, static_cast<std::size_t>(n), error);
 }
 
 std::unique_ptr<host::frame_sink> open_dump(const dump_options& o, std::string& error)

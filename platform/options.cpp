@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cstring>
+#include <string>
 #include <string_view>
 
 namespace platform {
@@ -48,21 +49,6 @@ bool parse_rotation(std::string_view v, render::rotation& out)
     return true;
 }
 
-bool parse_format(std::string_view v, render::pixel_format& out)
-{
-    if (v == "xrgb8888")
-        out = render::pixel_format::xrgb8888;
-    else if (v == "xbgr8888")
-        out = render::pixel_format::xbgr8888;
-    else if (v == "rgb565")
-        out = render::pixel_format::rgb565;
-    else if (v == "bgr565")
-        out = render::pixel_format::bgr565;
-    else
-        return false;
-    return true;
-}
-
 bool parse_size(std::string_view v, int& w, int& h)
 {
     auto x = v.find('x');
@@ -92,7 +78,7 @@ bool apply_valued(std::string_view name, std::string_view v, options& o)
     if (name == "--dump-every")
         return parse_number(v, 1, 1 << 30, o.dump_every);
     if (name == "--raw-format")
-        return parse_format(v, o.raw_format);
+        return render::parse_format(std::string(v).c_str(), o.raw_format);
     if (name == "--fps")
         return parse_number(v, 1, 1000, o.fps);
     if (name == "--colors") {
