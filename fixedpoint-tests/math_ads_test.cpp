@@ -131,3 +131,18 @@ TEST(MathShift, LeftTranslationsCommuteWithTime)
     mat4 b = slice_translation(vec4{{std::sinh(1.0), 0, 0, std::cosh(1.0)}});
     EXPECT_GT(oracle::matrix_gap(b * time_rotation(1.0), time_rotation(1.0) * b), 0.1);
 }
+
+TEST(MathShift, NonFiniteInputPassesThroughWithoutHanging)
+{
+    shift inf = shift::of(INFINITY);
+    EXPECT_TRUE(std::isinf((inf + shift::of(1.0)).value()));
+    EXPECT_TRUE(std::isnan(shift::of(NAN).value()));
+    EXPECT_EQ(shift::of(1e30).half_turns, 0);
+    shift big = shift{3, 0} + shift{0, 40.0};
+    EXPECT_NEAR(big.value(), 3 * pi + 40, 1e-12);
+    EXPECT_LE(std::fabs(big.rest), pi / 2);
+    mat4 broken = mat4::identity();
+    broken[0][0] = NAN;
+    shift_matrix a = compose(lift(broken), time_shift(2.0));
+    EXPECT_TRUE(std::isnan(a.T[0][0]));
+}

@@ -28,6 +28,11 @@ constexpr double two_pi = 6.2831853071795864769;
 // Moves whole half turns out of rest until |rest| <= pi/2.
 shift normalised(std::int64_t k, double r)
 {
+    if (!std::isfinite(r)) return {k, r};
+    if (std::fabs(r) > 8) {
+        shift s = shift::of(r);
+        return {k + s.half_turns, s.rest};
+    }
     while (r > half_pi) {
         r = (r - pi_hi) - pi_lo;
         ++k;
@@ -70,8 +75,8 @@ vec4 unshift_point(const vec4& x, double phi)
     return {{c * x[0] - s * x[1], c * x[1] + s * x[0], 0, std::hypot(x[2], x[3])}};
 }
 
-// A whole number of full turns, as a shift: 2 n pi.
-shift full_turns(double n) { return {2 * static_cast<std::int64_t>(n), 0}; }
+// A whole number of full turns, as a shift: 2 n pi (none when the input was not finite).
+shift full_turns(double n) { return {std::fabs(n) < 1e18 ? 2 * static_cast<std::int64_t>(n) : 0, 0}; }
 
 // The unwrapped angle of j(T) applied to the event M^r j(y) (y in S, |r| <= pi/2), given the
 // point x = T M^r y: principal(T O) + turn(T O, T y) + turn(T y, x).
@@ -109,6 +114,7 @@ bool in_slice(const vec4& y) { return y[2] == 0 && y[3] > 0; }
 shift shift::of(double h)
 {
     double k = std::nearbyint(h / pi_hi);
+    if (!(std::fabs(k) < 1e18)) return {0, h};  // not finite, or beyond any use: left as it is
     double r = std::fma(-k, pi_hi, h);
     r = std::fma(-k, pi_lo, r);
     return normalised(static_cast<std::int64_t>(k), r);

@@ -16,7 +16,7 @@ double turn(const vec4& a, const vec4& b)
     return std::atan2(a[3] * b[2] - a[2] * b[3], a[3] * b[3] + a[2] * b[2]);
 }
 
-shift full_turns(double n) { return {2 * static_cast<std::int64_t>(n), 0}; }
+shift full_turns(double n) { return {std::fabs(n) < 1e18 ? 2 * static_cast<std::int64_t>(n) : 0, 0}; }
 
 bool finite(const mat4& m)
 {
