@@ -146,3 +146,20 @@ TEST(MathShift, NonFiniteInputPassesThroughWithoutHanging)
     shift_matrix a = compose(lift(broken), time_shift(2.0));
     EXPECT_TRUE(std::isnan(a.T[0][0]));
 }
+
+// The oracle walks the whole way, 10^4 pi of clock included, turning at most 0.2 a step.
+TEST(MathShift, HugeShiftsAgreeWithTheOracle)
+{
+    const std::vector<factor> cases[] = {
+        {{factor_kind::l13, 1.2}, {factor_kind::m, 1e4 * pi + 0.3}, {factor_kind::l14, 0.7}},
+        {{factor_kind::r34, -1e4 * pi - 1.1}, {factor_kind::l23, -0.9}, {factor_kind::m, 5e3 * pi}, {factor_kind::l24, 1.3}},
+        {{factor_kind::l14, 1.5}, {factor_kind::l13, 1.5}, {factor_kind::m, -1e4 * pi + 2.0}, {factor_kind::l24, -1.0}},
+    };
+    for (const std::vector<factor>& fs : cases) {
+        oracle::event e = oracle::image(fs, oracle::pace{0.15, 0.2});
+        shift_matrix a = product_lift(fs);
+        EXPECT_NEAR(a.h.value(), e.angle, 1e-8);
+        // The oracle's own angle has summed 10^6 steps; the matrices agree to rounding.
+        EXPECT_LT(oracle::matrix_gap(wrapped(a), product_matrix(fs)), 1e-9);
+    }
+}

@@ -16,47 +16,64 @@ using math::factor_kind;
 using math::mat4;
 using math::vec4;
 
-// A point of R^4 with its unwrapped angle.
+// A point of R^4 with its unwrapped angle (summed with compensation, so that a million small
+// turns add up to within rounding of the total).
 struct event {
     vec4 x;
     double angle;
+    double carry = 0;
 };
+
+inline void add_turn(event& e, const vec4& to, double d)
+{
+    double y = d - e.carry;
+    double t = e.angle + y;
+    e.carry = (t - e.angle) - y;
+    e.angle = t;
+    e.x = to;
+}
 
 inline double small_turn(const vec4& a, const vec4& b)
 {
     return std::atan2(a[3] * b[2] - a[2] * b[3], a[3] * b[3] + a[2] * b[2]);
 }
 
-// Moves e along s -> F(s) base for s from s0 to s1, halving any step that turns by more
-// than 0.05 (a path the fast code never sees: it only knows the end points).
-inline void march(factor_kind kind, const vec4& base, double s0, double s1, event& e, int depth = 0)
+// The walk's step sizes: the first try, and the largest turn allowed in one step (far less
+// than pi/2; a step that turns more is halved).
+struct pace {
+    double step = 0.02;
+    double max_turn = 0.05;
+};
+
+// Moves e along s -> F(s) base for s from s0 to s1 (a path the fast code never sees: it only
+// knows the end points).
+inline void march(factor_kind kind, const vec4& base, double s0, double s1, event& e, pace p, int depth = 0)
 {
     vec4 q = math::factor_matrix(kind, s1) * base;
     double d = small_turn(e.x, q);
-    if (std::fabs(d) > 0.05 && depth < 40) {
+    if (std::fabs(d) > p.max_turn && depth < 40) {
         double mid = 0.5 * (s0 + s1);
-        march(kind, base, s0, mid, e, depth + 1);
-        march(kind, base, mid, s1, e, depth + 1);
+        march(kind, base, s0, mid, e, p, depth + 1);
+        march(kind, base, mid, s1, e, p, depth + 1);
         return;
     }
-    e.angle += d;
-    e.x = q;
+    add_turn(e, q, d);
 }
 
 // The cover image of the event `start` under F1 F2 ... Fn, each along its own path: first
 // Fn's path acts on the start, then F(n-1)'s on the result, and so on.
-inline event image(const std::vector<factor>& fs, event start)
+inline event image(const std::vector<factor>& fs, event start, pace p = {})
 {
     for (auto f = fs.rbegin(); f != fs.rend(); ++f) {
         vec4 base = start.x;
-        int steps = 1 + static_cast<int>(std::fabs(f->value) / 0.02);
+        int steps = 1 + static_cast<int>(std::fabs(f->value) / p.step);
         for (int k = 0; k < steps; ++k)
-            march(f->kind, base, f->value * k / steps, f->value * (k + 1) / steps, start);
+            march(f->kind, base, f->value * k / steps, f->value * (k + 1) / steps, start, p);
     }
     return start;
 }
 
-inline event image(const std::vector<factor>& fs) { return image(fs, {math::ads_origin, 0}); }
+inline event image(const std::vector<factor>& fs, pace p = {}) { return image(fs, {math::ads_origin, 0, 0}, p); }
 
 // A random AdS factor list: rotations and clocks up to +-4, boosts up to +-2.
 inline std::vector<factor> random_ads_factors(std::mt19937_64& rng, int max_len = 6)
@@ -121,7 +138,7 @@ struct worldline {
                 e = walk(e, a, b, depth + 1);
                 continue;
             }
-            e = {q, e.angle + d};
+            add_turn(e, q, d);
         }
         return e;
     }
