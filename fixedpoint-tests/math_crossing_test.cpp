@@ -209,3 +209,22 @@ TEST(MathCrossing, RelationOfSimpleEvents)
     EXPECT_EQ(relation(shift_point{far, shift::of(1.6)}), causal::future);
     EXPECT_EQ(relation(shift_point{far, shift::of(-1.6)}), causal::past);
 }
+
+// The ship's clock R^t_34 and the objects' M^t move O through the same events; only the
+// frame there differs, by the spin R^t_12.
+TEST(MathCrossing, ShipClockAndTimeShiftReachTheSameEvents)
+{
+    std::mt19937_64 rng(28);
+    std::uniform_real_distribution<double> time(-40, 40);
+    for (int n = 0; n < 200; ++n) {
+        shift_matrix a = product_lift(oracle::random_ads_factors(rng, 4));
+        shift t = shift::of(time(rng));
+        shift_point ship = apply(compose(a, ship_clock(t)), shift_point{});
+        shift_point object = worldline_event(a, t);
+        EXPECT_NEAR((ship.h - object.h).value(), 0, 1e-9);
+        EXPECT_LT(oracle::point_gap(ship.y, object.y), 1e-9);
+        shift_matrix spin = compose(inverse(compose(a, time_shift(t))), compose(a, ship_clock(t)));
+        EXPECT_NEAR(spin.h.value(), 0, 1e-9);
+        EXPECT_LT(oracle::matrix_gap(spin.T, rotation(0, 1, -t.value())), 1e-9);
+    }
+}
