@@ -84,7 +84,8 @@ double lifted_angle(const mat4& t, const vec4& y, const vec4& x)
 {
     vec4 a = t.column(3);
     vec4 b = t * y;
-    return angle_of(a) + turn(a, b) + turn(b, x);
+    double start = a[2] == 0 && a[3] > 0 ? 0 : angle_of(a);
+    return start + turn(a, b) + turn(b, x);
 }
 
 // The canonical event for the point x whose unwrapped angle is known to be base + psi, where
@@ -168,7 +169,7 @@ mat4 wrapped(const shift_matrix& a) { return time_rotation(a.h) * a.T; }
 shift_matrix compose(const shift_matrix& a, const shift_matrix& b)
 {
     shift_matrix bc = in_slice(b.T.column(3)) ? b : canonical(b.T, b.h);
-    mat4 right = time_rotation(bc.h.rest) * bc.T;
+    mat4 right = bc.h.rest == 0 ? bc.T : time_rotation(bc.h.rest) * bc.T;
     mat4 w = a.T * right;
     double psi = lifted_angle(a.T, bc.T.column(3), w.column(3));
     return settle(w, a.h + shift{bc.h.half_turns, 0}, psi);
