@@ -116,6 +116,12 @@ TEST(MathDs, ObjectsBeyondTheHorizonAreNeverSeen)
         // conformal time eta with tan(eta) = sinh(t): the light travelled an angle a
         EXPECT_NEAR(std::atan(std::sinh(c->t)), -a, 1e-12);
     }
+    // The star's own worldline meets both cones at O, at its time 0.
+    for (ds_cone which : {ds_cone::past, ds_cone::future}) {
+        std::optional<ds_crossing> c = ds_cone_crossing(ds_time(0.8), which);
+        ASSERT_TRUE(c);
+        EXPECT_NEAR(c->t, -0.8, 1e-12);
+    }
     for (double a : {1.6, 2.5, 3.0}) {
         EXPECT_FALSE(ds_cone_crossing(rotation(0, 2, a), ds_cone::past));
         EXPECT_FALSE(ds_cone_crossing(rotation(0, 2, a), ds_cone::future));

@@ -53,11 +53,13 @@ std::optional<ds_crossing> ds_slice_crossing(const mat4& a)
 // a cosh t + b sinh t = 1 with u = e^t: (a + b) u^2 - 2 u + (a - b) = 0, discriminant
 // D = 1 - (a + b)(a - b). The roots (1 + sqrt D) / (a + b) and (a - b) / (1 + sqrt D) are the
 // same pair written without cancellation. A timelike worldline meets each nappe (x3 < 0 past,
-// x3 > 0 future) at most once, so the nappe picks the root.
+// x3 > 0 future) at most once, so the nappe picks the root; a worldline through O meets both
+// at the vertex.
 std::optional<ds_crossing> ds_cone_crossing(const mat4& a, ds_cone which)
 {
     double pa = a[2][2], pb = a[2][3];
     double disc = 1 - (pa + pb) * (pa - pb);
+    if (disc < 0 && disc > -1e-12) disc = 0;  // a worldline through O, up to rounding
     if (!(disc >= 0)) return std::nullopt;
     double root = 1 + std::sqrt(disc);
     double us[2] = {root / (pa + pb), (pa - pb) / root};
@@ -66,8 +68,8 @@ std::optional<ds_crossing> ds_cone_crossing(const mat4& a, ds_cone which)
         double t = std::log(u);
         vec4 x = worldline_at(a, t);
         if (!finite(x) || std::fabs(x[2] - 1) > 1e-9 * std::fmax(1.0, size(x))) continue;
-        bool past = x[3] < 0;
-        if (x[3] != 0 && past == (which == ds_cone::past)) return ds_crossing{t, x};
+        // O itself (x3 = 0) is the vertex of both nappes.
+        if (which == ds_cone::past ? x[3] <= 0 : x[3] >= 0) return ds_crossing{t, x};
     }
     return std::nullopt;
 }
