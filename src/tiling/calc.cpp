@@ -18,6 +18,8 @@ namespace {
 
 // Largest ball radius answered: the ball of radius 12 has 530,000 tiles (about 36 MB).
 constexpr int max_ball_radius = 12;
+// Largest |g(x,x) + 1| of F(O) for which its tile is named (reached near slice distance 11).
+constexpr double max_hyperboloid_error = 1e-6;
 
 struct bad_input {
     std::string reason;
@@ -96,6 +98,12 @@ std::string locate_point(tessellation& tiles, const std::vector<std::string>& ar
     for (const std::string& a : args) fs.push_back(parse_factor(a));
     math::shift_matrix f = math::product_lift(fs);
     if (!finite(f)) throw bad_input{"the point is too far out to be represented"};
+    // Far out, x4^2 - x1^2 - x2^2 = 1 + ... is a difference of huge squares and the point is
+    // known only as a direction: there is no tile to name for it.
+    math::vec4 x = f.T.column(3);
+    double off = std::fabs(math::inner(math::ads_signature, x, x) + 1);
+    if (!(off < max_hyperboloid_error))
+        throw bad_input{"F(O) is too far out to locate (g(x,x) is off -1 by " + number(off) + ")"};
     anchored a = locate(tiles, f);
     if (!finite(a.at)) throw bad_input{"the point is too far out to be represented"};
     std::string out = std::to_string(tiles.distance(a.tile)) + " " + tiles.address(a.tile);
@@ -104,6 +112,12 @@ std::string locate_point(tessellation& tiles, const std::vector<std::string>& ar
 }
 
 }  // namespace
+
+bool calculator::handles(const std::string& line)
+{
+    std::vector<std::string> words = words_of(line);
+    return !words.empty() && words[0] == "tile";
+}
 
 std::string calculator::run(const std::string& line)
 {
