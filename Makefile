@@ -102,3 +102,16 @@ clean:
 	rm -rf $(BUILD)
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+
+# --- tiling ---
+# make bench also prints the tiling figures (build/tiling-bench), before the renderer's.
+tiling_bench_src := $(wildcard tools/tiling-bench/*.cpp)
+
+.PHONY: bench-tiling
+bench: bench-tiling
+
+bench-tiling: $(BUILD)/tiling-bench
+	@$(BUILD)/tiling-bench
+
+$(BUILD)/tiling-bench: $(call obj,$(tiling_bench_src)) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^

@@ -33,7 +33,8 @@ TEST(TilingTessellation, RingSizesFollowTheKnownSequence)
     EXPECT_EQ(ring_sizes(tiles, 10), known);
     std::int64_t ball10 = 0;
     for (auto n : known) ball10 += n;
-    EXPECT_EQ(static_cast<std::int64_t>(tiles.size()) >= ball10, true);
+    EXPECT_EQ(static_cast<std::int64_t>(tiles.size()), ball10);  // nothing beyond the ball is made
+    EXPECT_LE(tessellation::bytes_per_tile(), 72u);
 }
 
 TEST(TilingTessellation, StoredDistanceIsTheGraphDistance)

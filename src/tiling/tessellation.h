@@ -67,6 +67,8 @@ public:
     // exactly for equal tiles, and independent of the order in which tiles were generated.
     std::string address(tile_id t) const;
     std::size_t size() const { return count_; }
+    // Memory per generated tile: fixed, whatever the size of the world.
+    static std::size_t bytes_per_tile() { return sizeof(tile); }
 
 private:
     struct tile {
