@@ -250,4 +250,15 @@ tests: $(BUILD)/render-headers.stamp
 .PHONY: output-guest
 output-guest: $(BUILD)/rh-kdmode $(BUILD)/relhell $(BUILD)/relhell-restore-console
 $(BUILD)/rh-kdmode: $(call obj,tools/output-guest/rh-kdmode.cpp)
+# --- tiling ---
+# make bench also prints the tiling figures (build/tiling-bench), before the renderer's.
+tiling_bench_src := $(wildcard tools/tiling-bench/*.cpp)
+
+.PHONY: bench-tiling
+bench: bench-tiling
+
+bench-tiling: $(BUILD)/tiling-bench
+	@$(BUILD)/tiling-bench
+
+$(BUILD)/tiling-bench: $(call obj,$(tiling_bench_src)) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
