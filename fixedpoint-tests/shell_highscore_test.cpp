@@ -101,6 +101,14 @@ TEST(ShellScores, DamagedFileIsMovedAsideAndAFreshTableStarted)
     EXPECT_EQ(shell::load_scores(files, "/d", "ads").message, "");  // now missing: a fresh table, quietly
 }
 
+TEST(ShellScores, NoDataDirectoryIsReportedNotGuessed)
+{
+    host::memory_files files;
+    EXPECT_NE(shell::load_scores(files, "", "ads").message.find("no data directory"), std::string::npos);
+    EXPECT_NE(shell::save_scores(files, "", shell::score_table("ads")).find("no data directory"), std::string::npos);
+    EXPECT_TRUE(files.files.empty());
+}
+
 TEST(ShellScores, TableOfAnotherGameIsRejected)
 {
     host::memory_files files;

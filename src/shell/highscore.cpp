@@ -15,6 +15,8 @@ constexpr std::string_view header = "relhell-scores 1";
 constexpr std::size_t max_field = 200;
 constexpr std::size_t max_scores = 8;
 constexpr std::size_t max_entries = 10000;
+constexpr const char* no_data_dir =
+    "no data directory (set XDG_DATA_HOME or HOME, or use --data-dir); high scores will not be kept";
 
 std::string clean(std::string s)
 {
@@ -192,8 +194,12 @@ std::string scores_path(const std::string& data_dir, std::string_view game)
 
 loaded_scores load_scores(host::file_store& files, const std::string& data_dir, std::string_view game)
 {
-    std::string path = scores_path(data_dir, game);
     loaded_scores result{score_table(std::string(game)), {}};
+    if (data_dir.empty()) {
+        result.message = no_data_dir;
+        return result;
+    }
+    std::string path = scores_path(data_dir, game);
     host::read_result r = files.read(path);
     if (r.status == host::read_status::missing) return result;
     if (r.status == host::read_status::failed) {
@@ -216,6 +222,7 @@ loaded_scores load_scores(host::file_store& files, const std::string& data_dir, 
 
 std::string save_scores(host::file_store& files, const std::string& data_dir, const score_table& t)
 {
+    if (data_dir.empty()) return no_data_dir;
     std::string error = files.make_dirs(data_dir);
     return error.empty() ? files.write_atomic(scores_path(data_dir, t.game()), format_scores(t)) : error;
 }

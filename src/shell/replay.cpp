@@ -1,6 +1,7 @@
 // Replay recording, encoding and validated decoding (format in replay.h).
 #include "shell/replay.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cstdio>
 
@@ -45,7 +46,8 @@ bool read_header(byte_reader& in, replay_header& h)
     in.u64(h.seed, "seed");
     in.varint(rate, 1, 100000, "tick rate");
     in.varint(every, 1, max_hash_every, "hash interval");
-    in.varint(count, 0, max_settings, "setting count");
+    // A setting takes at least 3 bytes (a key of one byte, an empty value).
+    in.varint(count, 0, std::min<std::uint64_t>(max_settings, in.remaining() / 3), "setting count");
     if (!in.ok()) return false;
     h.tick_rate = static_cast<std::uint32_t>(rate);
     h.hash_every = static_cast<std::uint32_t>(every);
