@@ -116,14 +116,14 @@ TEST(ShellScores, TableOfAnotherGameIsRejected)
     EXPECT_EQ(shell::load_scores(files, "/d", "ads").message.rfind("/d/ads.scores:2: table of game 'ds'", 0), 0u);
 }
 
-void press(shell::name_picker& p, shell::picker_key k, int times = 1)
+void press(shell::name_picker& p, shell::menu_key k, int times = 1)
 {
     for (int i = 0; i < times; ++i) p.press(k);
 }
 
 TEST(ShellNamePicker, EntersANameWithUpDownAndOk)
 {
-    using k = shell::picker_key;
+    using k = shell::menu_key;
     shell::name_picker p(8);
     EXPECT_EQ(p.glyph(), 'A');
     press(p, k::up, 1);  // B
@@ -145,7 +145,7 @@ TEST(ShellNamePicker, EntersANameWithUpDownAndOk)
 
 TEST(ShellNamePicker, DeleteBackAndFullRow)
 {
-    using k = shell::picker_key;
+    using k = shell::menu_key;
     shell::name_picker p(3);
     press(p, k::ok, 2);  // "AA"
     press(p, k::down, 2);  // END, then DELETE
@@ -166,7 +166,7 @@ TEST(ShellNamePicker, DeleteBackAndFullRow)
 
 TEST(ShellNamePicker, BlankRowWaitsForADelete)
 {
-    using k = shell::picker_key;
+    using k = shell::menu_key;
     shell::name_picker p(2);
     press(p, k::up, 36);  // ' ' is the 37th glyph
     EXPECT_EQ(p.glyph(), ' ');

@@ -101,6 +101,33 @@ void define_shell(settings& s)
     s.define_bool("kiosk.credits", false, view, "kiosk: a coin is needed to start a game");
 }
 
+// The menu increments the reference gives; the others are automatic.
+void define_steps(settings& s)
+{
+    s.set_step("ads.invincibility", tau / 16);
+    s.set_step("ads.accel", 1);
+    s.set_step("ds.accel", 1);
+    s.set_step("ads.rock_density", 0.05);
+    s.set_step("view.ads_time_unit", 1);
+    s.set_step("view.spacetime_step", 0.05);
+    s.set_step("view.spacetime_copies", 5);
+    s.set_step("view.ds_texture_x", 8);
+    s.set_step("view.ds_texture_y", 8);
+    s.set_step("view.ds_texture_alpha", 16);
+    s.set_step("view.ghost_color", 0x10101000);
+    for (const char* key : {"particles.crash_rapidity", "particles.crash_life", "particles.fuel_rapidity",
+                            "particles.fuel_life", "ads.missile_rapidity", "ds.missile_rapidity", "ads.rock_rapidity"})
+        s.set_step(key, 0.1);
+    for (const char* game : {"ads", "ds"})
+        for (const char* kind : {"max", "tank"}) {
+            std::string prefix = std::string(game) + "." + kind + "_";
+            s.set_step(prefix + "hp", 1);
+            s.set_step(prefix + "ammo", 1);
+            s.set_step(prefix + "fuel", tau);
+            s.set_step(prefix + "oxygen", tau);
+        }
+}
+
 }  // namespace
 
 void define_game_settings(settings& s)
@@ -111,6 +138,7 @@ void define_game_settings(settings& s)
     define_view(s);
     define_particles(s);
     define_shell(s);
+    define_steps(s);
 }
 
 }  // namespace shell

@@ -40,16 +40,16 @@ void name_picker::accept()
     if (accepted_.size() == max_length_) done_ = !name().empty();
 }
 
-void name_picker::press(picker_key key)
+void name_picker::press(menu_key key)
 {
     if (done_) return;
     switch (key) {
-    case picker_key::up: choice_ = (choice_ + 1) % glyph_count(); break;
-    case picker_key::down: choice_ = (choice_ + glyph_count() - 1) % glyph_count(); break;
-    case picker_key::ok:
-    case picker_key::right: accept(); break;
-    case picker_key::left:
-    case picker_key::back:
+    case menu_key::up: choice_ = (choice_ + 1) % glyph_count(); break;
+    case menu_key::down: choice_ = (choice_ + glyph_count() - 1) % glyph_count(); break;
+    case menu_key::ok:
+    case menu_key::right: accept(); break;
+    case menu_key::left:
+    case menu_key::back:
         if (!accepted_.empty()) {
             choice_ = alphabet.find(accepted_.back());
             accepted_.pop_back();

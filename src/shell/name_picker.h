@@ -8,9 +8,9 @@
 #include <string>
 #include <string_view>
 
-namespace shell {
+#include "shell/menu_input.h"
 
-enum class picker_key { up, down, left, right, ok, back };
+namespace shell {
 
 class name_picker {
 public:
@@ -21,7 +21,7 @@ public:
 
     explicit name_picker(std::size_t max_length = 8);
 
-    void press(picker_key key);
+    void press(menu_key key);
 
     bool done() const { return done_; }
     // The name so far (the accepted letters, trailing spaces removed).

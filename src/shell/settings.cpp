@@ -117,6 +117,26 @@ std::string parse_value(const setting_def& def, std::string_view text, double& o
     return {};
 }
 
+double menu_step(const setting_def& def)
+{
+    if (def.step > 0) return def.step;
+    return def.type == setting_type::real ? (def.max - def.min) / 50 : 1;
+}
+
+void settings::set_step(std::string_view key, double step)
+{
+    std::size_t i = index(key);
+    assert(i < defs_.size());
+    if (i < defs_.size()) defs_[i].step = step;
+}
+
+void settings::set_value(std::string_view key, double v)
+{
+    std::size_t i = index(key);
+    assert(i < defs_.size());
+    if (i < defs_.size()) values_[i] = std::clamp(v, defs_[i].min, defs_[i].max);
+}
+
 void settings::add(setting_def def)
 {
     assert(def.key.find('.') != std::string::npos && !find(def.key));

@@ -28,7 +28,12 @@ struct setting_def {
     double min = 0, max = 0;           // inclusive; for a choice 0..choices-1
     std::vector<std::string> choices;  // names of a choice's values
     std::string help;
+    double step = 0;  // a menu's increment; 0: automatic (see menu_step)
 };
+
+// The increment of one left/right press in the settings menu: the defined
+// step, else 1 for integers and a fiftieth of the range for reals.
+double menu_step(const setting_def& def);
 
 class settings {
 public:
@@ -38,6 +43,9 @@ public:
     void define_bool(std::string key, bool def, setting_scope scope, std::string help);
     void define_choice(std::string key, std::vector<std::string> choices, std::size_t def, setting_scope scope,
                        std::string help);
+
+    // Sets the menu increment of a defined key.
+    void set_step(std::string_view key, double step);
 
     // nullptr for an unknown key.
     const setting_def* find(std::string_view key) const;
@@ -56,6 +64,9 @@ public:
     std::string set(std::string_view key, std::string_view text);
     void reset(std::string_view key);
     void reset_all();
+
+    // Sets a value directly (clamped to the range); for the settings menu.
+    void set_value(std::string_view key, double v);
 
     std::string text(std::string_view key) const;  // canonical form of the value
     bool is_default(std::string_view key) const;
