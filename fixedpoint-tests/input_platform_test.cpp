@@ -121,6 +121,13 @@ TEST(InputPlatform, OpenPollCloseWithNoDevices)
         input::tick_input in = platform::input_poll(0);
         EXPECT_FALSE(in.hold);
         EXPECT_EQ(in.player[0].buttons, 0u);
+        const std::uint8_t space_then_up[] = {' ', 0x1b, '[', 'A'};
+        platform::input_terminal_bytes(space_then_up, sizeof space_then_up, 1'000'000);
+        in = platform::input_poll(2'000'000);
+        EXPECT_EQ(in.player[0].buttons, input::bit(input::action::fire) | input::bit(input::action::thrust_up) |
+                                            input::bit(input::action::menu_up));
+        in = platform::input_poll(900'000'000);  // no repeats came: released
+        EXPECT_EQ(in.player[0].buttons, 0u);
         platform::input_close();
     });
     EXPECT_EQ(log.find("cannot read"), std::string::npos) << log;

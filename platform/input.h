@@ -29,6 +29,12 @@ bool input_open(const input_options& options, std::FILE* log);
 // clock.
 input::tick_input input_poll(std::int64_t now_ns);
 
+// Called by the terminal display backend, which owns the terminal's raw
+// mode, with the bytes it read from the terminal since the last tick (before
+// input_poll). They become key presses mapped by [keys], for player 1;
+// Ctrl-C becomes quit.
+void input_terminal_bytes(const std::uint8_t* bytes, std::size_t size, std::int64_t now_ns);
+
 // Called once on exit (also on the fatal path): releases grabs, GPIO lines
 // and USB interfaces, closes devices.
 void input_close();

@@ -32,6 +32,7 @@ struct input_context {
 // Hub source numbers for digital_actions().
 inline constexpr int keyboard_source = 0;
 inline constexpr int gpio_source = 1;
+inline constexpr int terminal_source = 2;
 
 // Hub pad ids: backend in the top byte, a counter below.
 std::uint32_t next_pad_id(std::uint8_t backend);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "input.h"
+#include "input/term_keys.h"
 #include "input_backends.h"
 
 namespace platform {
@@ -18,6 +19,8 @@ namespace {
 std::unique_ptr<input_context> context;
 std::unique_ptr<input::hub> the_hub;
 std::uint32_t pad_counter = 0;
+std::unique_ptr<input::term_decoder> terminal;
+std::int64_t terminal_now_ns = 0;
 
 std::string config_dir(const input_options& o)
 {
@@ -98,7 +101,20 @@ input::tick_input input_poll(std::int64_t now_ns)
         hid_poll(*context, now_ns);
         usb_poll(*context, now_ns);
     }
+    if (terminal) {
+        std::uint32_t held = input::actions_from_keys(terminal->held(now_ns), context->config.map);
+        std::uint32_t pressed = input::actions_from_keys(terminal->take_pressed(), context->config.map);
+        if (terminal->interrupted()) held |= input::bit(input::action::quit);
+        the_hub->digital_actions(terminal_source, held, pressed);
+    }
     return the_hub->take();
+}
+
+void input_terminal_bytes(const std::uint8_t* bytes, std::size_t size, std::int64_t now_ns)
+{
+    if (!terminal) terminal = std::make_unique<input::term_decoder>();
+    terminal->feed(std::span<const std::uint8_t>(bytes, size), now_ns);
+    terminal_now_ns = now_ns;
 }
 
 void input_close()
@@ -110,6 +126,7 @@ void input_close()
     evdev_close();
     context.reset();
     the_hub.reset();
+    terminal.reset();
 }
 
 int list_inputs(std::FILE* out, const input_options& options)

@@ -14,13 +14,14 @@
 #include "input/hid_descriptor.h"
 #include "input/hid_pads.h"
 #include "input/ini.h"
+#include "input/term_keys.h"
 
 namespace input {
 
 namespace {
 
 constexpr const char* names[] = {"hid_descriptor", "hid_report", "hid_generic", "evdev_stream",
-                                 "gamecontrollerdb", "config_ini", "debounce"};
+                                 "gamecontrollerdb", "config_ini", "debounce", "term_keys"};
 
 void check(bool ok)
 {
@@ -174,6 +175,24 @@ bool run_debounce(std::span<const std::uint8_t> b)
     return b.size() >= 2;
 }
 
+// Feeds reads split at 0xff bytes 10 ms apart; a key seen must be held
+// right after and released once the hold time has passed.
+bool run_term(std::span<const std::uint8_t> b)
+{
+    term_decoder d;
+    std::int64_t t = 0;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= b.size(); ++i) {
+        if (i < b.size() && b[i] != 0xff) continue;
+        d.feed(b.subspan(start, i - start), t);
+        check((d.take_pressed() & ~d.held(t)).none());
+        t += 10'000'000;
+        start = i + 1;
+    }
+    check(d.held(t + 1'000'000'000).none());
+    return d.unknown() == 0 && d.held(t - 10'000'000).any();
+}
+
 }  // namespace
 
 bool fuzz_one(fuzz_parser p, const std::uint8_t* data, std::size_t size)
@@ -187,6 +206,7 @@ bool fuzz_one(fuzz_parser p, const std::uint8_t* data, std::size_t size)
     case fuzz_parser::gamecontrollerdb: return run_db(b);
     case fuzz_parser::config_ini: return run_config(b);
     case fuzz_parser::debounce: return run_debounce(b);
+    case fuzz_parser::term_keys: return run_term(b);
     case fuzz_parser::count: break;
     }
     return false;

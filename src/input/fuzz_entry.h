@@ -16,6 +16,7 @@ enum class fuzz_parser : std::uint8_t {
     gamecontrollerdb,  // text
     config_ini,        // text: [input] [keys] [pad] [gpio]
     debounce,          // pairs (gap in 0.1 ms, level)
+    term_keys,         // terminal bytes, split into reads at 0xff bytes
     count
 };
 

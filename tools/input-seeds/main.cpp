@@ -69,5 +69,7 @@ int main(int argc, char** argv)
     ok &= write(dir, "config_ini", "keys_only", text("[keys]\nfire = space\nquit = f10, esc\n"));
     ok &= write(dir, "debounce", "bouncing_press", iv::bytes{0, 1, 2, 0, 2, 1, 3, 0, 1, 1, 200, 0, 2, 1, 2, 0});
     ok &= write(dir, "debounce", "slow_taps", iv::bytes{10, 1, 100, 0, 100, 1, 100, 0});
+    ok &= write(dir, "term_keys", "arrows_and_space", text("\x1b[A\x1b[A \x1bOD\xff\x1b[21~q"));
+    ok &= write(dir, "term_keys", "split_sequence", text("w\x1b[\xff" "1;5C\r\x1b"));
     return ok ? 0 : 1;
 }

@@ -1,0 +1,49 @@
+// Keys from a terminal in raw mode (the terminal display mode): the byte
+// stream of plain characters and escape sequences decoded into the same
+// evdev key codes the action map uses. A terminal reports presses only, and
+// repeats while a key is held, so a key counts as held until its repeats
+// stop.
+#pragma once
+
+#include <bitset>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "input/evdev_codes.h"
+
+namespace input {
+
+class term_decoder {
+public:
+    // Decodes bytes read at time now_ns. An ESC with nothing after it in
+    // the same read is the Escape key; a sequence cut by the end of a read
+    // continues with the next one. Ctrl-C sets interrupted().
+    void feed(std::span<const std::uint8_t> bytes, std::int64_t now_ns);
+
+    // Keys held at now_ns: seen within the hold time (600 ms after a first
+    // press, to bridge the terminal's autorepeat delay; 120 ms once it
+    // repeats).
+    std::bitset<ev::key_count> held(std::int64_t now_ns) const;
+    // Keys pressed since the last call.
+    std::bitset<ev::key_count> take_pressed();
+    bool interrupted() const { return interrupted_; }
+    // Bytes that were not a key this decoder knows (logged by the caller).
+    std::uint64_t unknown() const { return unknown_; }
+
+private:
+    void press(int code, std::int64_t now_ns);
+    std::size_t sequence(std::span<const std::uint8_t> b, std::int64_t now_ns);
+
+    struct seen {
+        std::int64_t last = INT64_MIN;
+        bool repeating = false;
+    };
+    std::vector<seen> keys_ = std::vector<seen>(ev::key_count);
+    std::bitset<ev::key_count> pressed_;
+    std::vector<std::uint8_t> partial_;
+    bool interrupted_ = false;
+    std::uint64_t unknown_ = 0;
+};
+
+}  // namespace input
