@@ -103,7 +103,9 @@ void add_node(input_context& c, const std::string& path)
     if (fd < 0) return;  // no permission yet (udev may still be setting it) or gone
     auto n = std::make_unique<node>();
     n->path = path;
-    if (!query(fd, *n) || n->kind == input::device_class::ignored) {
+    // With `--input hid` the pads are read as raw HID; evdev keeps keyboards.
+    bool ok = query(fd, *n);
+    if (!ok || n->kind == input::device_class::ignored || (c.hid_only && n->kind == input::device_class::gamepad)) {
         close(fd);
         return;
     }

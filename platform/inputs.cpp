@@ -61,6 +61,9 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
     if (read_file(db, text) > 0) c.db.add_text(text, db, errors);
     if (const char* env = std::getenv("SDL_GAMECONTROLLERCONFIG")) c.db.add_text(env, "SDL_GAMECONTROLLERCONFIG", errors);
     for (const std::string& e : errors) std::fprintf(log, "input: %s\n", e.c_str());
+    // [input] hid narrows what the command line allows.
+    if (c.config.hid == input::input_config::hid_mode::off) c.use_hid = false;
+    if (c.config.hid == input::input_config::hid_mode::only) c.hid_only = c.use_hid;
     return true;
 }
 
