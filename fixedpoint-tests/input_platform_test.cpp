@@ -111,9 +111,15 @@ TEST(InputPlatform, ListInputsNamesEverySourceAndThePinMap)
     std::filesystem::remove_all(dir);
 }
 
-TEST(InputPlatform, OpenPollCloseWithNoDevices)
+TEST(InputPlatform, OpenPollCloseWithoutGrabbing)
 {
-    std::filesystem::path dir = temp_dir("-empty");
+    // No grab and no HID: on a desktop with devices this must not take the
+    // keyboard away from whoever runs the tests.
+    std::filesystem::path dir = temp_dir("-nograb");
+    {
+        std::ofstream ini(dir / "relhell.ini");
+        ini << "[input]\ngrab = no\nhid = off\n";
+    }
     platform::input_options options;
     options.config_dir = dir.string();
     std::string log = captured([&](std::FILE* f) {
