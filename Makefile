@@ -114,7 +114,7 @@ ifeq ($(GPIOD_V2),yes)
 $(BUILD)/obj/platform/gpiod.o: CPPFLAGS += -DRH_GPIOD_V2
 endif
 
-.PHONY: fuzz fuzz-run input-seeds
+.PHONY: fuzz fuzz-run input-seeds input-headers
 FUZZ_CXX     ?= clang++-14
 FUZZ_SECONDS ?= 60
 fuzz_names   := $(patsubst fixedpoint-tests/fuzz/%.cpp,%,$(wildcard fixedpoint-tests/fuzz/*.cpp))
@@ -146,3 +146,9 @@ $(BUILD)/input-seeds: $(call obj,tools/input-seeds/main.cpp)
 
 $(BUILD)/obj/tools/input-seeds/main.o: CPPFLAGS += -Ifixedpoint-tests
 $(BUILD)/obj/fixedpoint-tests/input_platform_test.o: CPPFLAGS += -Iplatform
+
+# Each input header compiles on its own.
+input-headers:
+	@for h in src/input/*.h; do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
+	done; echo "input headers: each compiles alone"
