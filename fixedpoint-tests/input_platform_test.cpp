@@ -111,15 +111,28 @@ TEST(InputPlatform, ListInputsNamesEverySourceAndThePinMap)
     std::filesystem::remove_all(dir);
 }
 
-TEST(InputPlatform, OpenPollCloseWithNoDevices)
+TEST(InputPlatform, OpenPollCloseWithoutGrabbing)
 {
-    std::filesystem::path dir = temp_dir("-empty");
+    // No grab and no HID: on a desktop with devices this must not take the
+    // keyboard away from whoever runs the tests.
+    std::filesystem::path dir = temp_dir("-nograb");
+    {
+        std::ofstream ini(dir / "relhell.ini");
+        ini << "[input]\ngrab = no\nhid = off\n";
+    }
     platform::input_options options;
     options.config_dir = dir.string();
     std::string log = captured([&](std::FILE* f) {
         ASSERT_TRUE(platform::input_open(options, f));
         input::tick_input in = platform::input_poll(0);
         EXPECT_FALSE(in.hold);
+        EXPECT_EQ(in.player[0].buttons, 0u);
+        const std::uint8_t space_then_up[] = {' ', 0x1b, '[', 'A'};
+        platform::input_terminal_bytes(space_then_up, sizeof space_then_up, 1'000'000);
+        in = platform::input_poll(2'000'000);
+        EXPECT_EQ(in.player[0].buttons, input::bit(input::action::fire) | input::bit(input::action::thrust_up) |
+                                            input::bit(input::action::menu_up));
+        in = platform::input_poll(900'000'000);  // no repeats came: released
         EXPECT_EQ(in.player[0].buttons, 0u);
         platform::input_close();
     });
