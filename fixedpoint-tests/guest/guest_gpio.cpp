@@ -24,11 +24,16 @@ constexpr const char* chip_label = "rh-buttons";
 const std::vector<std::string> line_names = {"P1_BUTTON_A", "P1_BUTTON_B", "P1_START", "LAMP_A"};
 constexpr int button_a = 0, button_b = 1, lamp = 3;
 
-// Edge events of a libgpiod line until none arrives for timeout_ms: 1 rising, 0 falling.
-std::vector<int> v1_edges(gpiod_line* line, int timeout_ms) {
+// Guest time is host time under TCG, so a busy host stretches everything: wait up to 3 s for
+// the edges a test expects, then 400 ms more for any extra one that must not be there.
+constexpr int settle_ms = 3000, extra_ms = 400;
+
+// Edge events of a libgpiod line, 1 rising, 0 falling (-1: timestamp went backwards).
+std::vector<int> v1_edges(gpiod_line* line, std::size_t expected) {
     std::vector<int> out;
     timespec last{0, 0};
     for (;;) {
+        const int timeout_ms = out.size() < expected ? settle_ms : extra_ms;
         const timespec wait{timeout_ms / 1000, (timeout_ms % 1000) * 1000000L};
         if (gpiod_line_event_wait(line, &wait) != 1) return out;
         gpiod_line_event ev{};
@@ -72,12 +77,12 @@ void test_v1_edges(guest::gpio_sim_chip& sim) {
         sim.pull(button_a, true);
         sim.pull(button_a, false);
     }
-    const auto presses = v1_edges(line, 300);
+    const auto presses = v1_edges(line, 6);
     check(edges_text(presses) == "RFRFRF", "gpio.v1-press-release", "edges " + edges_text(presses));
     // A contact bouncing on press and on release: every edge is delivered, in order, and the
     // last one is the release, so a debouncer above it cannot lose the release.
     for (const bool level : {true, false, true, false, true, false, true, false, true, false}) sim.pull(button_a, level);
-    const auto bounced = v1_edges(line, 300);
+    const auto bounced = v1_edges(line, 10);
     check(edges_text(bounced) == "RFRFRFRFRF", "gpio.v1-bounce-every-edge", "edges " + edges_text(bounced));
     check(gpiod_line_get_value(line) == 0, "gpio.v1-released-level", "line not low after the release");
     gpiod_line_release(line);
@@ -102,10 +107,10 @@ int v2_debounced_line(const std::string& chip_path, int offset, unsigned period_
     return r == 0 ? req.fd : -1;
 }
 
-std::string v2_edges(int fd, int timeout_ms) {
+std::string v2_edges(int fd, std::size_t expected) {
     std::string out;
     pollfd p{fd, POLLIN, 0};
-    while (poll(&p, 1, timeout_ms) == 1) {
+    while (poll(&p, 1, out.size() < expected ? settle_ms : extra_ms) == 1) {
         gpio_v2_line_event ev{};
         if (read(fd, &ev, sizeof ev) != static_cast<ssize_t>(sizeof ev)) break;
         out += ev.id == GPIO_V2_LINE_EVENT_RISING_EDGE ? 'R' : 'F';
@@ -113,15 +118,16 @@ std::string v2_edges(int fd, int timeout_ms) {
     return out.empty() ? "none" : out;
 }
 
-// With a 50 ms debounce period, a burst of toggles a few hundred microseconds apart that
-// settles high is one press, and one settling low is one release.
+// With a 200 ms debounce period (long, so that a host pausing the guest mid-burst does not
+// split it), a burst of toggles microseconds apart that settles high is one press, and one
+// settling low is one release. extra_ms must exceed the period to see a second edge.
 void test_v2_debounce(guest::gpio_sim_chip& sim) {
-    const int fd = v2_debounced_line(sim.device_path(), button_b, 50000);
+    const int fd = v2_debounced_line(sim.device_path(), button_b, 200000);
     if (!check(fd >= 0, "gpio.v2-debounce-request", guest::errno_text("GPIO_V2_GET_LINE_IOCTL"))) return;
     for (const bool level : {true, false, true, false, true}) sim.pull(button_b, level);
-    const std::string press = v2_edges(fd, 300);
+    const std::string press = v2_edges(fd, 1);
     for (const bool level : {false, true, false, true, false}) sim.pull(button_b, level);
-    const std::string release = v2_edges(fd, 300);
+    const std::string release = v2_edges(fd, 1);
     check(press == "R" && release == "F", "gpio.v2-debounced-press-release", "press " + press + ", release " + release);
     close(fd);
 }

@@ -262,9 +262,9 @@ void test_pad(const pad_spec& spec) {
     check(h != nullptr, t + "hidapi-open", "hid_open_path failed");
 
     check(dev.send(spec.report), t + "send", guest::errno_text("UHID_INPUT2"));
-    check(read_raw(raw, 1000) == spec.report, t + "hidraw-report", "hidraw did not return the report as sent");
+    check(read_raw(raw, 3000) == spec.report, t + "hidraw-report", "hidraw did not return the report as sent");
     if (ev >= 0) {
-        const auto frame = guest::read_frame(ev);
+        const auto frame = guest::read_frame(ev, 3000);
         check(guest::has_event(frame, EV_ABS, spec.axis, spec.axis_value) &&
                   guest::has_event(frame, EV_KEY, spec.button, 1),
               t + "evdev-report", "axis/button of the report not seen on " + node);
@@ -272,7 +272,7 @@ void test_pad(const pad_spec& spec) {
     }
     if (h) {
         bytes got(256);
-        const int n = hid_read_timeout(h, got.data(), got.size(), 1000);
+        const int n = hid_read_timeout(h, got.data(), got.size(), 3000);
         got.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
         check(got == spec.report, t + "hidapi-report", "hid_read_timeout returned " + std::to_string(n) + " bytes");
         hid_close(h);

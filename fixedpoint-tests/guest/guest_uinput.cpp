@@ -131,8 +131,9 @@ void test_keyboard(device& kb) {
           "uinput.keyboard-events", "KEY_A press/release not read back from " + kb.node);
 }
 
-// Bytes the VT's line discipline received within 300 ms of typing "a" + Enter on kb.
-std::string typed_on_vt(device& kb) {
+// Bytes the VT's line discipline received after typing "a" + Enter on kb: waiting up to
+// wait_ms for the line to complete (a busy host slows the guest's keyboard work queue).
+std::string typed_on_vt(device& kb, int wait_ms) {
     const int tty = open(guest::test_vt, O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
     if (tty < 0) return "<cannot open VT>";
     tcflush(tty, TCIFLUSH);
@@ -142,7 +143,7 @@ std::string typed_on_vt(device& kb) {
     std::string got;
     pollfd p{tty, POLLIN, 0};
     char buf[64];
-    while (poll(&p, 1, 300) == 1) {
+    while (got.find('\n') == std::string::npos && poll(&p, 1, wait_ms) == 1) {
         const ssize_t n = read(tty, buf, sizeof buf);
         if (n <= 0) break;
         got.append(buf, static_cast<std::size_t>(n));
@@ -156,17 +157,17 @@ std::string typed_on_vt(device& kb) {
 // A game keeps keys away from the VT's shell by EVIOCGRAB on its devices or K_OFF on the VT;
 // without either the keys land on the VT. All three cases are checked on the real kernel.
 void test_key_leaks(device& kb) {
-    const std::string free_typing = typed_on_vt(kb);
+    const std::string free_typing = typed_on_vt(kb, 3000);
     check(free_typing == "a\n", "uinput.keys-reach-vt-without-grab", "VT got '" + free_typing + "'");
     if (check(ioctl(kb.events, EVIOCGRAB, 1) == 0, "uinput.grab", guest::errno_text("EVIOCGRAB"))) {
-        const std::string grabbed = typed_on_vt(kb);
+        const std::string grabbed = typed_on_vt(kb, 1000);
         check(grabbed.empty(), "uinput.no-leak-with-grab", "VT got '" + grabbed + "'");
         ioctl(kb.events, EVIOCGRAB, 0);
     }
     const int tty = open(guest::test_vt, O_RDWR | O_NOCTTY | O_CLOEXEC);
     int mode = 0;
     if (tty >= 0 && ioctl(tty, KDGKBMODE, &mode) == 0 && ioctl(tty, KDSKBMODE, K_OFF) == 0) {
-        const std::string off = typed_on_vt(kb);
+        const std::string off = typed_on_vt(kb, 1000);
         check(off.empty(), "uinput.no-leak-with-k-off", "VT got '" + off + "'");
         ioctl(tty, KDSKBMODE, mode);
     } else {

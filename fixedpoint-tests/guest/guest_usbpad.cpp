@@ -114,7 +114,7 @@ void test_report(const std::string& hidraw) {
     }
     check(sent, "usbpad.gadget-send", guest::errno_text("/dev/hidg0"));
     bytes got(64);
-    const int n = hid_read_timeout(h, got.data(), got.size(), 2000);
+    const int n = hid_read_timeout(h, got.data(), got.size(), 3000);
     got.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
     check(got == report, "usbpad.hidapi-report", "hid_read_timeout returned " + std::to_string(n) + " bytes");
     if (g >= 0) close(g);

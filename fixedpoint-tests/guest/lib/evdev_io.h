@@ -14,7 +14,7 @@ namespace guest {
 std::string event_node_in(const std::string& sys_dir);
 
 // Events read from fd until an EV_SYN/SYN_REPORT, or timeout_ms without one.
-std::vector<input_event> read_frame(int fd, int timeout_ms = 1000);
+std::vector<input_event> read_frame(int fd, int timeout_ms = 3000);
 
 // True when events holds (type, code, value), in any position.
 bool has_event(const std::vector<input_event>& events, int type, int code, int value);
