@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <fstream>
 
 #include "../platform/rawdump.h"
@@ -13,7 +14,12 @@ namespace {
 
 using render::pixel_format;
 
-std::string temp_path(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
+// Unique per run, so parallel runs (plain and sanitised) never share files.
+std::string temp_path(const char* name)
+{
+    static const std::string tag = std::to_string(std::random_device{}());
+    return (std::filesystem::temp_directory_path() / ("rh-" + tag + "-" + name)).string();
+}
 
 render::canvas gradient(int w, int h)
 {

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <random>
 #include <vector>
 
 #include "../platform/font_file.h"
@@ -137,7 +138,9 @@ TEST(RenderFont, Psf1IsReadToo)
 
 TEST(RenderFont, FontFilesLoadGzippedAndFallBackWhenMalformed)
 {
-    const auto dir = std::filesystem::temp_directory_path();
+    // A directory of this run only, so parallel runs never share files.
+    const auto dir = std::filesystem::temp_directory_path() / ("rh-fonts-" + std::to_string(std::random_device{}()));
+    std::filesystem::create_directories(dir);
     const std::string good = (dir / "render_font_good.psf.gz").string();
     const bytes psf = make_psf2(4);
     gzFile gz = gzopen(good.c_str(), "wb");
@@ -161,8 +164,7 @@ TEST(RenderFont, FontFilesLoadGzippedAndFallBackWhenMalformed)
 
     f = platform::load_font((dir / "render_font_missing.psf").string(), error);
     EXPECT_NE(error.find("cannot open"), std::string::npos);
-    std::remove(good.c_str());
-    std::remove(bad.c_str());
+    std::filesystem::remove_all(dir);
 }
 
 // Each set bit of the glyph becomes a scale x scale block of the colour and

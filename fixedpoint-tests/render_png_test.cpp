@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <random>
 #include <fstream>
 #include <string>
 
@@ -10,7 +11,12 @@
 
 namespace {
 
-std::string temp_path(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
+// Unique per run, so parallel runs (plain and sanitised) never share files.
+std::string temp_path(const char* name)
+{
+    static const std::string tag = std::to_string(std::random_device{}());
+    return (std::filesystem::temp_directory_path() / ("rh-" + tag + "-" + name)).string();
+}
 
 TEST(RenderPng, RoundTripIsExactWithStride)
 {
