@@ -243,6 +243,15 @@ void painter::arc(point centre, fixed radius, double from, double to, fixed widt
         return;
     raster_.reset(target_.width, target_.height);
     const bool whole = to - from >= two_pi;
+    // Only the angles modulo 2pi matter: start in [0, 2pi).
+    if (whole) {
+        from = 0;
+        to = two_pi;
+    } else {
+        const double turns = std::floor(from / two_pi) * two_pi;
+        from -= turns;
+        to -= turns;
+    }
     std::vector<interval> pieces;
     std::vector<interval> arcs;
     if (near_canvas(target_, cx, cy, r + h) || !visible_arcs(cx, cy, r, grown(target_, h + 2), arcs)) {
