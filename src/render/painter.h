@@ -60,7 +60,6 @@ public:
 
 private:
     void add_capsule(point a, point b, double radius);
-    void add_points_as_contour();
 
     image_view target_;
     rasterizer raster_;

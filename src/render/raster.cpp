@@ -104,6 +104,8 @@ void rasterizer::add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, 
         walk_line(x0, y0, x1, y1, sign);
 }
 
+namespace {
+
 // An exact floor((num + k * step) / den) for k = 0, 1, 2..., den > 0,
 // advanced by additions only.
 struct stepper {
@@ -127,6 +129,8 @@ struct stepper {
         }
     }
 };
+
+}  // namespace
 
 // Walks a top-to-bottom edge (16.16, inside the canvas) through the pixel
 // cells it crosses, in order. The crossings with row boundaries (x at each

@@ -1,6 +1,8 @@
 // Bitmap text: glyph rows become runs of set bits, each blended as one span
 // per scaled row, clipped to the canvas.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "render/font.h"
 #include "render/painter.h"
@@ -32,28 +34,45 @@ char32_t decode(std::string_view s, std::size_t& i)
     return v;
 }
 
+// The bits of one glyph row, leftmost pixel in the top bit (fonts are at
+// most 64 pixels wide, see font.cpp).
+std::uint64_t row_bits(const std::uint8_t* bits, int bytes)
+{
+    std::uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i)
+        v |= std::uint64_t{bits[i]} << (56 - 8 * i);
+    return v;
+}
+
 void draw_glyph(painter& p, const font& f, int glyph, int x, int y, colour c, int scale)
 {
     const image_view& t = p.target();
     const std::uint8_t* bits = f.glyph(glyph);
     const int w = f.width(), stride = f.row_bytes();
+    const bool opaque = c.alpha == 255;
     for (int row = 0; row < f.height(); ++row, bits += stride) {
         const int top = std::max(y + row * scale, 0), bottom = std::min(y + (row + 1) * scale, t.height);
-        if (top >= bottom)
+        std::uint64_t v = row_bits(bits, stride);
+        if (top >= bottom || v == 0)
             continue;
-        for (int col = 0; col < w;) {
-            if (!(bits[col >> 3] & (0x80 >> (col & 7)))) {
-                ++col;
-                continue;
-            }
-            int end = col + 1;
-            while (end < w && (bits[end >> 3] & (0x80 >> (end & 7))))
-                ++end;
-            const int left = std::max(x + col * scale, 0), right = std::min(x + end * scale, t.width);
-            if (left < right)
-                for (int yy = top; yy < bottom; ++yy)
-                    p.blend_run(left, yy, right - left, c);
+        // Runs of set bits, found by counting leading zeros and ones.
+        int col = 0;
+        while (v != 0 && col < w) {
+            const int skip = std::countl_zero(v);
+            v <<= skip;
+            const int len = std::countl_one(v);
+            v = len < 64 ? v << len : 0;
+            const int start = col + skip, end = std::min(start + len, w);
             col = end;
+            const int left = std::max(x + start * scale, 0), right = std::min(x + end * scale, t.width);
+            if (left >= right)
+                continue;
+            for (int yy = top; yy < bottom; ++yy) {
+                if (opaque)
+                    std::fill(t.row(yy) + left, t.row(yy) + right, c.rgb & 0xffffffu);
+                else
+                    p.blend_run(left, yy, right - left, c);
+            }
         }
     }
 }
