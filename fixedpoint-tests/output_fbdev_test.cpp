@@ -380,3 +380,22 @@ TEST(OutputFbdev, ReadbackEqualsTheHeadlessRawDumpOfTheSameScene)
 }
 
 }  // namespace
+
+namespace {
+
+TEST(OutputFbdev, MissingVsyncIoctlMeansTimerAndTheBannerSaysWhy)
+{
+    // A plain file answers FBIO_WAITFORVSYNC with ENOTTY, as drivers
+    // without vsync do: the sink paces by timer and says so from the start.
+    platform::fb_geometry g = geometry(32, {16, 8}, {8, 8}, {0, 8});
+    fb_file file(g.smem_len);
+    platform::fb_options o = quiet_options();
+    o.vsync = true;
+    auto sink = open_on(file, g, o);
+    ASSERT_NE(sink, nullptr);
+    EXPECT_TRUE(sink->paced());
+    std::string want = std::string("vsync timer (FBIO_WAITFORVSYNC: ") + std::strerror(ENOTTY) + ") 60.00 Hz";
+    EXPECT_NE(sink->banner().find(want), std::string::npos) << sink->banner();
+}
+
+}  // namespace

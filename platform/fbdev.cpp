@@ -114,6 +114,9 @@ public:
                     return ioctl(fd, FBIO_WAITFORVSYNC, &crtc) == 0 ? 0 : errno;
                 },
                 o.vsync_timeout_ns);
+        // One wait now, so the banner says what pacing the frames will get.
+        if (vsync_ != nullptr && !vsync_->wait())
+            use_timer(false);
     }
 
     ~fb_sink() override
@@ -145,9 +148,9 @@ public:
 
     std::string banner() const override
     {
-        std::string vsync = !o_.vsync                                 ? "off"
-                            : vsync_ != nullptr && vsync_->enabled() ? "FBIO_WAITFORVSYNC"
-                                                                     : "timer";
+        std::string vsync = !o_.vsync                ? "timer (--no-vsync)"
+                            : vsync_->enabled() ? "FBIO_WAITFORVSYNC"
+                                                : "timer (FBIO_WAITFORVSYNC: " + vsync_->reason() + ")";
         char period[32];
         std::snprintf(period, sizeof period, "%.2f Hz", 1e9 / static_cast<double>(timer_.period_ns()));
         return "fb " + o_.device + " (" + g_.id + "): " + std::to_string(g_.xres) + "x" + std::to_string(g_.yres) +
@@ -223,14 +226,21 @@ private:
         if (vsync_ != nullptr && vsync_->enabled()) {
             if (vsync_->wait())
                 return;
-            // Fall back to a timer at the period seen while vsync worked.
-            std::int64_t seen = vsync_->measured_period_ns();
-            if (seen > 2'000'000 && seen < 100'000'000)
-                timer_ = frame_timer(seen);
-            std::fprintf(stderr, "relhell: fb: FBIO_WAITFORVSYNC on %s: %s; frame timer at %.2f Hz instead\n",
-                         o_.device.c_str(), vsync_->reason().c_str(), 1e9 / static_cast<double>(timer_.period_ns()));
+            use_timer(true);
         }
         timer_.wait();
+    }
+
+    // Falls back to a timer at the period seen while vsync worked (else the
+    // period of the mode's timings, already set).
+    void use_timer(bool say)
+    {
+        std::int64_t seen = vsync_->measured_period_ns();
+        if (seen > 2'000'000 && seen < 100'000'000)
+            timer_ = frame_timer(seen);
+        if (say)
+            std::fprintf(stderr, "relhell: fb: FBIO_WAITFORVSYNC on %s: %s; frame timer at %.2f Hz instead\n",
+                         o_.device.c_str(), vsync_->reason().c_str(), 1e9 / static_cast<double>(timer_.period_ns()));
     }
 
     int fd_;
