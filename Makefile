@@ -116,6 +116,15 @@ $(BUILD)/fbdump2png: $(call obj,$(fbdump2png_src)) $(platform_lib) $(core_lib)
 # The pixel loops (fills, blends, format conversion, cell sweeps) are written
 # to be vectorised; -O3 turns that on for these files only.
 $(BUILD)/obj/src/render/painter.o $(BUILD)/obj/src/render/convert.o $(BUILD)/obj/src/render/raster.o: CXXFLAGS += -O3
+# Each public header of the renderer compiles on its own.
+render_headers := $(wildcard src/render/*.h)
+$(BUILD)/render-headers.stamp: $(render_headers)
+	@mkdir -p $(@D)
+	@for h in $(render_headers); do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
+	done
+	@touch $@
+tests: $(BUILD)/render-headers.stamp
 
 # --- output ---
 # DRM/KMS dumb buffers (platform/drm.cpp) through libdrm.
@@ -135,3 +144,12 @@ install-restore-console: $(BUILD)/relhell-restore-console
 output-guest: $(BUILD)/rh-kdmode $(BUILD)/relhell $(BUILD)/relhell-restore-console
 $(BUILD)/rh-kdmode: $(call obj,tools/output-guest/rh-kdmode.cpp)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+# Each public header of src/host, src/term and src/demo compiles on its own.
+output_headers := $(wildcard src/host/*.h src/term/*.h src/demo/*.h)
+$(BUILD)/output-headers.stamp: $(output_headers)
+	@mkdir -p $(@D)
+	@for h in $(output_headers); do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
+	done
+	@touch $@
+tests: $(BUILD)/output-headers.stamp
