@@ -116,6 +116,15 @@ $(BUILD)/fbdump2png: $(call obj,$(fbdump2png_src)) $(platform_lib) $(core_lib)
 # The pixel loops (fills, blends, format conversion, cell sweeps) are written
 # to be vectorised; -O3 turns that on for these files only.
 $(BUILD)/obj/src/render/painter.o $(BUILD)/obj/src/render/convert.o $(BUILD)/obj/src/render/raster.o: CXXFLAGS += -O3
+# Each public header of the renderer compiles on its own.
+render_headers := $(wildcard src/render/*.h)
+$(BUILD)/render-headers.stamp: $(render_headers)
+	@mkdir -p $(@D)
+	@for h in $(render_headers); do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
+	done
+	@touch $@
+tests: $(BUILD)/render-headers.stamp
 
 # --- output ---
 # DRM/KMS dumb buffers (platform/drm.cpp) through libdrm.
@@ -240,8 +249,11 @@ $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(gu
 # Each public header of the renderer compiles on its own.
 render_headers := $(wildcard src/render/*.h)
 $(BUILD)/render-headers.stamp: $(render_headers)
+# Each public header of src/host, src/term and src/demo compiles on its own.
+output_headers := $(wildcard src/host/*.h src/term/*.h src/demo/*.h)
+$(BUILD)/output-headers.stamp: $(output_headers)
 	@mkdir -p $(@D)
-	@for h in $(render_headers); do \
+	@for h in $(output_headers); do \
 	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
 	done
 	@touch $@
@@ -268,3 +280,4 @@ input-headers:
 	@for h in src/input/*.h; do \
 	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
 	done; echo "input headers: each compiles alone"
+tests: $(BUILD)/output-headers.stamp
