@@ -99,14 +99,38 @@ evdev_caps gamepad_caps()
     return c;
 }
 
+// Capabilities read from the input itself: 96 bytes of key bits, 8 of
+// axis bits, then per axis a byte that scales its range.
+constexpr std::size_t caps_bytes = 96 + 8 + 64;
+
+evdev_caps caps_from(std::span<const std::uint8_t> b)
+{
+    evdev_caps c;
+    for (int k = 0; k < ev::key_count; ++k) c.keys[k] = (b[k / 8] >> (k % 8)) & 1u;
+    for (int a = 0; a < ev::abs_count; ++a) {
+        c.abs[a] = (b[96 + a / 8] >> (a % 8)) & 1u;
+        int scale = b[104 + a];
+        c.ranges[a] = scale & 1 ? axis_range{-scale * 1000, scale * 1000, scale, scale} : axis_range{0, scale, 0, 0};
+    }
+    return c;
+}
+
+// [mode] then (mode bit 1) capabilities, then records; mode bit 0 picks
+// the 16-byte layout.
 bool run_evdev(std::span<const std::uint8_t> b)
 {
     if (b.empty()) return false;
     event_layout layout = b[0] & 1 ? event_layout::time32 : event_layout::time64;
+    bool own_caps = (b[0] & 2) && b.size() > caps_bytes;
+    evdev_caps caps = own_caps ? caps_from(b.subspan(1, caps_bytes)) : gamepad_caps();
+    b = b.subspan(own_caps ? 1 + caps_bytes : 1);
     std::vector<raw_event> events;
-    std::size_t used = decode_events(b.subspan(1), layout, events);
-    check(used <= b.size() - 1 && used % static_cast<std::size_t>(layout) == 0);
-    evdev_decoder d(gamepad_caps());
+    std::size_t used = decode_events(b, layout, events);
+    check(used <= b.size() && used % static_cast<std::size_t>(layout) == 0);
+    (void)classify(caps);
+    joystick_numbering n(caps);
+    pad_mapping m = mapping_from_kernel_codes(n.button_of_key, ev::key_count, n.axis_of_abs, ev::abs_count, n.hats);
+    evdev_decoder d(caps);
     std::string error;
     bool all_ok = true;
     for (const raw_event& e : events) all_ok &= d.feed(e, error);
@@ -115,6 +139,8 @@ bool run_evdev(std::span<const std::uint8_t> b)
         d.resync({}, abs);
     }
     check_joystick(d.joystick());
+    gamepad_state g = apply_mapping(m, d.joystick());
+    check(g.buttons < 1u << pad_button_count);
     return all_ok && d.frames() > 0;
 }
 

@@ -61,6 +61,13 @@ int main(int argc, char** argv)
     ok &= write(dir, "evdev_stream", "ds4_time64", tagged(0, iv::encode_events(iv::ds4_evdev_stream, 24)));
     ok &= write(dir, "evdev_stream", "ds4_time32", tagged(1, iv::encode_events(iv::ds4_evdev_stream, 16)));
     ok &= write(dir, "evdev_stream", "keyboard_time64", tagged(0, iv::encode_events(iv::keyboard_stream, 24)));
+    // A keyboard's capabilities (keys 1..111) carried in the input, then its stream.
+    iv::bytes caps(1 + 96 + 8 + 64, 0);
+    caps[0] = 2;
+    for (int k = 1; k <= 111; ++k) caps[1 + k / 8] |= static_cast<std::uint8_t>(1u << (k % 8));
+    iv::bytes keyboard = iv::encode_events(iv::keyboard_stream, 24);
+    caps.insert(caps.end(), keyboard.begin(), keyboard.end());
+    ok &= write(dir, "evdev_stream", "keyboard_own_caps", caps);
     ok &= write(dir, "gamecontrollerdb", "sample", text(iv::db_sample));
     ok &= write(dir, "gamecontrollerdb", "one_line",
                 text("030000005e0400008e02000000000000,X360 Controller,a:b0,b:b1,x:b2,y:b3,leftx:a0,lefty:a1,"
