@@ -225,3 +225,17 @@ TEST(TilingFlight, TenThousandTilesOutNothingDrifts)
     naive.fly(100000, tick);
     EXPECT_FALSE(naive.worst_g < 1e-3);  // overflows to inf / NaN long before 10^4 tiles
 }
+
+TEST(TilingAnchor, AStateThatIsNoPointStopsTheWalk)
+{
+    // A null vector (a point at infinity) and NaN: bounded walks, no hang.
+    tessellation tiles;
+    math::shift_matrix at_infinity = math::canonical(math::boost(0, 3, 20));
+    at_infinity.T[0][3] = at_infinity.T[3][3];
+    anchored a{origin_tile, at_infinity};
+    EXPECT_LT(reanchor(tiles, a), 1000);
+    math::shift_matrix broken;
+    broken.T[0][3] = NAN;
+    anchored b{origin_tile, broken};
+    EXPECT_EQ(reanchor(tiles, b), 0);
+}

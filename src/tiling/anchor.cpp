@@ -60,17 +60,22 @@ int exit_edge(const math::vec4& y)
 
 int reanchor(tessellation& tiles, anchored& a)
 {
+    if (a.at.T[2][3] != 0 || !(a.at.T[3][3] > 0)) a.at = math::canonical(a.at.T, a.at.h);
+    // A point at H^2 distance D = 2 acosh(y4) is reached in well under 4 D + 16 crossings (each
+    // tile along the way is at least a quarter of a unit across); the bound only stops the walk
+    // for a state that is not a point any more (far beyond precision, or a null vector).
+    double limit = 16 + 8 * std::acosh(std::fmax(1.0, a.at.T[3][3]));
     int crossings = 0;
-    for (;;) {
+    for (; crossings < limit; ++crossings) {
         if (a.at.T[2][3] != 0 || !(a.at.T[3][3] > 0)) a.at = math::canonical(a.at.T, a.at.h);
         int e = exit_edge(a.at.T.column(3));
-        if (e < 0) return crossings;
+        if (e < 0) break;
         // The frame of t is frame(nb) crossing_back, so the object's frame relative to nb is
         // crossing_back * at. Each crossing strictly nears the point to the centre: it ends.
         a.at = math::compose(crossing_back(tiles, a.tile, e), a.at);
         a.tile = tiles.neighbour(a.tile, e);
-        ++crossings;
     }
+    return crossings;
 }
 
 anchored locate(tessellation& tiles, const math::shift_matrix& f)

@@ -23,7 +23,9 @@ struct anchored {
 int exit_edge(const math::vec4& y);
 
 // Moves the object across exit edges, one tile at a time, until its point is inside its tile;
-// the cover element it stands for does not change. Returns the number of crossings.
+// the cover element it stands for does not change. Returns the number of crossings. A state
+// that is no point of AdS (NaN, or a null vector far beyond double precision) stops after a
+// bounded walk instead of walking for ever.
 int reanchor(tessellation& tiles, anchored& a);
 
 // The tile containing the cover point f O, with f relative to that tile's frame.

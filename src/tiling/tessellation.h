@@ -46,7 +46,7 @@ using tile_id = std::int32_t;
 inline constexpr tile_id origin_tile = 0;
 
 // The product of the plain lifted edge transforms around any vertex, crossing edges i, j + 1,
-// k + 1 as above, is M^(vertex_holonomy * pi / 14) (derived in frames.cpp, checked in the tests).
+// k + 1 as above, is M^(vertex_holonomy * pi / 14) (derived in frames.h, checked in the tests).
 inline constexpr int vertex_holonomy = 1;
 
 enum class tile_kind : std::uint8_t { origin, one_parent, two_parents };
