@@ -96,6 +96,12 @@ std::string locate_point(tessellation& tiles, const std::vector<std::string>& ar
 {
     std::vector<math::factor> fs;
     for (const std::string& a : args) fs.push_back(parse_factor(a));
+    // Every partial product must be finite before the cover composition sees it.
+    math::mat4 partial = math::mat4::identity();
+    for (const math::factor& f : fs) {
+        partial = partial * math::factor_matrix(f.kind, f.value);
+        if (!finite(math::shift_matrix{partial, {}})) throw bad_input{"the point is too far out to be represented"};
+    }
     math::shift_matrix f = math::product_lift(fs);
     if (!finite(f)) throw bad_input{"the point is too far out to be represented"};
     // Far out, x4^2 - x1^2 - x2^2 = 1 + ... is a difference of huge squares and the point is
