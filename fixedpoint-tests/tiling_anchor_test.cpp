@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "math_oracle.h"
 #include "tiling/anchor.h"
@@ -238,4 +239,30 @@ TEST(TilingAnchor, AStateThatIsNoPointStopsTheWalk)
     broken.T[0][3] = NAN;
     anchored b{origin_tile, broken};
     EXPECT_EQ(reanchor(tiles, b), 0);
+}
+
+TEST(TilingAnchor, ARockThrownAcrossTilesRefocusesInItsTileAfterTimePi)
+{
+    // A rock of frame A ages along A M^t O. Thrown with rapidity 1.5 it crosses several tiles,
+    // re-anchored every step; timelike geodesics refocus after pi, and M^pi is central, so at
+    // t = pi it is back in its own tile at its own point with its shift grown by exactly pi.
+    tessellation tiles;
+    tile_id home = tiles.neighbour(tiles.neighbour(origin_tile, 0), 3);
+    math::shift_matrix start = math::canonical(turn(0.4) * math::boost(0, 3, 0.1) * math::boost(0, 2, 1.5));
+    anchored rock{home, start};
+    const int steps = 2000;
+    math::shift_matrix age = math::time_shift(pi / steps);
+    int crossings = 0;
+    std::set<tile_id> visited;
+    for (int n = 0; n < steps; ++n) {
+        rock.at = rock.at * age;
+        crossings += reanchor(tiles, rock);
+        math::renormalise(rock.at);
+        visited.insert(rock.tile);
+    }
+    EXPECT_GE(visited.size(), 4u);
+    EXPECT_GE(crossings, 6);
+    EXPECT_EQ(rock.tile, home);
+    EXPECT_LT(oracle::point_gap(rock.at.T.column(3), start.T.column(3)), 1e-9);
+    EXPECT_NEAR((rock.at.h - start.h).value(), pi, 1e-9);
 }
