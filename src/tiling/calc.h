@@ -9,7 +9,7 @@
 //   tile locate F ...    -> D ID y1 y2 y3 y4 h: the tile containing F(O) (F a list of AdS factors
 //                           NAME:value as in "ads point") and the point relative to its frame
 //
-// One calculator keeps one tessellation for the whole session, so later commands reuse the
+// One calculator keeps one tessellation for the whole run, so later commands reuse the
 // tiles earlier ones generated; addresses do not depend on that order.
 #pragma once
 

@@ -9,7 +9,7 @@
 int main()
 {
     std::string line;
-    tiling::calculator tiles;  // one tessellation for the whole session
+    tiling::calculator tiles;  // one tessellation for the whole run
     while (std::getline(std::cin, line)) {
         std::string out = tiling::calculator::handles(line) ? tiles.run(line) : math::calc_line(line);
         std::fwrite(out.data(), 1, out.size(), stdout);
