@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "math_oracle.h"
 #include "tiling/anchor.h"
@@ -224,4 +225,44 @@ TEST(TilingFlight, TenThousandTilesOutNothingDrifts)
     naive_flight naive{flight_start().T};
     naive.fly(100000, tick);
     EXPECT_FALSE(naive.worst_g < 1e-3);  // overflows to inf / NaN long before 10^4 tiles
+}
+
+TEST(TilingAnchor, AStateThatIsNoPointStopsTheWalk)
+{
+    // A null vector (a point at infinity) and NaN: bounded walks, no hang.
+    tessellation tiles;
+    math::shift_matrix at_infinity = math::canonical(math::boost(0, 3, 20));
+    at_infinity.T[0][3] = at_infinity.T[3][3];
+    anchored a{origin_tile, at_infinity};
+    EXPECT_LT(reanchor(tiles, a), 1000);
+    math::shift_matrix broken;
+    broken.T[0][3] = NAN;
+    anchored b{origin_tile, broken};
+    EXPECT_EQ(reanchor(tiles, b), 0);
+}
+
+TEST(TilingAnchor, ARockThrownAcrossTilesRefocusesInItsTileAfterTimePi)
+{
+    // A rock of frame A ages along A M^t O. Thrown with rapidity 1.5 it crosses several tiles,
+    // re-anchored every step; timelike geodesics refocus after pi, and M^pi is central, so at
+    // t = pi it is back in its own tile at its own point with its shift grown by exactly pi.
+    tessellation tiles;
+    tile_id home = tiles.neighbour(tiles.neighbour(origin_tile, 0), 3);
+    math::shift_matrix start = math::canonical(turn(0.4) * math::boost(0, 3, 0.1) * math::boost(0, 2, 1.5));
+    anchored rock{home, start};
+    const int steps = 2000;
+    math::shift_matrix age = math::time_shift(pi / steps);
+    int crossings = 0;
+    std::set<tile_id> visited;
+    for (int n = 0; n < steps; ++n) {
+        rock.at = rock.at * age;
+        crossings += reanchor(tiles, rock);
+        math::renormalise(rock.at);
+        visited.insert(rock.tile);
+    }
+    EXPECT_GE(visited.size(), 4u);
+    EXPECT_GE(crossings, 6);
+    EXPECT_EQ(rock.tile, home);
+    EXPECT_LT(oracle::point_gap(rock.at.T.column(3), start.T.column(3)), 1e-9);
+    EXPECT_NEAR((rock.at.h - start.h).value(), pi, 1e-9);
 }
