@@ -145,6 +145,44 @@ TEST(ShellConfig, IniSectionsCommentsAndDiagnosticsWithLineNumbers)
     EXPECT_EQ(s.integer("particles.crash_count"), 8);
 }
 
+TEST(ShellConfig, InputSectionsAreLeftToTheInputMappingAndUnknownOnesReportedOnce)
+{
+    shell::settings s = game_settings();
+    auto d = shell::apply_ini(s,
+                              "[keys]\n"
+                              "fire = space\n"
+                              "this line is the input parser's business\n"
+                              "[gpio]\n"
+                              "fire = 17\n"
+                              "[adss]\n"
+                              "accel = 4\n"
+                              "simspeed = 1\n"
+                              "[ads]\n"
+                              "accel = 5\n",
+                              "c.conf");
+    EXPECT_EQ(d, std::vector<std::string>{"c.conf:6: unknown section [adss]"});
+    EXPECT_EQ(s.real("ads.accel"), 5);
+}
+
+TEST(ShellConfig, SavingKeepsTheInputSectionsOfTheFile)
+{
+    host::memory_files files;
+    files.files["/u/relhell.conf"] = "[ads]\naccel = 2\n[keys]\nfire = space ; the big one\n\n[view]\nauto_angle = false\n"
+                                     "[pad]\nfire = a\n";
+    shell::settings s = game_settings();
+    EXPECT_TRUE(shell::load_config(files, {"/u/relhell.conf"}, s).empty());
+    s.set("ads.accel", "7");
+    ASSERT_EQ(shell::save_config(files, "/u/relhell.conf", s), "");
+    const std::string& saved = files.files["/u/relhell.conf"];
+    EXPECT_NE(saved.find("\n[keys]\nfire = space ; the big one\n\n[pad]\nfire = a\n"), std::string::npos) << saved;
+    EXPECT_NE(saved.find("\naccel = 7\n"), std::string::npos);
+    EXPECT_NE(saved.find("\nauto_angle = false\n"), std::string::npos);
+    shell::settings back = game_settings();
+    EXPECT_TRUE(shell::load_config(files, {"/u/relhell.conf"}, back).empty());
+    EXPECT_EQ(back.real("ads.accel"), 7);
+    EXPECT_FALSE(back.flag("view.auto_angle"));
+}
+
 TEST(ShellConfig, SavedFileReadsBackToTheSameSettings)
 {
     shell::settings s = game_settings();

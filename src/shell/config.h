@@ -14,10 +14,16 @@
 
 namespace shell {
 
+// Sections of the same file that other parts read (the input mapping, see
+// src/input/action_map.h): skipped here, and kept when the file is saved.
+inline constexpr std::string_view foreign_sections[] = {"input", "keys", "pad", "gpio"};
+
 // Applies an INI text: "[section]" headers prefix the keys that follow
 // ("[ads]" then "simspeed = 0.5" sets ads.simspeed; a dotted key before any
 // section is used as it is); lines starting with ';' or '#' are comments, as
-// is the rest of a line after " ;" or " #". Returns the diagnostics.
+// is the rest of a line after " ;" or " #". A section that is neither ours
+// nor foreign is reported once and its lines skipped. Returns the
+// diagnostics.
 std::vector<std::string> apply_ini(settings& s, std::string_view text, std::string_view file);
 
 // Applies one "KEY=VALUE" from --set. Returns "" or "--set ARG: reason".
@@ -48,8 +54,11 @@ std::string data_dir(const environment& env, std::string_view data_dir_option);
 // them. Returns every diagnostic.
 std::vector<std::string> load_config(host::file_store& files, const std::vector<std::string>& paths, settings& s);
 
-// Writes format_ini(s) to `path` atomically, creating its directory.
-// Returns "" or the error.
+// The foreign sections of an INI text, verbatim (headers, lines, comments).
+std::string foreign_text(std::string_view text);
+
+// Writes format_ini(s) to `path` atomically, creating its directory, and
+// keeps the foreign sections the file held. Returns "" or the error.
 std::string save_config(host::file_store& files, const std::string& path, const settings& s);
 
 }  // namespace shell
