@@ -55,7 +55,7 @@ void flow::name_entered()
     if (screen_ == screen::name_entry) show(screen::scores);
 }
 
-flow_event flow::choose(const std::string& item)
+flow_event flow::choose(std::string item)
 {
     if (item == play) return show(screen::choose_game), flow_event::none;
     if (item == ads_item || item == ds_item) {

@@ -48,7 +48,7 @@ public:
 
 private:
     void show(screen s);
-    flow_event choose(const std::string& item);
+    flow_event choose(std::string item);  // a copy: show() replaces items_
     flow_event back();
 
     bool kiosk_;
