@@ -103,110 +103,110 @@ clean:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
+# --- every header compiles on its own (includes what it uses) ---
+headers := $(wildcard src/*.h src/*/*.h)
+$(BUILD)/headers.stamp: $(headers)
+	@mkdir -p $(@D)
+	@for h in $(headers); do \
+	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc $(PKG_CFLAGS) \
+	        -x c++ -fsyntax-only - || { echo "header does not compile alone: $$h" >&2; exit 1; }; \
+	done
+	@touch $@
+tests: $(BUILD)/headers.stamp
+
 # --- render ---
 # Font files may be gzip-compressed (.psf.gz), read through zlib.
 PKGS += zlib
-
-.PHONY: fbdump2png
-fbdump2png: $(BUILD)/fbdump2png
-tests: $(BUILD)/fbdump2png
-fbdump2png_src := $(wildcard tools/fbdump2png/*.cpp)
-$(BUILD)/fbdump2png: $(call obj,$(fbdump2png_src)) $(platform_lib) $(core_lib)
-	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
 # The pixel loops (fills, blends, format conversion, cell sweeps) are written
 # to be vectorised; -O3 turns that on for these files only.
 $(BUILD)/obj/src/render/painter.o $(BUILD)/obj/src/render/convert.o $(BUILD)/obj/src/render/raster.o: CXXFLAGS += -O3
-# Each public header of the renderer compiles on its own.
-render_headers := $(wildcard src/render/*.h)
-$(BUILD)/render-headers.stamp: $(render_headers)
-	@mkdir -p $(@D)
-	@for h in $(render_headers); do \
-	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
-	done
-	@touch $@
-tests: $(BUILD)/render-headers.stamp
+
+.PHONY: fbdump2png
+fbdump2png: $(BUILD)/fbdump2png
+all tests: $(BUILD)/fbdump2png
+$(BUILD)/fbdump2png: $(call obj,$(wildcard tools/fbdump2png/*.cpp)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
 
 # --- output ---
 # DRM/KMS dumb buffers (platform/drm.cpp) through libdrm.
 PKGS += libdrm
 # tools/relhell-restore-console: text mode back after a SIGKILL.
-all: $(BUILD)/relhell-restore-console
-tests: $(BUILD)/relhell-restore-console
+all tests: $(BUILD)/relhell-restore-console
 $(BUILD)/relhell-restore-console: $(call obj,tools/relhell-restore-console/main.cpp)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
 install: install-restore-console
-.PHONY: install-restore-console
+.PHONY: install-restore-console output-guest
 install-restore-console: $(BUILD)/relhell-restore-console
 	install -d $(DESTDIR)$(BINDIR)
 	install -m 755 $(BUILD)/relhell-restore-console $(DESTDIR)$(BINDIR)/
-# --- shell ---
-# make fuzz-shell: libFuzzer over the replay decoder (needs clang), for
-# FUZZ_SECONDS seconds; finds go to build/fuzz-shell/.
-FUZZ_CXX     ?= clang++
-FUZZ_SECONDS ?= 30
-shell_fuzz_src := fixedpoint-tests/fuzz/shell_replay_fuzz.cpp src/shell/replay.cpp src/shell/bytes.cpp
+# tools/output-guest: the sinks' checks for the QEMU guest (README.output.md).
+output-guest: $(BUILD)/rh-kdmode $(BUILD)/relhell $(BUILD)/relhell-restore-console
+$(BUILD)/rh-kdmode: $(call obj,tools/output-guest/rh-kdmode.cpp)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
 
-.PHONY: fuzz-shell
-fuzz-shell: $(BUILD)/fuzz-shell/replay-fuzz
-	@mkdir -p $(BUILD)/fuzz-shell/corpus
-	$(BUILD)/fuzz-shell/replay-fuzz -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(BUILD)/fuzz-shell/ \
-	    $(BUILD)/fuzz-shell/corpus
-
-$(BUILD)/fuzz-shell/replay-fuzz: $(shell_fuzz_src) $(wildcard src/shell/*.h src/input/*.h)
-	@mkdir -p $(@D)
-	$(FUZZ_CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -O1 -g -fsanitize=fuzzer,address,undefined \
-	    -o $@ $(shell_fuzz_src)
-
-# make check-shell-headers: each header of src/shell and src/host compiles
-# on its own (includes what it uses).
-.PHONY: check-shell-headers
-check-shell-headers:
-	@for h in $(wildcard src/shell/*.h src/host/*.h); do \
-	    echo "#include \"$${h#src/}\"" | $(CXX) $(filter-out -MMD -MP,$(RH_CXXFLAGS)) -x c++ -fsyntax-only - || exit 1; \
-	done; echo "shell headers: each compiles alone"
 # --- input ---
 # hidapi's hidraw backend by default; HIDAPI=hidapi-libusb reads pads through
 # libusb instead (it detaches the kernel driver). libgpiod 2.x is used when
 # pkg-config reports it (kernel debounce), else the 1.6 API.
-HIDAPI     ?= hidapi-hidraw
-PKGS       += $(HIDAPI) libusb-1.0 libgpiod
-GPIOD_V2   := $(shell $(PKG_CONFIG) --atleast-version=2 libgpiod && echo yes)
+HIDAPI   ?= hidapi-hidraw
+PKGS     += $(HIDAPI) libusb-1.0 libgpiod
+GPIOD_V2 := $(shell $(PKG_CONFIG) --atleast-version=2 libgpiod 2>/dev/null && echo yes)
 ifeq ($(GPIOD_V2),yes)
 $(BUILD)/obj/platform/gpiod.o: CPPFLAGS += -DRH_GPIOD_V2
 endif
+$(BUILD)/obj/fixedpoint-tests/input_platform_test.o: CPPFLAGS += -Iplatform
 
-.PHONY: fuzz fuzz-run input-seeds input-headers
+# Rewrites the seed corpora from fixedpoint-tests/input_vectors.h.
+.PHONY: input-seeds
+input-seeds: $(BUILD)/input-seeds
+	$(BUILD)/input-seeds fixedpoint-tests/corpus
+$(BUILD)/input-seeds: $(call obj,tools/input-seeds/main.cpp)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+$(BUILD)/obj/tools/input-seeds/main.o: CPPFLAGS += -Ifixedpoint-tests
+
+# --- fuzz ---
+# libFuzzer targets, one per parser (clang only; `make test` does not need
+# clang: it runs each seed corpus once through the same entry points).
+# make fuzz builds them; make fuzz-run runs each for FUZZ_SECONDS seconds,
+# keeping new inputs in build/fuzz/work/<name>.
 FUZZ_CXX     ?= clang++-14
 FUZZ_SECONDS ?= 60
+FUZZ_FLAGS    = -std=c++20 -O1 -g -Wall -Wextra -Werror -Isrc -fsanitize=fuzzer,address,undefined \
+                -fno-sanitize-recover=all
 fuzz_names   := $(patsubst fixedpoint-tests/fuzz/%.cpp,%,$(wildcard fixedpoint-tests/fuzz/*.cpp))
 input_src    := $(wildcard src/input/*.cpp)
+shell_fuzz_src := src/shell/replay.cpp src/shell/bytes.cpp
 
-# libFuzzer targets, one per parser (clang only; `make test` does not need them).
-fuzz: $(addprefix $(BUILD)/fuzz/,$(fuzz_names))
+.PHONY: fuzz fuzz-run
+fuzz:
+	@tools/install-deps --fuzz
+	@$(MAKE) --no-print-directory $(addprefix $(BUILD)/fuzz/,$(fuzz_names))
+
+$(BUILD)/fuzz/shell_%: fixedpoint-tests/fuzz/shell_%.cpp $(shell_fuzz_src)
+	@mkdir -p $(@D)
+	$(FUZZ_CXX) $(FUZZ_FLAGS) -o $@ $^
 
 $(BUILD)/fuzz/%: fixedpoint-tests/fuzz/%.cpp $(input_src)
 	@mkdir -p $(@D)
-	$(FUZZ_CXX) -std=c++20 -O1 -g -Wall -Wextra -Werror -Isrc -fsanitize=fuzzer,address,undefined \
-	    -fno-sanitize-recover=all -o $@ $^
+	$(FUZZ_CXX) $(FUZZ_FLAGS) -o $@ $^
 
-# Each target for FUZZ_SECONDS, new inputs kept in build/fuzz/work/<parser>.
 fuzz-run: fuzz
 	@for p in $(fuzz_names); do \
 	    mkdir -p $(BUILD)/fuzz/work/$$p; \
 	    $(BUILD)/fuzz/$$p -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
-	        $(BUILD)/fuzz/work/$$p fixedpoint-tests/corpus/$$p 2>&1 | \
+	        $(BUILD)/fuzz/work/$$p $(wildcard fixedpoint-tests/corpus/$$p) 2>&1 | \
 	        grep -E "stat::number_of_executed_units|ERROR|Done" | sed "s|^|$$p: |" || exit 1; \
 	done
 
-# Rewrites the seed corpora from fixedpoint-tests/input_vectors.h.
-input-seeds: $(BUILD)/input-seeds
-	$(BUILD)/input-seeds fixedpoint-tests/corpus
-
-$(BUILD)/input-seeds: $(call obj,tools/input-seeds/main.cpp)
+# --- tiling ---
+# make bench also prints the tiling figures (build/tiling-bench).
+.PHONY: bench-tiling
+bench: bench-tiling
+bench-tiling: $(BUILD)/tiling-bench
+	@$(BUILD)/tiling-bench
+$(BUILD)/tiling-bench: $(call obj,$(wildcard tools/tiling-bench/*.cpp)) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
 
-$(BUILD)/obj/tools/input-seeds/main.o: CPPFLAGS += -Ifixedpoint-tests
-$(BUILD)/obj/fixedpoint-tests/input_platform_test.o: CPPFLAGS += -Iplatform
 # --- guest ---
 # Device tests under a real kernel in a QEMU guest (see README.guest.md). Not part of
 # `make test`: `make device-test` installs the guest packages, builds the programs below and
@@ -246,38 +246,3 @@ $(GUEST_BIN)/guest-usbpad: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidr
 $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
-# Each public header of the renderer compiles on its own.
-render_headers := $(wildcard src/render/*.h)
-$(BUILD)/render-headers.stamp: $(render_headers)
-# Each public header of src/host, src/term and src/demo compiles on its own.
-output_headers := $(wildcard src/host/*.h src/term/*.h src/demo/*.h)
-$(BUILD)/output-headers.stamp: $(output_headers)
-	@mkdir -p $(@D)
-	@for h in $(output_headers); do \
-	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
-	done
-	@touch $@
-tests: $(BUILD)/render-headers.stamp
-# tools/output-guest: the sinks' checks for the QEMU guest (README.output.md).
-.PHONY: output-guest
-output-guest: $(BUILD)/rh-kdmode $(BUILD)/relhell $(BUILD)/relhell-restore-console
-$(BUILD)/rh-kdmode: $(call obj,tools/output-guest/rh-kdmode.cpp)
-# --- tiling ---
-# make bench also prints the tiling figures (build/tiling-bench), before the renderer's.
-tiling_bench_src := $(wildcard tools/tiling-bench/*.cpp)
-
-.PHONY: bench-tiling
-bench: bench-tiling
-
-bench-tiling: $(BUILD)/tiling-bench
-	@$(BUILD)/tiling-bench
-
-$(BUILD)/tiling-bench: $(call obj,$(tiling_bench_src)) $(core_lib)
-	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
-
-# Each input header compiles on its own.
-input-headers:
-	@for h in src/input/*.h; do \
-	    echo "#include \"$${h#src/}\"" | $(CXX) -std=c++20 -Wall -Wextra -Werror -Isrc -x c++ -fsyntax-only - || exit 1; \
-	done; echo "input headers: each compiles alone"
-tests: $(BUILD)/output-headers.stamp
