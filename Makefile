@@ -21,6 +21,8 @@ PKG_CONFIG ?= pkg-config
 CXXFLAGS   ?= -O2 -g
 LDFLAGS    ?=
 SANITIZE   ?=
+# Parallel jobs of the builds that make run/test/asan/bench start themselves.
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 
 # Libraries of the game, found with pkg-config (see tools/install-deps).
 PKGS := libpng
@@ -50,24 +52,24 @@ deps:
 	@tools/install-deps
 
 run: deps
-	@$(MAKE) --no-print-directory all
+	@$(MAKE) --no-print-directory -j$(JOBS) all
 	$(BUILD)/relhell $(ARGS)
 
 # The test binary runs last, in this make, so its summary line
 # "tests: N passed, M failed" is the last line printed.
 test: deps
-	@$(MAKE) --no-print-directory tests
+	@$(MAKE) --no-print-directory -j$(JOBS) tests
 	@$(BUILD)/relhell-tests
 
 tests: $(BUILD)/relhell-tests $(BUILD)/relhell $(BUILD)/rhcalc
 
 asan: deps
-	@$(MAKE) --no-print-directory BUILD=build/asan CXXFLAGS="-O1 -g -fno-omit-frame-pointer" \
+	@$(MAKE) --no-print-directory -j$(JOBS) BUILD=build/asan CXXFLAGS="-O1 -g -fno-omit-frame-pointer" \
 	    SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all" tests
 	@UBSAN_OPTIONS=print_stacktrace=1 build/asan/relhell-tests
 
 bench: deps
-	@$(MAKE) --no-print-directory $(BUILD)/relhell-bench
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/relhell-bench
 	@$(BUILD)/relhell-bench
 
 $(core_lib): $(call obj,$(core_src))
