@@ -1,5 +1,6 @@
 // Rasterizer: clipping in 26.6 with 64-bit products, edge walking in 16.16,
-// and the sorted per-row cell lists the sweep reads (see raster.h).
+// and the two accumulations the sweep reads (see raster.h): a dense buffer
+// over the path's box (no sorting), or sorted per-row cells for huge boxes.
 #include "render/raster.h"
 
 #include <algorithm>
@@ -43,7 +44,7 @@ void rasterizer::reset(int width, int height)
 {
     width_ = width;
     height_ = height;
-    cells_.clear();
+    edges_.clear();
 }
 
 void rasterizer::add_contour(std::span<const point> contour)
@@ -100,8 +101,18 @@ void rasterizer::add_edge(point a, point b)
 
 void rasterizer::add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign)
 {
-    if (y0 < y1)
-        walk_line(x0, y0, x1, y1, sign);
+    if (y0 >= y1)
+        return;
+    if (edges_.empty()) {
+        min_x_ = max_x_ = x0;
+        min_y_ = y0;
+        max_y_ = y1;
+    }
+    min_x_ = std::min({min_x_, x0, x1});
+    max_x_ = std::max({max_x_, x0, x1});
+    min_y_ = std::min(min_y_, y0);
+    max_y_ = std::max(max_y_, y1);
+    edges_.push_back({x0, y0, x1, y1, sign});
 }
 
 namespace {
@@ -137,8 +148,11 @@ struct stepper {
 // y = k*ONE) and with column boundaries (y at each x = k*ONE) are the floors
 // of the exact values, stepped from the edge's ends by two steppers, so two
 // polygons sharing the edge deposit bit-identical pieces.
-void rasterizer::walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign)
+template <class Target>
+void rasterizer::walk_line(const edge& e, Target& target)
 {
+    const std::int64_t x0 = e.x0, y0 = e.y0, x1 = e.x1, y1 = e.y1;
+    const int sign = e.sign;
     const std::int64_t dx = x1 - x0, dy = y1 - y0;
     std::int64_t row = y0 >> grid_bits;
     const std::int64_t last_row = (y1 - 1) >> grid_bits;
@@ -169,7 +183,7 @@ void rasterizer::walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, st
         if (col != last_col) {
             const std::int64_t yc = std::min(std::max(y0 + ycross.q, y), row_end_y);
             if (yc < row_end_y || last) {
-                deposit(static_cast<int>(row), col, x - base_x, boundary - base_x, (yc - base_y) - (y - base_y), sign);
+                target.deposit(static_cast<int>(row), col, x - base_x, boundary - base_x, (yc - base_y) - (y - base_y), sign);
                 x = boundary;
                 y = yc;
                 col += dx > 0 ? 1 : -1;
@@ -178,7 +192,7 @@ void rasterizer::walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, st
                 continue;
             }
         }
-        deposit(static_cast<int>(row), col, x - base_x, row_end_x - base_x, row_end_y - y, sign);
+        target.deposit(static_cast<int>(row), col, x - base_x, row_end_x - base_x, row_end_y - y, sign);
         if (last)
             return;
         x = row_end_x;
@@ -191,29 +205,89 @@ void rasterizer::walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, st
 
 // Consecutive pieces in one pixel (an edge leaving the pixel it entered, two
 // edges meeting at a vertex) merge into the last cell.
-void rasterizer::deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign)
-{
-    if (dy == 0 || col >= width_)
-        return;
-    const std::int64_t cover = sign * dy, area = sign * dy * (fx0 + fx1);
-    if (!cells_.empty() && cells_.back().x == col && cells_.back().row == row) {
-        cells_.back().cover += cover;
-        cells_.back().area += area;
-        return;
+struct rasterizer::cell_list {
+    std::vector<cell>& cells;
+    int width;
+
+    void deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign)
+    {
+        if (dy == 0 || col >= width)
+            return;
+        const std::int64_t cover = sign * dy, area = sign * dy * (fx0 + fx1);
+        if (!cells.empty() && cells.back().x == col && cells.back().row == row) {
+            cells.back().cover += cover;
+            cells.back().area += area;
+            return;
+        }
+        cells.push_back({static_cast<std::int32_t>(col), row, cover, area});
     }
-    cells_.push_back({static_cast<std::int32_t>(col), row, cover, area});
+};
+
+// The dense buffer's deposit: two additions and the row's touched range.
+struct rasterizer::dense_grid {
+    std::int64_t* slots;
+    std::int32_t* first;
+    std::int32_t* last;
+    std::size_t stride;
+    int col0, row0, width;
+
+    void deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign)
+    {
+        if (dy == 0 || col >= width)
+            return;
+        const std::int64_t cover = sign * dy, area = cover * (fx0 + fx1);
+        const auto r = static_cast<std::size_t>(row - row0);
+        const int x = static_cast<int>(col) - col0;
+        std::int64_t* s = slots + r * stride + static_cast<std::size_t>(x);
+        s[0] += 2 * grid_one * cover - area;
+        s[1] += area;
+        first[r] = std::min(first[r], x);
+        last[r] = std::max(last[r], x + 1);
+    }
+};
+
+bool rasterizer::build_dense()
+{
+    const int col0 = static_cast<int>(min_x_ >> grid_bits);
+    const int col1 = static_cast<int>(std::min<std::int64_t>(max_x_ >> grid_bits, width_ - 1));
+    min_row_ = static_cast<int>(min_y_ >> grid_bits);
+    max_row_ = static_cast<int>((max_y_ - 1) >> grid_bits);
+    if (col1 < col0)
+        return false;
+    const auto stride = static_cast<std::size_t>(col1 - col0 + 2);
+    const auto rows = static_cast<std::size_t>(max_row_ - min_row_ + 1);
+    if (stride * rows > dense_limit_)
+        return false;
+    if (dense_.size() < stride * rows)
+        dense_.resize(stride * rows, 0);  // new slots zero, old ones left zero by the sweep
+    if (row_first_.size() < rows) {
+        row_first_.resize(rows, INT32_MAX);
+        row_last_.resize(rows, -1);
+    }
+    dense_col_ = col0;
+    dense_stride_ = static_cast<int>(stride);
+    dense_grid grid{dense_.data(), row_first_.data(), row_last_.data(), stride, col0, min_row_, width_};
+    for (const edge& e : edges_)
+        walk_line(e, grid);
+    return true;
 }
 
 // Counting sort by row, then each row by x: rows hold few cells (insertion
 // sort) except under long shallow edges (std::sort).
-void rasterizer::sort_cells()
+void rasterizer::build_sorted_cells()
 {
+    cells_.clear();
+    cell_list list{cells_, width_};
+    for (const edge& e : edges_)
+        walk_line(e, list);
     min_row_ = height_;
     max_row_ = -1;
     for (const cell& c : cells_) {
         min_row_ = std::min(min_row_, c.row);
         max_row_ = std::max(max_row_, c.row);
     }
+    if (cells_.empty())
+        return;
     const std::size_t rows = static_cast<std::size_t>(max_row_ - min_row_ + 1);
     row_start_.assign(rows + 1, 0);
     for (const cell& c : cells_)

@@ -13,6 +13,12 @@
 // shared by two polygons produces bit-identical, opposite cells: a tiling
 // sums to full coverage with no seam and no double coverage.
 //
+// Small paths (the usual case) need no cells at all: pieces are added into a
+// dense buffer over the path's box as two slot increments whose prefix sum
+// along the row is v (the signed-area accumulation of font rasterizers).
+// Integer sums do not depend on order, so both accumulations give the same
+// v, bit for bit.
+//
 // Fill rules act on v per pixel: nonzero takes min(|v|, 1); even-odd folds
 // |v| with period 2 into a triangle wave (1 for odd windings, 0 for even).
 // Where edges of overlapping contours cross inside one pixel this is the
@@ -24,6 +30,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -47,37 +54,74 @@ public:
     void add_contour(std::span<const point> contour);
     void add_edge(point a, point b);
 
-    bool empty() const { return cells_.empty(); }
+    bool empty() const { return edges_.empty(); }
 
     // Calls sink(y, x, length, coverage) for every run of pixels with equal
-    // non-zero coverage, rows in increasing y, runs in increasing x. Sorts
-    // the cells first, so it is not const; the path stays as it was.
+    // non-zero coverage, rows in increasing y, runs in increasing x. Walks
+    // the edges into its scratch cells first, so it is not const; the path
+    // stays as it was.
     template <class Sink>
     void sweep(fill_rule rule, Sink&& sink);
 
+    // Paths whose box holds at most this many pixels are accumulated in a
+    // dense buffer, larger ones in sorted cells; both give identical runs
+    // (the limit is settable so tests can compare the two).
+    void set_dense_limit(std::size_t pixels) { dense_limit_ = pixels; }
+
 private:
+    // A clipped edge in the 16.16 grid, top to bottom, with its winding sign.
+    struct edge {
+        std::int64_t x0, y0, x1, y1;
+        int sign;
+    };
     struct cell {
         std::int32_t x;
         std::int32_t row;
         std::int64_t cover;
         std::int64_t area;
     };
+    // Where walk_line puts the pieces: appended cells or the dense buffer.
+    struct cell_list;
+    struct dense_grid;
 
     void add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign);
-    void walk_line(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign);
-    void deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign);
-    // Orders cells_ by row (counting sort into sorted_) and each row by x.
-    void sort_cells();
+    template <class Target>
+    static void walk_line(const edge& e, Target& target);
+    // Walks every edge into cells_ and orders them by row (counting sort
+    // into sorted_) and each row by x.
+    void build_sorted_cells();
+    // Walks every edge into dense_ over the path's box; returns false (and
+    // does nothing) when the box is larger than dense_limit_.
+    bool build_dense();
+    template <class Sink>
+    void sweep_sorted(fill_rule rule, Sink& sink);
+    template <class Sink>
+    void sweep_dense(fill_rule rule, Sink& sink);
     static std::int32_t coverage(std::int64_t v, fill_rule rule);
 
     int width_ = 0;
     int height_ = 0;
+    std::vector<edge> edges_;
+    std::int64_t min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0;  // box of edges_ (16.16)
+
     int min_row_ = 0;
     int max_row_ = -1;
     std::vector<cell> cells_;   // in the order the edges deposit them
     std::vector<cell> sorted_;  // by row, then x
     std::vector<std::int32_t> row_start_;  // sorted_ index of each row from min_row_, one past the end last
     std::vector<std::int32_t> scatter_;    // next free slot of each row while sorting
+
+    // Dense accumulation: for a piece (cover, area) in pixel x the slot x
+    // gets 2*ONE*cover - area and slot x+1 gets area, so the prefix sum of a
+    // row's slots up to x is exactly the v(x) of the cells above. Rows are
+    // dense_stride_ slots wide from column dense_col_; slots touched on a row
+    // lie in [row_first_, row_last_]; the sweep zeroes what it reads, so the
+    // buffer is all zero between paths.
+    std::size_t dense_limit_ = std::size_t{1} << 19;
+    std::vector<std::int64_t> dense_;
+    std::vector<std::int32_t> row_first_, row_last_;
+    int dense_col_ = 0;
+    int dense_stride_ = 0;
 };
 
 inline std::int32_t rasterizer::coverage(std::int64_t v, fill_rule rule)
@@ -98,9 +142,50 @@ inline std::int32_t rasterizer::coverage(std::int64_t v, fill_rule rule)
 template <class Sink>
 void rasterizer::sweep(fill_rule rule, Sink&& sink)
 {
-    if (cells_.empty())
+    if (edges_.empty())
         return;
-    sort_cells();
+    if (build_dense()) {
+        sweep_dense(rule, sink);
+        return;
+    }
+    build_sorted_cells();
+    sweep_sorted(rule, sink);
+}
+
+// Runs of equal prefix sum: a run goes on while the next slot adds nothing;
+// the last run of a row reaches the right border (the slots past it are 0).
+template <class Sink>
+void rasterizer::sweep_dense(fill_rule rule, Sink& sink)
+{
+    for (int y = min_row_; y <= max_row_; ++y) {
+        const auto r = static_cast<std::size_t>(y - min_row_);
+        const int first = row_first_[r], last = row_last_[r];
+        if (first > last)
+            continue;
+        row_first_[r] = INT32_MAX;
+        row_last_[r] = -1;
+        std::int64_t* slots = dense_.data() + r * static_cast<std::size_t>(dense_stride_);
+        std::int64_t v = 0;
+        int x = first;
+        while (x <= last) {
+            v += slots[x];
+            slots[x] = 0;
+            int next = x + 1;
+            while (next <= last && slots[next] == 0)
+                ++next;
+            const int px = dense_col_ + x;
+            const int length = next > last ? width_ - px : next - x;
+            const std::int32_t cov = coverage(v, rule);
+            if (cov && length > 0)
+                sink(y, px, length, cov);
+            x = next;
+        }
+    }
+}
+
+template <class Sink>
+void rasterizer::sweep_sorted(fill_rule rule, Sink& sink)
+{
     constexpr std::int64_t two_one = std::int64_t{2} << 16;
     const cell* c = sorted_.data();
     for (int y = min_row_; y <= max_row_; ++y) {
