@@ -82,8 +82,11 @@ void painter::fill_path(colour c, fill_rule rule)
     const std::int64_t opacity = c.alpha;
     raster_.sweep(rule, [&](int y, int x, int length, std::int32_t coverage) {
         const auto alpha = static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
-        if (alpha)
-            blend_span(target_.row(y) + x, length, rgb, alpha);
+        std::uint32_t* p = target_.row(y) + x;
+        if (length == 1 && alpha < 255)
+            *p = blend(*p, rgb, weight(alpha));  // edge pixels: most runs
+        else if (alpha)
+            blend_span(p, length, rgb, alpha);
     });
 }
 
