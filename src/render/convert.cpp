@@ -93,17 +93,17 @@ void row_565(const std::uint32_t* s, std::ptrdiff_t along, int width, std::uint8
 
 // The unrotated 16-bit row, written so the compiler vectorises it: the
 // same quantisation as the tables, with the threshold of each pixel read
-// from a row of the Bayer pattern and x / 255 computed exactly as
-// (x + 1 + (x >> 8)) >> 8 (exact for x < 65535; here x < 16384).
+// from a row of the Bayer pattern and x / 255 computed without division.
 constexpr int chunk = 512;
 
 // All intermediate values are below 2^16, so 16-bit lanes suffice (eight
 // pixels per 128-bit vector on x86 and on the Pi's NEON).
+// x / 255 = (x * 0x8081) >> 23 exactly for every 16-bit x: the high half
+// of a 16x16-bit product (one vector multiply-high) and a shift.
 inline std::uint16_t div255(std::uint16_t x)
 {
-    const auto high = static_cast<std::uint16_t>(x >> 8);
-    const auto sum = static_cast<std::uint16_t>(x + 1 + high);
-    return static_cast<std::uint16_t>(sum >> 8);
+    const auto high = static_cast<std::uint16_t>((std::uint32_t{x} * 0x8081u) >> 16);
+    return static_cast<std::uint16_t>(high >> 7);
 }
 
 inline std::uint16_t level(std::uint32_t channel, std::uint16_t max, std::uint16_t t)
