@@ -5,6 +5,7 @@
 #include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <random>
@@ -160,10 +161,42 @@ void bench_size(int w, int h, int runs)
     }
 }
 
+// Only the whole 1280x720 frame, `frames` times, for instruction counts:
+//   valgrind --tool=callgrind build/relhell-bench --frames 1   (and 3)
+// the difference of the two totals, halved, is the count of one frame.
+int whole_frames(int frames, render::pixel_format format)
+{
+    const int w = 1280, h = 720;
+    render::canvas frame(w, h);
+    render::painter p(frame.view());
+    const scene s = make_scene(w, h);
+    const std::size_t stride = static_cast<std::size_t>(w * render::bytes_per_pixel(format));
+    std::vector<std::uint8_t> out(stride * h);
+    std::uint32_t check = 0;
+    for (int i = 0; i < frames; ++i) {
+        p.clear(0x101828);
+        draw_polygons(p, s);
+        draw_segments(p, s);
+        draw_text_lines(p, s, h);
+        render::convert(frame.view(), format, out.data(), stride, format == render::pixel_format::rgb565);
+        for (std::size_t k = 0; k < out.size(); k += 61)
+            check = check * 31 + out[k];
+    }
+    std::printf("%d frames, checksum %08x\n", frames, check);
+    return 0;
+}
+
 }  // namespace
 
-int main()
+int main(int argc, char** argv)
 {
+    if (argc == 3 && std::strcmp(argv[1], "--frames") == 0)
+        return whole_frames(std::max(1, std::atoi(argv[2])), render::pixel_format::xrgb8888);
+    if (argc > 1) {
+        std::fprintf(stderr, "relhell-bench: unknown option %s (only --frames N)\n", argv[1]);
+        return 2;
+    }
+
     std::printf("renderer benchmark (process CPU time, medians of 21 runs; targets: clear+convert <= 2x memcpy,\n"
                 "whole frame of 500 polygons + 2000 segments + 100 text lines <= 8x memcpy at 1280x720)\n");
     bench_size(1280, 720, 21);
