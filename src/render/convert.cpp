@@ -121,9 +121,12 @@ void row_565_straight(const std::uint32_t* s, int width, std::uint8_t* d, const 
         const int n = std::min(chunk, width - x0);
         const std::uint32_t* in = s + x0;
         for (int i = 0; i < n; ++i) {
+            // The pixel's two 16-bit halves (one deinterleave for all three
+            // channels): 0x00RR and 0xGGBB.
             const std::uint32_t c = in[i];
+            const auto high = static_cast<std::uint16_t>(c >> 16), low = static_cast<std::uint16_t>(c);
             const std::uint16_t t = threshold[i];
-            const std::uint16_t r = level(c >> 16, 31, t), g = level(c >> 8, 63, t), b = level(c, 31, t);
+            const std::uint16_t r = level(high, 31, t), g = level(low >> 8, 63, t), b = level(low, 31, t);
             out[i] = static_cast<std::uint16_t>(red_high ? (r << 11 | g << 5 | b) : (b << 11 | g << 5 | r));
         }
         std::memcpy(d + 2 * x0, out, static_cast<std::size_t>(n) * 2);
