@@ -1,0 +1,167 @@
+// The reference's nine bullet waves and the scheduler that keeps them ahead of star time.
+#include "ds/waves.h"
+
+#include <cmath>
+
+namespace ds {
+
+namespace {
+
+using math::mat4;
+
+constexpr double quarter = tau / 4;
+
+mat4 spin(double a) { return math::rotation(0, 1, a); }
+// Moves O by angle a along x0 on the sphere (R_13 in the paper's indices).
+mat4 along(double a) { return math::rotation(0, 2, a); }
+// Velocity of rapidity a along x0 (L_14 in the paper's indices); fixes O.
+mat4 launch(double a) { return math::boost(0, 3, a); }
+
+double pick(shell::rng& r, range x) { return r.uniform(x.lo, x.hi); }
+int pick_count(shell::rng& r, const pattern& p) { return static_cast<int>(r.between(p.count_lo, p.count_hi)); }
+
+// A uniformly random rotation of the sphere: O goes to a uniform point, turned uniformly.
+mat4 random_rotation(shell::rng& r)
+{
+    double z = r.uniform(-1, 1);
+    double theta = std::acos(z);
+    return spin(r.uniform(0, tau)) * along(theta) * spin(r.uniform(0, tau));
+}
+
+void add(std::vector<object>& out, const mat4& T, double tb, std::uint8_t index, double before = 5 * tau,
+         double after = 5 * tau)
+{
+    object o;
+    o.T = T;
+    o.tb = tb;
+    o.before = before;
+    o.after = after;
+    o.pattern = index;
+    out.push_back(o);
+}
+
+double emit_spiral(const pattern& p, std::uint8_t index, double cursor, shell::rng& r, std::vector<object>& out)
+{
+    bool diverging = p.how == construction::divergent;
+    mat4 N = diverging ? divergent_rotation() : convergent_rotation();
+    double step = pick(r, p.step), alpha = r.uniform(0, tau);
+    int n = pick_count(r, p);
+    for (int i = 0; i < n; ++i) {
+        cursor += step;
+        // 12 degrees per bullet; the window reaches far into the past (divergent) or the
+        // future (convergent), where the bullet stays with the star.
+        add(out, spin(alpha + i * tau / 30) * N, cursor, index, diverging ? 2 * tau : 5 * tau,
+            diverging ? 5 * tau : 2 * tau);
+    }
+    return cursor;
+}
+
+}  // namespace
+
+mat4 divergent_rotation()
+{
+    mat4 d;
+    d.m = {{{1, 0, 0.5, 0.5}, {0, 1, 0, 0}, {-0.5, 0, 0.875, -0.125}, {0.5, 0, 0.125, 1.125}}};
+    return d;
+}
+
+mat4 convergent_rotation()
+{
+    mat4 c;
+    c.m = {{{1, 0, 0.5, -0.5}, {0, 1, 0, 0}, {-0.5, 0, 0.875, 0.125}, {-0.5, 0, -0.125, 1.125}}};
+    return c;
+}
+
+std::span<const pattern> default_patterns()
+{
+    //                name                    how                     w   lead        tail        rapidity    step          count    ring  offset
+    static const pattern table[] = {
+        {"death cross of four", construction::cross, 1, {0.5, 1}, {0.5, 1}, {1, 3}, {0, 0}, 4, 4, 0, 0},
+        {"death cross of three", construction::cross, 1, {0.5, 1}, {0.5, 1}, {1, 3}, {0, 0}, 3, 3, 0, 0},
+        {"static starry field", construction::static_field, 1, {1, 2}, {1, 2}, {0, 0}, {0, 0}, 100, 100, 0, 0},
+        {"chaotic starry field", construction::chaotic_field, 1, {2, 3}, {2, 3}, {0, 3}, {0, 0}, 50, 50, 0, 0},
+        {"divergent spiral", construction::divergent, 1, {0.3, 0.7}, {0, 0}, {0, 0}, {0.17, 0.23}, 45, 45, 0, 0},
+        {"convergent spiral", construction::convergent, 1, {0.3, 0.7}, {0, 0}, {0, 0}, {0.17, 0.23}, 45, 45, 0, 0},
+        {"rack", construction::rack, 1, {0, 0}, {0, 0}, {1, 3}, {0.45, 0.75}, 3, 6, 0, 0},
+        {"hyperboloid", construction::hyperboloid, 1, {2, 3}, {2, 3}, {-3, 3}, {0, 0}, 20, 29, 0.4, 0.2},
+        {"machine-gun", construction::machine_gun, 1, {0, 0}, {0, 0}, {3, 6}, {0.1, 0.15}, 10, 29, 0, 0},
+    };
+    return table;
+}
+
+double emit(const pattern& p, std::uint8_t index, double cursor, double scale, shell::rng& r, std::vector<object>& out)
+{
+    cursor += pick(r, p.lead);
+    switch (p.how) {
+    case construction::cross: {
+        double rapidity = pick(r, p.rapidity), alpha = r.uniform(0, tau);
+        int n = pick_count(r, p);
+        for (int k = 0; k < n; ++k) add(out, spin(k * tau / n + alpha) * launch(rapidity), cursor, index);
+        break;
+    }
+    case construction::static_field:
+        for (int k = pick_count(r, p); k > 0; --k) add(out, random_rotation(r), cursor, index);
+        break;
+    case construction::chaotic_field:
+        for (int k = pick_count(r, p); k > 0; --k) {
+            mat4 place = random_rotation(r);
+            double direction = r.uniform(0, tau);
+            add(out, place * spin(direction) * launch(pick(r, p.rapidity)), cursor, index);
+        }
+        break;
+    case construction::divergent:
+    case construction::convergent:
+        cursor = emit_spiral(p, index, cursor, r, out);
+        break;
+    case construction::rack: {
+        int rows = pick_count(r, p);
+        double rapidity = pick(r, p.rapidity), spacing = pick(r, p.step) * scale;
+        double alpha = r.uniform(0, tau), turn = r.uniform(0, tau);
+        for (int i = 0; i < rows; ++i) {
+            cursor += 1;
+            for (int j = -3; j <= 3; ++j)
+                add(out, spin(alpha + i * turn) * along(j * spacing) * spin(quarter) * launch(rapidity), cursor, index);
+        }
+        break;
+    }
+    case construction::hyperboloid: {
+        // Reference: ring radius U[.35,.45], offset U[.15,.25]; stored as the centre of each range.
+        double ring = r.uniform(p.radius - 0.05, p.radius + 0.05) * scale;
+        double offset = r.uniform(p.offset - 0.05, p.offset + 0.05) * scale;
+        double rapidity = pick(r, p.rapidity), alpha = r.uniform(0, tau);
+        int n = pick_count(r, p);
+        mat4 centre = spin(alpha) * along(offset);
+        for (int k = 0; k < n; ++k)
+            add(out, centre * spin(k * tau / n) * along(ring) * math::boost(1, 3, rapidity), cursor, index);
+        break;
+    }
+    case construction::machine_gun: {
+        double alpha = r.uniform(0, tau), rapidity = pick(r, p.rapidity), step = pick(r, p.step);
+        int n = p.count_lo + static_cast<int>(std::floor(1 / (0.05 + r.uniform01())));
+        if (n > p.count_hi) n = p.count_hi;
+        for (int k = 0; k < n; ++k) {
+            cursor += step;
+            add(out, spin(alpha) * launch(rapidity), cursor, index);
+        }
+        break;
+    }
+    }
+    return cursor + pick(r, p.tail);
+}
+
+void schedule(std::span<const pattern> table, double until, double scale, shell::rng& r, double& cursor,
+              std::vector<object>& out)
+{
+    double total = 0;
+    for (const pattern& p : table) total += p.weight;
+    if (!(total > 0)) return;
+    while (cursor < until) {
+        double u = r.uniform(0, total);
+        std::size_t i = 0;
+        while (i + 1 < table.size() && u >= table[i].weight) u -= table[i++].weight;
+        double next = emit(table[i], static_cast<std::uint8_t>(i), cursor, scale, r, out);
+        cursor = next > cursor ? next : cursor + 1;  // a pattern that takes no time cannot stall
+    }
+}
+
+}  // namespace ds

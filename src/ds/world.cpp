@@ -1,0 +1,132 @@
+// The dS game's step: thrust, collisions, proper time, re-anchoring to the star, waves.
+#include "ds/world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ds/collide.h"
+#include "ds/waves.h"
+
+namespace ds {
+
+using math::mat4;
+
+mat4 thrust_boost(double ux, double uy, double a)
+{
+    // The boost in the plane of the unit spatial vector u = (ux, uy, 0, 0) and e3:
+    // I + (cosh a - 1)(u u^T + e3 e3^T) + sinh a (u e3^T + e3 u^T).
+    double ch = std::cosh(a) - 1, sh = std::sinh(a);
+    double u[4] = {ux, uy, 0, 0};
+    mat4 b = mat4::identity();
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) b[i][j] += ch * u[i] * u[j];
+    b[3][3] += ch;
+    for (int i = 0; i < 2; ++i) {
+        b[i][3] = sh * u[i];
+        b[3][i] = sh * u[i];
+    }
+    return b;
+}
+
+world new_world(const params& p, std::uint64_t seed)
+{
+    world w;
+    w.random = shell::rng(seed, shell::gameplay_stream);
+    w.ship.T = math::rotation(0, 2, p.start_offset * p.scale);
+    w.hp = p.max_hp;
+    w.ammo = p.max_ammo;
+    w.fuel = p.max_fuel;
+    w.oxygen = p.max_oxygen;
+    w.invincible = p.invincibility;
+    if (p.waves) schedule(default_patterns(), p.future_shown, p.scale, w.random, w.wave_cursor, w.objects);
+    return w;
+}
+
+mat4 relative_to_ship(const world& w, const mat4& T, double tb)
+{
+    return math::ds_relative(w.ship, math::ds_frame{T, tb});
+}
+
+bool over(const world& w) { return !w.reason.empty(); }
+
+namespace {
+
+void thrust(world& w, const params& p, const controls& c, double dt)
+{
+    double len = std::hypot(c.thrust_x, c.thrust_y);
+    if (!(len > 0) || !(w.fuel > 0)) return;
+    double amount = std::min(len, 1.0);
+    double used = std::min(amount * dt, w.fuel);
+    w.fuel -= used;
+    w.heading = std::atan2(c.thrust_y, c.thrust_x);
+    w.ship.T = w.ship.T * thrust_boost(c.thrust_x / len, c.thrust_y / len, p.accel * used);
+}
+
+void crash(world& w, const params& p, double at, const char* what)
+{
+    w.crashes += 1;
+    w.last_crash_time = w.ship_time + at;
+    if (w.invincible > at) return;
+    w.hp -= 1;
+    w.invincible = at + p.invincibility;
+    if (w.hp <= 0 && w.reason.empty()) w.reason = what;
+}
+
+// Ship against bullets and the star over the coming tick of proper time dt.
+void collide(world& w, const params& p, double dt)
+{
+    double bullet_reach = (p.ship_radius + p.bullet_radius) * p.scale;
+    for (const object& o : w.objects) {
+        if (!in_window(o, w.ship.tb)) continue;
+        mat4 a = relative_to_ship(w, o.T, o.tb);
+        if (auto at = contact(a, dt, bullet_reach)) crash(w, p, *at, "crashed into a star");
+    }
+    mat4 star = relative_to_ship(w, mat4::identity(), w.ship.tb);
+    if (auto at = contact(star, dt, (p.ship_radius + p.star_radius) * p.scale)) crash(w, p, *at, "crashed into the home star");
+}
+
+// Moves the ship's star time to where its present slice crosses the star's worldline.
+void reanchor(world& w, double dt)
+{
+    auto c = math::ds_slice_crossing(math::isometry_inverse(math::ds_signature, w.ship.T));
+    // Within reach: the star is on the ship's side of the slice (closer than its horizon).
+    w.star_visible = c && c->event[2] > 0;
+    if (c) {
+        w.ship.T = math::ds_time(-c->t) * w.ship.T;
+        w.ship.tb += c->t;
+    }
+    w.lost_for = w.star_visible ? 0 : w.lost_for + dt;
+    if (w.star_visible) w.score = std::max(w.score, w.ship.tb);
+}
+
+void forget_past(world& w)
+{
+    // Objects whose window ended long ago (with margin: the star time seen can go back when
+    // the ship turns) are dropped.
+    double now = w.ship.tb;
+    std::erase_if(w.objects, [now](const object& o) { return now > o.tb + o.after + tau; });
+}
+
+}  // namespace
+
+void step(world& w, const params& p, const controls& c)
+{
+    if (over(w)) return;
+    double dt = p.tick_time();
+    thrust(w, p, c, dt);
+    collide(w, p, dt);
+    w.ship.T = w.ship.T * math::ds_time(dt);
+    math::ds_renormalise(w.ship.T);
+    w.ship_time += dt;
+    w.ticks += 1;
+    w.oxygen -= dt;
+    w.invincible = std::max(0.0, w.invincible - dt);
+    reanchor(w, dt);
+    forget_past(w);
+    if (p.waves && w.star_visible)
+        schedule(default_patterns(), w.ship.tb + p.future_shown, p.scale, w.random, w.wave_cursor, w.objects);
+    if (w.reason.empty() && w.oxygen <= 0) w.reason = "suffocated";
+    if (w.reason.empty() && w.lost_for >= p.lost_after) w.reason = "lost the home star";
+}
+
+}  // namespace ds
