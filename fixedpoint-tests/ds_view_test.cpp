@@ -1,0 +1,84 @@
+// dS view: per-vertex projection, back-face culling, and a headless frame of the game.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "ds/game.h"
+#include "ds/view.h"
+#include "../platform/png.h"
+#include "shell/game_settings.h"
+
+using namespace ds;
+
+namespace {
+
+bool yellowish(std::uint32_t px)
+{
+    int r = (px >> 16) & 255, g = (px >> 8) & 255, b = px & 255;
+    return r > 200 && g > 150 && b < 80;
+}
+
+}  // namespace
+
+// An object at rest at the ship's position: vertex (vx, vy) is R_13(vx) R_23(vy) O =
+// (sin vx cos vy, sin vy, cos vx cos vy, 0), drawn at (x0, x1) / (1 + x2), facing front.
+TEST(DsView, ShapeAtTheCentreProjectsInClosedForm)
+{
+    auto disc = disc_shape(0.1, 24);
+    std::vector<flat> out;
+    ASSERT_TRUE(project_shape(math::mat4::identity(), disc, 1, out));
+    for (std::size_t i = 0; i < disc.size(); ++i) {
+        double vx = disc[i].x, vy = disc[i].y, den = 1 + std::cos(vx) * std::cos(vy);
+        EXPECT_NEAR(out[i].x, std::sin(vx) * std::cos(vy) / den, 1e-12);
+        EXPECT_NEAR(out[i].y, std::sin(vy) / den, 1e-12);
+    }
+    // Mirrored (a reflection x0 -> -x0), the image is back-facing and culled.
+    math::mat4 mirror = math::mat4::identity();
+    mirror[0][0] = -1;
+    EXPECT_FALSE(project_shape(mirror, disc, 1, out));
+}
+
+// A fast object is drawn Lorentz-contracted along its motion: each vertex on its own geodesic.
+TEST(DsView, MovingShapeIsContractedAlongItsMotion)
+{
+    auto disc = disc_shape(0.1, 24);
+    std::vector<flat> out;
+    ASSERT_TRUE(project_shape(math::boost(0, 3, 1.5), disc, 1, out));
+    double wx = 0, wy = 0;
+    for (const flat& f : out) wx = std::fmax(wx, std::fabs(f.x)), wy = std::fmax(wy, std::fabs(f.y));
+    EXPECT_NEAR(wx / wy, 1 / std::cosh(1.5), 0.02);
+}
+
+// A headless frame of a new game: the yellow star where the ship sees it (0.2 to its left),
+// and nothing yellow far from it; saved as build/ds_present.png.
+TEST(DsView, HeadlessFrameShowsTheStarBesideTheShip)
+{
+    shell::settings s;
+    shell::define_game_settings(s);
+    define_settings(s);
+    auto g = make_game();
+    g->reset(s, 7);
+    for (int i = 0; i < 240; ++i) g->step({});
+    auto* d = dynamic_cast<shell::drawable*>(g.get());
+    ASSERT_TRUE(d);
+    render::canvas frame(640, 480);
+    render::painter p(frame.view());
+    d->draw(p);
+    const world& w = static_cast<game*>(g.get())->state();
+    auto star = math::ds_slice_crossing(relative_to_ship(w, math::mat4::identity(), w.ship.tb));
+    ASSERT_TRUE(star);
+    auto f = stereographic(star->event);
+    double r = 0.95 * 240, cx = 320 + r * f->x, cy = 240 - r * f->y;
+    EXPECT_LT(cx, 320 - 15);  // the star is to the left of the ship
+    int near = 0, far = 0;
+    for (int y = 60; y < 470; ++y)
+        for (int x = 0; x < 640; ++x) {
+            if (!yellowish(frame.row(y)[x])) continue;
+            (std::hypot(x + 0.5 - cx, y + 0.5 - cy) < 16 ? near : far) += 1;
+        }
+    EXPECT_GT(near, 40);
+    EXPECT_EQ(far, 0);
+    std::string error;
+    EXPECT_TRUE(platform::write_png("build/ds_present.png", frame.view(), error)) << error;
+}
