@@ -197,3 +197,30 @@ TEST(DsWorld, SeededScriptedRunIsBitIdentical)
     EXPECT_EQ(first, second);
     EXPECT_NE(first, other);
 }
+
+// ds.waves turns the waves off; the trace carries the dS fields.
+TEST(DsWorld, WavesSettingAndTrace)
+{
+    shell::settings s;
+    shell::define_game_settings(s);
+    define_settings(s);
+    auto g = make_game();
+    EXPECT_EQ(g->id(), "ds");
+    g->reset(s, 9);
+    auto& on = static_cast<game*>(g.get())->state();
+    EXPECT_GT(on.objects.size(), 0u);
+    ASSERT_EQ(s.set("ds.waves", "off"), "");
+    g->reset(s, 9);
+    for (int i = 0; i < 600; ++i) g->step({});
+    EXPECT_EQ(static_cast<game*>(g.get())->state().objects.size(), 0u);
+    shell::trace_record r;
+    g->trace(r);
+    EXPECT_EQ(r.game, "ds");
+    EXPECT_NEAR(r.ship_pt, 600 * s.real("ds.simspeed") / 120, 1e-12);
+    ASSERT_EQ(r.score.size(), 1u);
+    EXPECT_NEAR(r.score[0], std::atanh(std::cos(0.2) * std::tanh(r.ship_pt)), 1e-9);
+    EXPECT_FALSE(r.tile);
+    EXPECT_EQ(r.hp, s.real("ds.max_hp"));
+    EXPECT_FALSE(r.game_over);
+    EXPECT_EQ(r.reason, "");
+}
