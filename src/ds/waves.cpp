@@ -25,7 +25,8 @@ mat4 random_rotation(shell::rng& r)
 {
     double z = r.uniform(-1, 1);
     double theta = std::acos(z);
-    return spin(r.uniform(0, tau)) * along(theta) * spin(r.uniform(0, tau));
+    double before = r.uniform(0, tau), after = r.uniform(0, tau);  // drawn in a fixed order
+    return spin(after) * along(theta) * spin(before);
 }
 
 void add(std::vector<object>& out, const mat4& T, double tb, std::uint8_t index, double before = 5 * tau,
@@ -40,6 +41,26 @@ void add(std::vector<object>& out, const mat4& T, double tb, std::uint8_t index,
     out.push_back(o);
 }
 
+void emit_cross(const pattern& p, std::uint8_t index, double cursor, shell::rng& r, std::vector<object>& out)
+{
+    double rapidity = pick(r, p.rapidity), alpha = r.uniform(0, tau);
+    int n = pick_count(r, p);
+    for (int k = 0; k < n; ++k) add(out, spin(k * tau / n + alpha) * launch(rapidity), cursor, index);
+}
+
+void emit_field(const pattern& p, std::uint8_t index, double cursor, shell::rng& r, std::vector<object>& out)
+{
+    bool moving = p.how == construction::chaotic_field;
+    for (int k = pick_count(r, p); k > 0; --k) {
+        mat4 place = random_rotation(r);
+        if (moving) {
+            double direction = r.uniform(0, tau);  // drawn in a fixed order
+            place = place * spin(direction) * launch(pick(r, p.rapidity));
+        }
+        add(out, place, cursor, index);
+    }
+}
+
 double emit_spiral(const pattern& p, std::uint8_t index, double cursor, shell::rng& r, std::vector<object>& out)
 {
     bool diverging = p.how == construction::divergent;
@@ -52,6 +73,45 @@ double emit_spiral(const pattern& p, std::uint8_t index, double cursor, shell::r
         // future (convergent), where the bullet stays with the star.
         add(out, spin(alpha + i * tau / 30) * N, cursor, index, diverging ? 2 * tau : 5 * tau,
             diverging ? 5 * tau : 2 * tau);
+    }
+    return cursor;
+}
+
+double emit_rack(const pattern& p, std::uint8_t index, double cursor, double scale, shell::rng& r,
+                 std::vector<object>& out)
+{
+    int rows = pick_count(r, p);
+    double rapidity = pick(r, p.rapidity), spacing = pick(r, p.step) * scale;
+    double alpha = r.uniform(0, tau), turn = r.uniform(0, tau);
+    for (int i = 0; i < rows; ++i) {
+        cursor += 1;
+        for (int j = -3; j <= 3; ++j)
+            add(out, spin(alpha + i * turn) * along(j * spacing) * spin(quarter) * launch(rapidity), cursor, index);
+    }
+    return cursor;
+}
+
+void emit_hyperboloid(const pattern& p, std::uint8_t index, double cursor, double scale, shell::rng& r,
+                      std::vector<object>& out)
+{
+    // Reference: ring radius U[.35,.45], offset U[.15,.25]; the table holds each range's centre.
+    double ring = r.uniform(p.radius - 0.05, p.radius + 0.05) * scale;
+    double offset = r.uniform(p.offset - 0.05, p.offset + 0.05) * scale;
+    double rapidity = pick(r, p.rapidity), alpha = r.uniform(0, tau);
+    int n = pick_count(r, p);
+    mat4 centre = spin(alpha) * along(offset);
+    for (int k = 0; k < n; ++k)
+        add(out, centre * spin(k * tau / n) * along(ring) * math::boost(1, 3, rapidity), cursor, index);
+}
+
+double emit_machine_gun(const pattern& p, std::uint8_t index, double cursor, shell::rng& r, std::vector<object>& out)
+{
+    double alpha = r.uniform(0, tau), rapidity = pick(r, p.rapidity), step = pick(r, p.step);
+    int n = p.count_lo + static_cast<int>(std::floor(1 / (0.05 + r.uniform01())));
+    if (n > p.count_hi) n = p.count_hi;
+    for (int k = 0; k < n; ++k) {
+        cursor += step;
+        add(out, spin(alpha) * launch(rapidity), cursor, index);
     }
     return cursor;
 }
@@ -93,58 +153,14 @@ double emit(const pattern& p, std::uint8_t index, double cursor, double scale, s
 {
     cursor += pick(r, p.lead);
     switch (p.how) {
-    case construction::cross: {
-        double rapidity = pick(r, p.rapidity), alpha = r.uniform(0, tau);
-        int n = pick_count(r, p);
-        for (int k = 0; k < n; ++k) add(out, spin(k * tau / n + alpha) * launch(rapidity), cursor, index);
-        break;
-    }
+    case construction::cross: emit_cross(p, index, cursor, r, out); break;
     case construction::static_field:
-        for (int k = pick_count(r, p); k > 0; --k) add(out, random_rotation(r), cursor, index);
-        break;
-    case construction::chaotic_field:
-        for (int k = pick_count(r, p); k > 0; --k) {
-            mat4 place = random_rotation(r);
-            double direction = r.uniform(0, tau);
-            add(out, place * spin(direction) * launch(pick(r, p.rapidity)), cursor, index);
-        }
-        break;
+    case construction::chaotic_field: emit_field(p, index, cursor, r, out); break;
     case construction::divergent:
-    case construction::convergent:
-        cursor = emit_spiral(p, index, cursor, r, out);
-        break;
-    case construction::rack: {
-        int rows = pick_count(r, p);
-        double rapidity = pick(r, p.rapidity), spacing = pick(r, p.step) * scale;
-        double alpha = r.uniform(0, tau), turn = r.uniform(0, tau);
-        for (int i = 0; i < rows; ++i) {
-            cursor += 1;
-            for (int j = -3; j <= 3; ++j)
-                add(out, spin(alpha + i * turn) * along(j * spacing) * spin(quarter) * launch(rapidity), cursor, index);
-        }
-        break;
-    }
-    case construction::hyperboloid: {
-        // Reference: ring radius U[.35,.45], offset U[.15,.25]; stored as the centre of each range.
-        double ring = r.uniform(p.radius - 0.05, p.radius + 0.05) * scale;
-        double offset = r.uniform(p.offset - 0.05, p.offset + 0.05) * scale;
-        double rapidity = pick(r, p.rapidity), alpha = r.uniform(0, tau);
-        int n = pick_count(r, p);
-        mat4 centre = spin(alpha) * along(offset);
-        for (int k = 0; k < n; ++k)
-            add(out, centre * spin(k * tau / n) * along(ring) * math::boost(1, 3, rapidity), cursor, index);
-        break;
-    }
-    case construction::machine_gun: {
-        double alpha = r.uniform(0, tau), rapidity = pick(r, p.rapidity), step = pick(r, p.step);
-        int n = p.count_lo + static_cast<int>(std::floor(1 / (0.05 + r.uniform01())));
-        if (n > p.count_hi) n = p.count_hi;
-        for (int k = 0; k < n; ++k) {
-            cursor += step;
-            add(out, spin(alpha) * launch(rapidity), cursor, index);
-        }
-        break;
-    }
+    case construction::convergent: cursor = emit_spiral(p, index, cursor, r, out); break;
+    case construction::rack: cursor = emit_rack(p, index, cursor, scale, r, out); break;
+    case construction::hyperboloid: emit_hyperboloid(p, index, cursor, scale, r, out); break;
+    case construction::machine_gun: cursor = emit_machine_gun(p, index, cursor, r, out); break;
     }
     return cursor + pick(r, p.tail);
 }
