@@ -198,7 +198,7 @@ TEST(DsWorld, SeededScriptedRunIsBitIdentical)
     EXPECT_NE(first, other);
 }
 
-// ds.waves turns the waves off; the trace carries the dS fields.
+// ds.waves turns the waves (not the pickups) off; the trace carries the dS fields.
 TEST(DsWorld, WavesSettingAndTrace)
 {
     shell::settings s;
@@ -212,7 +212,11 @@ TEST(DsWorld, WavesSettingAndTrace)
     ASSERT_EQ(s.set("ds.waves", "off"), "");
     g->reset(s, 9);
     for (int i = 0; i < 600; ++i) g->step({});
-    EXPECT_EQ(static_cast<game*>(g.get())->state().objects.size(), 0u);
+    int bullets = 0, pickups = 0;
+    for (const object& o : static_cast<game*>(g.get())->state().objects)
+        (o.kind == object_kind::bullet ? bullets : pickups) += 1;
+    EXPECT_EQ(bullets, 0);
+    EXPECT_GT(pickups, 0);  // pickups keep coming without waves
     shell::trace_record r;
     g->trace(r);
     EXPECT_EQ(r.game, "ds");
@@ -223,4 +227,27 @@ TEST(DsWorld, WavesSettingAndTrace)
     EXPECT_EQ(r.hp, s.real("ds.max_hp"));
     EXPECT_FALSE(r.game_over);
     EXPECT_EQ(r.reason, "");
+}
+
+// A pickup on the ship's path is collected once: it fills its resource up to the maximum.
+TEST(DsWorld, PickupIsCollectedAndCapped)
+{
+    params p = quiet();
+    world w = new_world(p, 10);
+    w.objects.clear();
+    w.fuel = p.max_fuel - 1;  // a fuel tank holds more than 1: capped at the maximum
+    w.oxygen = 10;
+    for (resource what : {resource::fuel, resource::oxygen}) {
+        object o;
+        o.kind = object_kind::pickup;
+        o.what = what;
+        o.T = math::rotation(0, 2, 0.5) * math::boost(0, 3, -1.0);  // coming at the ship from +x0
+        o.tb = 0;
+        w.objects.push_back(o);
+    }
+    for (int i = 0; i < 600 && !w.objects.empty(); ++i) step(w, p, {});
+    EXPECT_TRUE(w.objects.empty());
+    EXPECT_EQ(w.fuel, p.max_fuel);
+    EXPECT_NEAR(w.oxygen, 10 + p.tank_oxygen - w.ship_time, 0.01);
+    EXPECT_EQ(w.crashes, 0);
 }

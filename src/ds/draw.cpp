@@ -57,10 +57,15 @@ void game::draw(render::painter& p) const
     std::vector<flat> poly;
     std::vector<render::point> scratch;
     double scale = params_.scale;
+    static const std::vector<flat> pickup = disc_shape(0.06, 16);
+    // Pickups: hull red, ammo grey, fuel orange, oxygen blue.
+    static constexpr std::uint32_t pickup_rgb[] = {0xFF4040, 0xB0B0B0, 0xFF9020, 0x4090FF};
     for (const object& o : w.objects) {
         if (!in_window(o, w.ship.tb)) continue;
-        if (project_shape(relative_to_ship(w, o.T, o.tb), bullet, scale, poly))
-            fill(p, s, poly, {bullet_white, 255}, scratch);
+        bool is_pickup = o.kind == object_kind::pickup;
+        if (!project_shape(relative_to_ship(w, o.T, o.tb), is_pickup ? pickup : bullet, scale, poly)) continue;
+        std::uint32_t rgb = is_pickup ? pickup_rgb[static_cast<int>(o.what)] : bullet_white;
+        fill(p, s, poly, {rgb, 255}, scratch);
     }
     math::mat4 star = relative_to_ship(w, math::mat4::identity(), w.ship.tb);
     if (project_shape(star, disc, scale, poly)) fill(p, s, poly, {star_yellow, 255}, scratch);

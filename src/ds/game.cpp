@@ -35,6 +35,10 @@ params params_from(const shell::settings& s)
     p.max_ammo = real_or(s, "ds.max_ammo", p.max_ammo);
     p.max_fuel = real_or(s, "ds.max_fuel", p.max_fuel);
     p.max_oxygen = real_or(s, "ds.max_oxygen", p.max_oxygen);
+    p.tank_hp = real_or(s, "ds.tank_hp", p.tank_hp);
+    p.tank_ammo = real_or(s, "ds.tank_ammo", p.tank_ammo);
+    p.tank_fuel = real_or(s, "ds.tank_fuel", p.tank_fuel);
+    p.tank_oxygen = real_or(s, "ds.tank_oxygen", p.tank_oxygen);
     p.scale = real_or(s, "game.creature_scale", p.scale);
     p.tick_rate = s.find("game.tick_rate") ? s.integer("game.tick_rate") : p.tick_rate;
     p.waves = s.find("ds.waves") ? s.flag("ds.waves") : p.waves;
@@ -68,7 +72,7 @@ std::uint64_t game::state_hash() const
     for (const auto& row : w.ship.T.m)
         for (double v : row) h.add(v);
     for (double v : {w.ship.tb, w.ship_time, w.score, w.hp, w.ammo, w.fuel, w.oxygen, w.invincible, w.heading,
-                     w.lost_for, w.wave_cursor, w.last_crash_time})
+                     w.lost_for, w.wave_cursor, w.pickup_cursor, w.last_crash_time})
         h.add(v);
     h.add(w.star_visible);
     h.add(w.ticks);
@@ -82,6 +86,8 @@ std::uint64_t game::state_hash() const
         h.add(o.before);
         h.add(o.after);
         h.add(static_cast<std::uint64_t>(o.pattern));
+        h.add(static_cast<std::uint64_t>(o.kind));
+        h.add(static_cast<std::uint64_t>(o.what));
     }
     w.random.hash_into(h);
     return h.value();

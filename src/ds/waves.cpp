@@ -180,4 +180,19 @@ void schedule(std::span<const pattern> table, double until, double scale, shell:
     }
 }
 
+void schedule_pickups(double until, double scale, shell::rng& r, double& cursor, std::vector<object>& out)
+{
+    while (cursor < until) {
+        double gap = r.uniform(0.5, 1) * (1 + std::fabs(cursor) / 10);
+        cursor += gap;
+        double direction = r.uniform(0, tau), distance = r.uniform(0.2, 0.5) * scale, rapidity = r.uniform(0, 3);
+        object o;
+        o.T = spin(direction) * along(distance) * spin(quarter) * launch(rapidity);
+        o.tb = cursor;
+        o.kind = object_kind::pickup;
+        o.what = static_cast<resource>(r.below(4));
+        out.push_back(o);
+    }
+}
+
 }  // namespace ds

@@ -53,6 +53,11 @@ double emit(const pattern& p, std::uint8_t index, double cursor, double scale, s
 void schedule(std::span<const pattern> table, double until, double scale, shell::rng& r, double& cursor,
               std::vector<object>& out);
 
+// Adds pickups (hull, ammo, fuel, oxygen, uniformly) until the cursor passes `until`, ever
+// sparser: the gap is U[.5,1] (1 + cursor / 10) of star time. Each is U[.2,.5] from the star,
+// moving sideways at rapidity U[0,3].
+void schedule_pickups(double until, double scale, shell::rng& r, double& cursor, std::vector<object>& out);
+
 // The null rotations of the spirals (the reference's limits, exact in binary).
 math::mat4 divergent_rotation();
 math::mat4 convergent_rotation();

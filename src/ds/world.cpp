@@ -39,6 +39,7 @@ world new_world(const params& p, std::uint64_t seed)
     w.oxygen = p.max_oxygen;
     w.invincible = p.invincibility;
     if (p.waves) schedule(default_patterns(), p.future_shown, p.scale, w.random, w.wave_cursor, w.objects);
+    schedule_pickups(p.future_shown, p.scale, w.random, w.pickup_cursor, w.objects);
     return w;
 }
 
@@ -72,15 +73,33 @@ void crash(world& w, const params& p, double at, const char* what)
     if (w.hp <= 0 && w.reason.empty()) w.reason = what;
 }
 
-// Ship against bullets and the star over the coming tick of proper time dt.
+void collect(world& w, const params& p, object& o)
+{
+    o.collected = true;
+    auto fill = [](double& have, double tank, double most) { have = std::min(most, have + tank); };
+    switch (o.what) {
+    case resource::hull: fill(w.hp, p.tank_hp, p.max_hp); break;
+    case resource::ammo: fill(w.ammo, p.tank_ammo, p.max_ammo); break;
+    case resource::fuel: fill(w.fuel, p.tank_fuel, p.max_fuel); break;
+    case resource::oxygen: fill(w.oxygen, p.tank_oxygen, p.max_oxygen); break;
+    }
+}
+
+// Ship against bullets, pickups and the star over the coming tick of proper time dt.
 void collide(world& w, const params& p, double dt)
 {
     double bullet_reach = (p.ship_radius + p.bullet_radius) * p.scale;
-    for (const object& o : w.objects) {
+    double pickup_reach = (p.ship_radius + p.pickup_radius) * p.scale;
+    for (object& o : w.objects) {
         if (!in_window(o, w.ship.tb)) continue;
         mat4 a = relative_to_ship(w, o.T, o.tb);
-        if (auto at = contact(a, dt, bullet_reach)) crash(w, p, *at, "crashed into a star");
+        bool pickup = o.kind == object_kind::pickup;
+        if (auto at = contact(a, dt, pickup ? pickup_reach : bullet_reach)) {
+            if (pickup) collect(w, p, o);
+            else crash(w, p, *at, "crashed into a star");
+        }
     }
+    std::erase_if(w.objects, [](const object& o) { return o.collected; });
     mat4 star = relative_to_ship(w, mat4::identity(), w.ship.tb);
     if (auto at = contact(star, dt, (p.ship_radius + p.star_radius) * p.scale)) crash(w, p, *at, "crashed into the home star");
 }
@@ -125,6 +144,7 @@ void step(world& w, const params& p, const controls& c)
     forget_past(w);
     if (p.waves && w.star_visible)
         schedule(default_patterns(), w.ship.tb + p.future_shown, p.scale, w.random, w.wave_cursor, w.objects);
+    if (w.star_visible) schedule_pickups(w.ship.tb + p.future_shown, p.scale, w.random, w.pickup_cursor, w.objects);
     if (w.reason.empty() && w.oxygen <= 0) w.reason = "suffocated";
     if (w.reason.empty() && w.lost_for >= p.lost_after) w.reason = "lost the home star";
 }

@@ -25,6 +25,7 @@ struct params {
     double accel = 15 * tau / 20;     // rapidity per unit of proper time of thrust
     double invincibility = tau / 8;   // proper time after the start and each crash
     double max_hp = 5, max_ammo = 10, max_fuel = 12 * tau, max_oxygen = 20 * tau;
+    double tank_hp = 1, tank_ammo = 2, tank_fuel = 8 * tau, tank_oxygen = 15 * tau;  // one pickup
     double scale = 1;                 // game.creature_scale
     std::int64_t tick_rate = 120;
     bool waves = true;                // ds.waves
@@ -34,11 +35,13 @@ struct params {
     double bullet_radius = 0.1;       // (x scale)
     double ship_radius = 0.05;        // (x scale)
     double star_radius = 0.1;         // (x scale)
+    double pickup_radius = 0.06;      // (x scale)
 
     double tick_time() const { return simspeed / static_cast<double>(tick_rate); }
 };
 
-enum class object_kind : std::uint8_t { bullet };
+enum class object_kind : std::uint8_t { bullet, pickup };
+enum class resource : std::uint8_t { hull, ammo, fuel, oxygen };
 
 // An object of a wave: frame T relative to the main star at star time tb; it is evaluated
 // only while the ship's star time lies in [tb - before, tb + after].
@@ -48,6 +51,8 @@ struct object {
     double before = 5 * tau, after = 5 * tau;
     object_kind kind = object_kind::bullet;
     std::uint8_t pattern = 0;  // index into the wave table (waves.h)
+    resource what = resource::hull;  // for pickups
+    bool collected = false;
 };
 
 // What the player asks for in one tick: a thrust direction in the ship's frame (length <= 1;
@@ -66,6 +71,7 @@ struct world {
     bool star_visible = true;     // the star crosses the present slice within the ship's reach
     double lost_for = 0;          // ship proper time since the star was last within reach
     double wave_cursor = 2;       // star time up to which waves are scheduled
+    double pickup_cursor = 1;     // star time up to which pickups are scheduled
     std::int64_t ticks = 0;
     std::int64_t crashes = 0;
     double last_crash_time = -1;  // ship proper time of the last crash's contact
