@@ -3,15 +3,21 @@
 
 #include <cmath>
 
-#include "math/ds.h"
 
 namespace ds {
 
+// Only rows 2 and 3 of M = L^{-s} A matter (x3 of M L^t O fixes t, x2 is the closeness), and
+// L^{-s} mixes just those rows: r2 cosh s - r3 sinh s, r3 cosh s - r2 sinh s. So a sample costs
+// a few products instead of a matrix product and a full crossing.
 std::optional<double> closeness(const math::mat4& a, double s)
 {
-    auto c = math::ds_slice_crossing(math::ds_time(-s) * a);
-    if (!c) return std::nullopt;
-    return c->event[2];
+    double ch = std::cosh(s), sh = std::sinh(s);
+    double m22 = ch * a[2][2] - sh * a[3][2], m23 = ch * a[2][3] - sh * a[3][3];
+    double m32 = ch * a[3][2] - sh * a[2][2], m33 = ch * a[3][3] - sh * a[2][3];
+    double q = -m32 / m33;
+    if (!(std::fabs(q) < 1)) return std::nullopt;
+    double t = std::atanh(q);
+    return std::cosh(t) * m22 + std::sinh(t) * m23;
 }
 
 namespace {
