@@ -1,0 +1,63 @@
+// Shared helpers of the AdS game tests: settings, hand-placed rocks, common frames.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <initializer_list>
+#include <string>
+#include <utility>
+
+#include "ads/world.h"
+#include "shell/game_settings.h"
+#include "shell/settings.h"
+
+namespace ads_test {
+
+inline shell::settings game_settings(std::initializer_list<std::pair<const char*, const char*>> changes = {})
+{
+    shell::settings s;
+    shell::define_game_settings(s);
+    for (auto [key, value] : changes) {
+        std::string error = s.set(key, value);
+        EXPECT_EQ(error, "") << key;
+    }
+    return s;
+}
+
+inline void start(ads::world& w, std::initializer_list<std::pair<const char*, const char*>> changes = {},
+                  std::uint64_t seed = 1)
+{
+    ads::reset(w, ads::rules::from(game_settings(changes)), seed);
+}
+
+inline math::vec4 slice_point(double r, double angle)
+{
+    return {{std::sinh(r) * std::cos(angle), std::sinh(r) * std::sin(angle), 0, std::cosh(r)}};
+}
+
+// Puts a rock into the origin tile with the given frame; returns its index.
+inline std::int32_t place_rock(ads::world& w, const math::shift_matrix& at)
+{
+    ads::object rock;
+    rock.where = {tiling::origin_tile, at};
+    std::int32_t i = ads::add_object(w, rock);
+    ads::refresh_near(w);
+    return i;
+}
+
+// An anchored frame as a matrix of R^4 relative to the origin tile (for flights near it).
+inline math::mat4 in_origin_frame(ads::world& w, const tiling::anchored& a)
+{
+    return math::wrapped(tiling::frame_from_origin(w.tiles, a.tile) * a.at);
+}
+
+inline input::tick_command command(std::initializer_list<input::action> held, double sx = 0, double sy = 0)
+{
+    input::tick_command c;
+    for (input::action a : held) c.buttons |= input::bit(a);
+    c.stick_x = static_cast<std::int16_t>(sx * 32767);
+    c.stick_y = static_cast<std::int16_t>(sy * 32767);
+    return c;
+}
+
+}  // namespace ads_test

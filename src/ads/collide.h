@@ -1,0 +1,30 @@
+// Collisions between worldlines, solved in closed form (no sampling, no tunnelling).
+//
+// A rock is a rigid disk of radius R moving by M^t: at its proper time tau its body is
+// A M^tau D, D the disk of radius R about O in S. A point x of AdS lies in the tube of
+// these bodies exactly when x = A M^h y with y in D, and since M^h keeps x2^2 + x3^2 = y3^2
+// (code indices) that is x2^2 + x3^2 <= cosh^2 R for x = A^-1 p. Along a geodesic
+// p(s) = F M^s O this is the trigonometric quadratic
+//     q(s) = x2(s)^2 + x3(s)^2 = m + a cos(2s - phi),  x(s) = cos s B e3 + sin s B e2,
+// with B = A^-1 F, so the first proper time at which the point enters the body has a closed
+// form, exact at any speed and for any length of step.
+#pragma once
+
+#include <optional>
+
+#include "math/ads.h"
+
+namespace ads {
+
+// The first s in [lo, hi] at which F M^s O lies in the tube of radius `radius` about the
+// worldline A M^t O (B = A^-1 F, wrapped), or nothing.
+std::optional<double> first_contact(const math::mat4& b, double radius, double lo, double hi);
+
+// The part of B = body_inverse * mover that first_contact reads (rows and columns 2, 3): the
+// whole test of one pair then costs a few dozen operations.
+math::mat4 contact_rows(const math::mat4& body_inverse, const math::mat4& mover);
+
+// The proper time of the body A at the event F M^s O (the shift of A^-1 F M^s O), cover-exact.
+double body_time(const math::shift_matrix& a_inverse_f, double s);
+
+}  // namespace ads

@@ -1,0 +1,82 @@
+// The AdS game's shell interface: settings in, hashed state and trace records out.
+#include "ads/game.h"
+
+#include "shell/state_hash.h"
+
+namespace ads {
+namespace {
+
+void add_matrix(shell::state_hash& h, const math::shift_matrix& a)
+{
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) h.add(a.T[i][j]);
+    h.add(a.h.half_turns);
+    h.add(a.h.rest);
+}
+
+}  // namespace
+
+void game::reset(const shell::settings& s, std::uint64_t seed)
+{
+    ads::reset(world_, rules::from(s), seed);
+    view_.draw_per_frame = s.integer("view.draw_per_frame");
+    view_.draw_per_frame_equal = s.integer("view.draw_per_frame_equal");
+    view_.model = projection::poincare;
+    last_buttons_ = 0;
+}
+
+void game::step(const input::tick_command& command)
+{
+    std::uint32_t pressed = command.buttons & ~last_buttons_;
+    last_buttons_ = command.buttons;
+    if (pressed & input::bit(input::action::projection))
+        view_.model = view_.model == projection::poincare ? projection::klein : projection::poincare;
+    ads::step(world_, command);
+}
+
+std::uint64_t game::state_hash() const
+{
+    const world& w = world_;
+    shell::state_hash h;
+    w.random.gameplay.hash_into(h);
+    h.add(w.map_key);
+    h.add(w.ship.tile);
+    add_matrix(h, w.ship.at);
+    for (double v : {w.heading, w.ship_pt, w.hp, w.ammo, w.fuel, w.oxygen, w.invincible_until, w.treasure[0],
+                     w.treasure[1], w.treasure[2]})
+        h.add(v);
+    h.add(w.ticks);
+    h.add(w.fire_held);
+    h.add(w.game_over);
+    h.add(std::string_view(w.reason));
+    h.add(static_cast<std::uint64_t>(w.objects.size()));
+    h.add(w.made_digest);
+    for (const event& e : w.events) {
+        h.add(static_cast<std::uint32_t>(e.what));
+        h.add(e.a), h.add(e.b), h.add(e.time_a), h.add(e.time_b);
+    }
+    for (std::int32_t k : w.flying) h.add(k), h.add(w.objects[k].s_at);
+    return h.value();
+}
+
+void game::trace(shell::trace_record& r) const
+{
+    const world& w = world_;
+    r.game = "ads";
+    r.ship_pt = w.ship_pt;
+    r.hp = w.hp, r.ammo = w.ammo, r.fuel = w.fuel, r.oxygen = w.oxygen;
+    r.score = {w.treasure[0], w.treasure[1], w.treasure[2]};
+    r.tile = w.tiles.address(w.ship.tile);
+    r.tile_dist = w.tiles.distance(w.ship.tile);
+    r.objects = w.live_near;
+    r.game_over = w.game_over;
+    r.reason = w.reason;
+    r.extra = {{"hits", 0}, {"crashes", 0}};
+    for (const event& e : w.events) r.extra[e.what == event::type::missile_hit ? 0 : 1].second += 1;
+}
+
+void game::draw(render::painter& p) const { draw_world(p, world_, view_); }
+
+std::unique_ptr<shell::game> make_game() { return std::make_unique<game>(); }
+
+}  // namespace ads
