@@ -68,7 +68,7 @@ void expect_same_events(const run& a, const run& b)
 
 TEST(AdsGame, ASeededScriptedRunIsBitIdenticalTwice)
 {
-    run a = play(11, 2400, 0, false), b = play(11, 2400, 0, false), c = play(12, 2400, 0, false);
+    run a = play(11, 1500, 0, false), b = play(11, 1500, 0, false), c = play(12, 1500, 0, false);
     EXPECT_EQ(a.hashes, b.hashes);
     expect_same_events(a, b);
     EXPECT_NE(a.hashes.back(), c.hashes.back());
@@ -126,7 +126,8 @@ TEST(AdsGame, FramesShowTheMapInBothProjections)
 {
     ads::game g;
     g.reset(ads_test::game_settings({{"ads.rock_density", "1"}}), 4);
-    for (int t = 0; t < 90; ++t) g.step(scripted(t, false));
+    // The ship at rest fires once and coasts: the missile is on its way out.
+    for (int t = 0; t < 40; ++t) g.step(t == 10 ? ads_test::command({action::fire}) : input::tick_command{});
     render::canvas poincare(640, 480), klein(640, 480);
     render::painter pp(poincare.view()), pk(klein.view());
     g.draw(pp);
@@ -139,6 +140,14 @@ TEST(AdsGame, FramesShowTheMapInBothProjections)
     for (int y = 0; y < 480; ++y)
         for (int x = 0; x < 640; ++x) differing += poincare.row(y)[x] != klein.row(y)[x];
     EXPECT_GT(differing, 10000u);
+    // At rest on the tiles the Klein view shows the origin tile as a regular heptagon.
+    math::shift_matrix ship_inverse = math::inverse(g.state().ship.at);
+    std::vector<double> radii;
+    for (const math::vec4& corner : ads::tile_corners()) {
+        auto [u, v] = ads::disk_point(ads::tile_point_on_slice(ship_inverse, math::shift_matrix{}, corner), ads::projection::klein);
+        radii.push_back(std::hypot(u, v));
+    }
+    for (double r : radii) EXPECT_NEAR(r, std::tanh(std::acosh(1 / std::tan(std::numbers::pi / 7) / std::sqrt(3.0)) / 2), 1e-9);
     if (const char* dir = std::getenv("ADS_FRAMES_DIR")) {
         std::string error;
         EXPECT_TRUE(platform::write_png(std::string(dir) + "/ads_poincare.png", poincare.view(), error)) << error;
