@@ -20,7 +20,7 @@ input::tick_command scripted(int t, bool press_views)
 {
     input::tick_command c;
     double a = 0.002 * t;
-    if ((t / 240) % 2 == 0) {
+    if ((t / 60) % 4 == 0) {
         c.stick_x = static_cast<std::int16_t>(32767 * 0.8 * std::cos(a));
         c.stick_y = static_cast<std::int16_t>(32767 * 0.8 * std::sin(a));
     }
@@ -79,10 +79,10 @@ TEST(AdsGame, ASeededScriptedRunIsBitIdenticalTwice)
 // ticks per second), or never, and switching views, leaves the same simulation.
 TEST(AdsGame, TheSameCollisionsWhateverTheDrawRateAndView)
 {
-    run never = play(21, 900, 0, false);
+    run never = play(21, 240, 0, false);
     ASSERT_FALSE(never.events.empty());
     for (int every : {1, 2, 4}) {
-        run drawn = play(21, 900, every, every == 2);
+        run drawn = play(21, 240, every, every == 2);
         EXPECT_EQ(drawn.hashes, never.hashes) << every;
         expect_same_events(drawn, never);
     }

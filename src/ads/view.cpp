@@ -38,17 +38,19 @@ math::vec4 at_distance(double r, double angle)
     return {{std::sinh(r) * std::cos(angle), std::sinh(r) * std::sin(angle), 0, std::cosh(r)}};
 }
 
-// The tile outline in its own frame: corners and points along the straight (Klein) edges.
-const std::vector<math::vec4>& outline_points()
+// The tile outline in its own frame: corners and points along the straight (Klein) edges, as
+// the frames (commuting with M^t) that take O to them.
+const std::vector<math::shift_matrix>& outline_frames()
 {
-    static const std::vector<math::vec4> points = [] {
-        std::vector<math::vec4> out;
+    static const std::vector<math::shift_matrix> points = [] {
+        std::vector<math::shift_matrix> out;
         const auto& c = tile_corners();
         for (std::size_t i = 0; i < c.size(); ++i) {
             const math::vec4 &a = c[i], &b = c[(i + 1) % c.size()];
             for (int k = 0; k < edge_steps; ++k) {
                 double f = static_cast<double>(k) / edge_steps;
-                out.push_back(from_klein((1 - f) * a[0] / a[3] + f * b[0] / b[3], (1 - f) * a[1] / a[3] + f * b[1] / b[3]));
+                math::vec4 y = from_klein((1 - f) * a[0] / a[3] + f * b[0] / b[3], (1 - f) * a[1] / a[3] + f * b[1] / b[3]);
+                out.push_back(math::lift(math::left_translation(y)));
             }
         }
         return out;
@@ -93,27 +95,33 @@ void draw_tiles(render::painter& p, const world& w, const view_options& v, const
         const tiling::placed_tile& t = w.near[i];
         math::shift_matrix rel = ship_inverse * t.frame;
         poly.clear();
-        for (const math::vec4& y : outline_points()) poly.push_back(sc.at(body_point(rel, y).event.y));
+        for (const math::shift_matrix& y : outline_frames()) poly.push_back(sc.at(math::present_crossing(rel * y).event.y));
         land_colours c = colours_of(land_of(w, t.tile));
         p.fill_polygon(poly, {c.fill, 255});
         p.polyline(poly, render::fixed::from_double(1), {c.outline, 255}, true);
     }
 }
 
-void draw_object(render::painter& p, const world& w, const screen& sc, const object& o, const math::shift_matrix& a,
-                 std::vector<render::point>& poly)
+// An object's outline: the frames taking O to its vertices in its body (they commute with M^t,
+// so each vertex's worldline is the body's frame times this one, times M^s O).
+std::vector<math::shift_matrix> shape(int n, double radius, bool rock)
+{
+    std::vector<math::shift_matrix> out;
+    for (int k = 0; k < n; ++k) {
+        double bump = rock ? 1 - 0.15 * (k % 2) : (k == 0 ? 1.5 : 0.8);
+        out.push_back(math::lift(math::left_translation(at_distance(radius * bump, 2 * pi * k / n))));
+    }
+    return out;
+}
+
+void draw_object(render::painter& p, const screen& sc, const object& o, const math::shift_matrix& a,
+                 const std::vector<math::shift_matrix>& outline, std::vector<render::point>& poly)
 {
     double now = math::present_crossing(a).t.value();
     if (now >= o.life_end || (o.what == kind::missile && now < 0)) return;
     bool rock = o.what == kind::rock;
-    int n = rock ? rock_vertices : 3;
-    double radius = rock ? w.r.rock_radius() : 0.03 * w.r.scale;
     poly.clear();
-    for (int k = 0; k < n; ++k) {
-        double bump = rock ? 1 - 0.15 * (k % 2) : (k == 0 ? 1.5 : 0.8);
-        double angle = 2 * pi * k / n;
-        poly.push_back(sc.at(body_point(a, at_distance(radius * bump, angle)).event.y));
-    }
+    for (const math::shift_matrix& v : outline) poly.push_back(sc.at(math::present_crossing(a * v).event.y));
     p.fill_polygon(poly, {rock ? rock_colour(o.holds) : 0xFF0000u, 255});
     p.polyline(poly, render::fixed::from_double(1), {rock ? 0x000000u : 0xFF4040u, 255}, true);
 }
@@ -122,12 +130,14 @@ void draw_object(render::painter& p, const world& w, const screen& sc, const obj
 void draw_objects(render::painter& p, const world& w, const screen& sc, const math::shift_matrix& ship_inverse)
 {
     std::vector<render::point> poly;
+    std::vector<math::shift_matrix> rock = shape(rock_vertices, w.r.rock_radius(), true);
+    std::vector<math::shift_matrix> missile = shape(3, 0.03 * w.r.scale, false);
     for (const world::near_rock& n : w.rocks_near)
-        draw_object(p, w, sc, w.objects[n.index], ship_inverse * n.frame, poly);
+        draw_object(p, sc, w.objects[n.index], ship_inverse * n.frame, rock, poly);
     for (std::int32_t k : w.flying) {
         const object& o = w.objects[k];
         if (const math::shift_matrix* tile = near_frame(w, o.where.tile))
-            draw_object(p, w, sc, o, ship_inverse * *tile * o.where.at, poly);
+            draw_object(p, sc, o, ship_inverse * *tile * o.where.at, missile, poly);
     }
 }
 

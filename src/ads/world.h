@@ -102,7 +102,7 @@ struct world {
 };
 
 // Tiles within this many steps of the ship are generated, simulated and drawable.
-inline constexpr int near_radius = 5;
+inline constexpr int near_radius = 4;
 
 void reset(world& w, const rules& r, std::uint64_t seed);
 // Recomputes the tiles near the ship and their rocks (done when the ship changes tile; call it
