@@ -89,7 +89,7 @@ TEST(InputPlatform, ListInputsNamesEverySourceAndThePinMap)
 {
     std::filesystem::path dir = temp_dir("-config");
     {
-        std::ofstream ini(dir / "relhell.ini");
+        std::ofstream ini(dir / "relhell.conf");
         ini << "[gpio]\nchip = gpiochip0\nfire = 17\ncoin = label:COIN1\n[keys]\nfire = j\n";
         std::ofstream db(dir / "gamecontrollerdb.txt");
         db << iv::db_sample;
@@ -117,7 +117,7 @@ TEST(InputPlatform, OpenPollCloseWithoutGrabbing)
     // keyboard away from whoever runs the tests.
     std::filesystem::path dir = temp_dir("-nograb");
     {
-        std::ofstream ini(dir / "relhell.ini");
+        std::ofstream ini(dir / "relhell.conf");
         ini << "[input]\ngrab = no\nhid = off\n";
     }
     platform::input_options options;

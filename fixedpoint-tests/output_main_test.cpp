@@ -75,7 +75,7 @@ TEST(OutputMain, WithoutTerminalItChoosesPngDumps)
 
 TEST(OutputMain, FramesArePureFunctionsOfSeedAndSize)
 {
-    result r = run(beside_tests("relhell") + " --output null --size 48x32 --frames 3 --seed 7 --hash");
+    result r = run(beside_tests("relhell") + " --demo --output null --size 48x32 --frames 3 --seed 7 --hash");
     ASSERT_EQ(r.status, 0) << r.out;
     // The same scene computed here, one tick per frame.
     std::string want = "relhell: null: 48x32, frames dropped\n";

@@ -50,13 +50,16 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
     c.db.add_builtin();
     std::string dir = config_dir(o), text;
     std::vector<std::string> errors;
-    std::string ini = dir + "/relhell.ini";
-    int got = read_file(ini, text);
-    if (got < 0) {
-        std::fprintf(log, "input: %s: cannot read\n", ini.c_str());
-        return false;
+    // The shell's configuration file(s), whose [input] [keys] [pad] [gpio]
+    // sections are ours: the system's first, then the user's over it.
+    for (const std::string& ini : {std::string("/etc/relhell.conf"), dir + "/relhell.conf"}) {
+        int got = read_file(ini, text);
+        if (got < 0) {
+            std::fprintf(log, "input: %s: cannot read\n", ini.c_str());
+            return false;
+        }
+        if (got > 0) input::apply_config(input::parse_ini(text, ini, errors), ini, c.config, errors);
     }
-    if (got > 0) input::apply_config(input::parse_ini(text, ini, errors), ini, c.config, errors);
     std::string db = dir + "/gamecontrollerdb.txt";
     if (read_file(db, text) > 0) c.db.add_text(text, db, errors);
     if (const char* env = std::getenv("SDL_GAMECONTROLLERCONFIG")) c.db.add_text(env, "SDL_GAMECONTROLLERCONFIG", errors);
@@ -136,7 +139,7 @@ int list_inputs(std::FILE* out, const input_options& options)
 {
     input_context c;
     load(c, options, stderr);
-    std::fprintf(out, "configuration: %s/relhell.ini, GameControllerDB: %zu mappings (built-in, %s/gamecontrollerdb.txt, "
+    std::fprintf(out, "configuration: /etc/relhell.conf, %s/relhell.conf, GameControllerDB: %zu mappings (built-in, %s/gamecontrollerdb.txt, "
                       "SDL_GAMECONTROLLERCONFIG)\n",
                  config_dir(options).c_str(), c.db.size(), config_dir(options).c_str());
     evdev_list(out, c);

@@ -1,109 +1,300 @@
-// main(): parses the command line, opens the frame sink and runs the game
-// loop (for now the demonstration scene) on a Linux machine.
+// main(): the command line of build/relhell, then one of: the game (the
+// application on the chosen screen, input polled once per tick), a
+// headless run or replay check, the device listing, or the demonstration
+// scene of the renderer.
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
+#include "app/application.h"
+#include "app/frame.h"
+#include "app/games.h"
 #include "choose.h"
 #include "demo/scene.h"
+#include "headless.h"
 #include "host/clock.h"
 #include "host/system.h"
+#include "input.h"
 #include "options.h"
 #include "restore.h"
+#include "shell/config.h"
+#include "shell/game_settings.h"
+#include "shell/loop.h"
+#include "shell/startup.h"
 #include "version.h"
 
 namespace {
 
-constexpr std::int64_t tick_ns = 1'000'000'000 / 60;  // the fixed simulation step
 constexpr long long headless_default_frames = 60;
 
-struct loop_plan {
-    bool lockstep;         // one tick per frame, no clock: reproducible frames
-    bool sleep_between;    // pace frames with our own timer
-    std::int64_t frame_ns;
-    long long frames;      // -1: until quit
+// Options of the whole program that neither the shell's nor the sinks'
+// parser knows: what to run, and the spellings of the headless interface.
+struct program_options {
+    bool demo = false;
+    bool list_inputs = false;
+    bool dump_given = false;
+    std::string dump_dir = "relhell-frames";
+    int dump_every = 1;
+    std::string format = "png";  // png, or a raw pixel format
 };
 
-loop_plan plan_for(const platform::options& o, const platform::opened_output& out)
+const char* program_usage()
 {
-    bool headless = platform::is_headless(out.kind);
-    int fps = o.fps > 0 ? o.fps : out.kind == platform::output_kind::term ? 30 : 60;
-    long long frames = o.frames >= 0 ? o.frames : headless ? headless_default_frames : -1;
-    return {headless || o.frames >= 0, !headless && !out.sink->paced(), 1'000'000'000 / fps, frames};
+    return "usage: relhell [options]\n"
+           "the game:\n"
+           "  --game ads|ds       start that game's menu entry only (skips nothing else)\n"
+           "  --seed N            seed of the first game (then N+1, ...), 0..2^64-1\n"
+           "  --kiosk             cabinet mode: attract mode, never exits on its own\n"
+           "  --replay FILE       watch a replay, checking its hashes\n"
+           "  --record FILE       write every game's replay to FILE\n"
+           "  --set KEY=VALUE     override a setting (repeatable)\n"
+           "  --config FILE       read FILE instead of ~/.config/relhell/relhell.conf\n"
+           "  --data-dir DIR      high scores and last replays here\n"
+           "  --list-inputs       list the input devices and their mappings\n"
+           "  --demo              the renderer's demonstration scene instead of the game\n"
+           "headless (no device): relhell --headless --game ads|ds --ticks N [--seed N]\n"
+           "  [--input FILE] [--trace FILE] [--record FILE] [--dump DIR --dump-every K]\n"
+           "  [--size WxH] [--format png|xrgb8888|xbgr8888|rgb565|bgr565], or --headless --replay FILE\n";
 }
 
-// Advances the scene to the time `now` in fixed ticks (at most 8 per frame,
-// after which it gives up catching up rather than spiral).
-void advance(demo::state& scene, std::int64_t& ticks_done, std::int64_t due, const input::tick_command& cmd)
+// Splits the shell parser's leftovers into ours and the sinks' (argv form).
+bool take_program_options(const std::vector<std::string>& rest, program_options& p, std::vector<std::string>& sink_args,
+                          std::string& error)
 {
-    for (int n = 0; ticks_done < due && n < 8; ++n, ++ticks_done)
-        demo::step(scene, cmd);
-    ticks_done = due;
-}
-
-void run(const platform::options& o, platform::opened_output& out)
-{
-    loop_plan plan = plan_for(o, out);
-    demo::state scene = demo::start(o.seed);
-    render::canvas canvas;
-    std::int64_t start = host::now_ns(), next_frame = start, ticks_done = 0;
-    for (long long frame = 0; plan.frames < 0 || frame < plan.frames;) {
-        std::int64_t now = host::now_ns();
-        input::tick_command cmd = out.keyboard != nullptr ? out.keyboard->poll_keys(now) : input::tick_command{};
-        if (cmd.held(input::action::quit))
-            break;
-        if (plan.lockstep)
-            demo::step(scene, cmd);
-        else
-            advance(scene, ticks_done, (now - start) / tick_ns, cmd);
-
-        if (out.sink->visible()) {
-            host::video_mode mode = out.sink->mode();
-            if (canvas.width() != mode.width || canvas.height() != mode.height)
-                canvas = render::canvas(mode.width, mode.height);
-            demo::draw(scene, canvas.view());
-            if (o.print_hashes)
-                std::printf("frame %lld hash %08x\n", frame, demo::frame_hash(canvas.view()));
-            out.sink->present(canvas.view());
-            ++frame;
-        } else {
-            next_frame = now + 50'000'000;  // switched away: idle, poll the switch back
+    sink_args = {"relhell"};
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+        std::string arg = rest[i], value;
+        bool has_value = false;
+        if (auto eq = arg.find('='); arg.starts_with("--") && eq != std::string::npos)
+            value = arg.substr(eq + 1), arg = arg.substr(0, eq), has_value = true;
+        bool valued = arg == "--dump" || arg == "--format";
+        if (valued && !has_value) {
+            if (i + 1 >= rest.size()) return error = "option " + arg + " needs a value", false;
+            value = rest[++i];
         }
-        if (plan.sleep_between || !out.sink->visible()) {
-            next_frame = std::max(next_frame + plan.frame_ns, now);
-            host::sleep_until_ns(next_frame);
+        if (arg == "--demo" && !has_value) p.demo = true;
+        else if (arg == "--list-inputs" && !has_value) p.list_inputs = true;
+        else if (arg == "--dump" || arg == "--dump-dir") {
+            if (value.empty() && arg == "--dump") return error = "option --dump: bad value ''", false;
+            sink_args.push_back("--dump-dir");
+            if (arg == "--dump") sink_args.push_back(value), p.dump_dir = value, p.dump_given = true;
+            else if (has_value) sink_args.back() += "=" + value, p.dump_dir = value, p.dump_given = true;
+        } else if (arg == "--format") {
+            render::pixel_format f;
+            if (value != "png" && !render::parse_format(value.c_str(), f))
+                return error = "option --format: bad value '" + value + "'", false;
+            p.format = value;
+            sink_args.push_back("--output=" + std::string(value == "png" ? "png" : "raw"));
+            if (value != "png") sink_args.push_back("--raw-format=" + value);
+        } else {
+            sink_args.push_back(rest[i]);
         }
     }
+    return true;
+}
+
+shell::environment environment_from_os()
+{
+    auto get = [](const char* name) { const char* v = std::getenv(name); return std::string(v ? v : ""); };
+    return {get("HOME"), get("XDG_CONFIG_HOME"), get("XDG_DATA_HOME")};
+}
+
+// The renderer's demonstration scene, one tick per frame on the headless
+// sinks (reproducible frames) and at 60 ticks per second on screens.
+void run_demo(const platform::options& o, platform::opened_output& out)
+{
+    bool headless = platform::is_headless(out.kind);
+    long long frames = o.frames >= 0 ? o.frames : headless ? headless_default_frames : -1;
+    demo::state scene = demo::start(o.seed);
+    render::canvas canvas;
+    std::int64_t next = host::now_ns();
+    for (long long frame = 0; frames < 0 || frame < frames; ++frame) {
+        input::tick_command cmd = out.keyboard ? out.keyboard->poll_keys(host::now_ns()) : input::tick_command{};
+        if (cmd.held(input::action::quit)) break;
+        demo::step(scene, cmd);
+        host::video_mode mode = out.sink->mode();
+        if (canvas.width() != mode.width || canvas.height() != mode.height) canvas = render::canvas(mode.width, mode.height);
+        demo::draw(scene, canvas.view());
+        if (o.print_hashes) std::printf("frame %lld hash %08x\n", frame, demo::frame_hash(canvas.view()));
+        if (out.sink->visible()) out.sink->present(canvas.view());
+        if (!headless) host::sleep_until_ns(next += 1'000'000'000 / 60);
+    }
+}
+
+void print_messages(app::application& a)
+{
+    for (const std::string& m : a.take_messages()) std::fprintf(stderr, "relhell: %s\n", m.c_str());
+}
+
+// One tick of input: the terminal's bytes go through the input layer's
+// decoder with every other device's, so there is one key path.
+input::tick_input poll_input(platform::opened_output& out, std::int64_t now)
+{
+    if (out.keyboard) {
+        std::uint8_t bytes[512];
+        while (std::size_t n = out.keyboard->read_keyboard(bytes, sizeof bytes))
+            platform::input_terminal_bytes(bytes, n, now);
+    }
+    return platform::input_poll(now);
+}
+
+// The game: the application at the settings' tick rate, drawn at the
+// sink's rate; on the headless sinks one tick per frame.
+int run_game(const platform::options& o, platform::opened_output& out, app::application& a, int tick_rate)
+{
+    render::canvas canvas;
+    auto draw = [&] {
+        if (!out.sink->visible()) return;
+        host::video_mode mode = out.sink->mode();
+        if (canvas.width() != mode.width || canvas.height() != mode.height) canvas = render::canvas(mode.width, mode.height);
+        render::painter p(canvas.view());
+        a.draw(p);
+        out.sink->present(canvas.view());
+    };
+    if (platform::is_headless(out.kind)) {
+        long long frames = o.frames >= 0 ? o.frames : headless_default_frames;
+        for (long long f = 0; f < frames && !a.quit(); ++f) {
+            a.tick({});
+            draw();
+            print_messages(a);
+        }
+        return a.diverged() ? 1 : 0;
+    }
+    int fps = o.fps > 0 ? o.fps : out.kind == platform::output_kind::term ? 30 : 60;
+    shell::loop_config config{tick_rate, 12, out.sink->paced() ? 0 : fps};
+    shell::frame_loop loop(config, host::system_clock());
+    while (!a.quit() && (o.frames < 0 || loop.frames_drawn() < o.frames)) {
+        loop.run_frame(
+            [&](std::int64_t) {
+                input::tick_input in = poll_input(out, host::now_ns());
+                a.tick(in.player[0], in.hold ? std::string_view(in.notice) : std::string_view());
+            },
+            draw);
+        print_messages(a);
+    }
+    return a.diverged() ? 1 : 0;
+}
+
+// --headless: the shell's run, with frames dumped every K ticks when --dump is given.
+int run_headless(const shell::shell_options& so, const program_options& p, const platform::options& o,
+                 const shell::settings& s)
+{
+    std::vector<std::string> built = app::built_in_game_ids();
+    if (so.replay_file.empty() && std::find(built.begin(), built.end(), so.game) == built.end()) {
+        std::fprintf(stderr, "relhell: --game %s: this program is built without that game\n", so.game.c_str());
+        return shell::exit_bad_input;
+    }
+    shell::game* current = nullptr;
+    shell::game_factory games = app::built_in_games();
+    shell::game_factory watched = [&](std::string_view id) {
+        std::unique_ptr<shell::game> g = games(id);
+        current = g.get();
+        return g;
+    };
+    std::FILE* trace = nullptr;
+    if (!so.trace_file.empty() && !(trace = std::fopen(so.trace_file.c_str(), "w"))) {
+        std::fprintf(stderr, "relhell: %s: cannot write\n", so.trace_file.c_str());
+        return shell::exit_bad_input;
+    }
+    std::unique_ptr<host::frame_sink> sink;
+    render::canvas canvas(o.width, o.height);
+    if (p.dump_given) {
+        platform::dump_options d;
+        d.dir = p.dump_dir, d.width = o.width, d.height = o.height, d.png = p.format == "png";
+        d.raw_format = o.raw_format, d.rotate = o.rotate, d.dither = o.dither;
+        std::string error;
+        if (!(sink = platform::open_dump(d, error))) host::fatal(error.c_str(), 2);
+    }
+    shell::headless_io io;
+    if (trace) io.trace = [&](std::string_view line) { std::fwrite(line.data(), 1, line.size(), trace); };
+    io.log = [](std::string_view m) { std::fprintf(stderr, "relhell: %.*s\n", static_cast<int>(m.size()), m.data()); };
+    if (sink) io.after_tick = [&](std::int64_t ticks) {
+        if (!current || ticks % o.dump_every != 0) return;
+        render::painter painter(canvas.view());
+        app::draw_game_frame(painter, *current);
+        sink->present(canvas.view());
+    };
+    int status = shell::run_headless_command(so, s, host::system_files(), watched, io);
+    if (trace) std::fclose(trace);
+    return status;
+}
+
+int fail(const std::string& message)
+{
+    std::fprintf(stderr, "relhell: %s (see --help)\n", message.c_str());
+    return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv)
 {
+    shell::shell_options so;
+    program_options p;
+    std::vector<std::string> sink_args;
+    std::string error = shell::parse_shell_options(argc, argv, so);
+    if (!error.empty()) return fail(error);
+    if (!take_program_options(so.rest, p, sink_args, error)) return fail(error);
+    std::vector<const char*> sink_argv;
+    for (const std::string& a : sink_args) sink_argv.push_back(a.c_str());
     platform::options o;
-    std::string error;
-    if (!platform::parse_options(argc, argv, o, error)) {
-        std::fprintf(stderr, "relhell: %s (see --help)\n", error.c_str());
-        return 2;
+    if (!platform::parse_options(static_cast<int>(sink_argv.size()), sink_argv.data(), o, error)) return fail(error);
+    o.seed = static_cast<std::uint32_t>(so.seed);
+    o.dump_every = std::max(1, o.dump_every);
+    if (o.help) return std::fputs(program_usage(), stdout), std::fputs(platform::usage_text(), stdout), 0;
+    if (o.version) return std::printf("%s %s\n", rh::program_name, rh::version), 0;
+    if (p.list_inputs) return platform::list_inputs(stdout, {});
+
+    shell::settings settings;
+    shell::define_game_settings(settings);
+    shell::environment env = environment_from_os();
+    for (const std::string& d : shell::configure(host::system_files(), env, so, settings))
+        std::fprintf(stderr, "relhell: %s\n", d.c_str());
+    if (so.headless) return run_headless(so, p, o, settings);
+
+    std::optional<shell::replay> replay;
+    if (!so.replay_file.empty()) {
+        host::read_result file = host::system_files().read(so.replay_file);
+        if (file.status != host::read_status::ok) return std::fprintf(stderr, "relhell: %s\n", file.error.c_str()), 2;
+        shell::decoded_replay d = shell::decode_replay(file.data, so.replay_file);
+        if (!d.value) return std::fprintf(stderr, "relhell: %s\n", d.error.c_str()), 2;
+        replay = std::move(d.value);
     }
-    if (o.help) {
-        std::fputs(platform::usage_text(), stdout);
-        return 0;
-    }
-    if (o.version) {
-        std::printf("%s %s\n", rh::program_name, rh::version);
-        return 0;
-    }
+
     platform::install_exit_handlers();
+    o.kitty_keys = o.kitty_keys && p.demo;  // the input layer reads the legacy key encoding
     platform::opened_output out;
-    if (!platform::open_output(o, out, error))
-        host::fatal(error.c_str(), 2);
+    if (!platform::open_output(o, out, error)) host::fatal(error.c_str(), 2);
     std::string banner = out.sink->banner();
     bool on_screen = out.kind == platform::output_kind::term;
-    if (!on_screen)
-        std::fprintf(stderr, "relhell: %s\n", banner.c_str());
-    run(o, out);
+    if (!on_screen) std::fprintf(stderr, "relhell: %s\n", banner.c_str());
+    int status = 0;
+    if (p.demo) {
+        run_demo(o, out);
+    } else {
+        platform::input_open({}, stderr);
+        app::app_options ao;
+        ao.kiosk = so.kiosk;
+        ao.seed = so.seed;
+        ao.data_dir = shell::data_dir(env, so.data_dir);
+        ao.config_file = so.config_file.empty() ? shell::user_config_file(env) : so.config_file;
+        ao.record_file = so.record_file;
+        ao.games = app::built_in_game_ids();
+        app::application a(settings, host::system_files(), app::built_in_games(), ao);
+        print_messages(a);
+        if (replay) {
+            if (std::string e = a.watch(*replay, so.replay_file); !e.empty()) {
+                out.sink.reset();
+                platform::input_close();
+                return std::fprintf(stderr, "relhell: %s\n", e.c_str()), 2;
+            }
+        }
+        status = run_game(o, out, a, static_cast<int>(settings.integer("game.tick_rate")));
+        platform::input_close();
+        print_messages(a);
+    }
     out.sink.reset();
-    if (on_screen)
-        std::fprintf(stderr, "relhell: %s\n", banner.c_str());
-    return 0;
+    if (on_screen) std::fprintf(stderr, "relhell: %s\n", banner.c_str());
+    return status;
 }

@@ -167,6 +167,14 @@ public:
         return term::to_command(hold_, now_ns);
     }
 
+    std::size_t read_keyboard(std::uint8_t* out, std::size_t size) override
+    {
+        if (!saved.have_termios || size == 0)
+            return 0;
+        ssize_t n = read(options_.in_fd, out, size);
+        return n > 0 ? static_cast<std::size_t>(n) : 0;
+    }
+
 private:
     term_options options_;
     int undo_ = -1;

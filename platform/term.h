@@ -27,6 +27,10 @@ public:
     ~term_sink() override = default;
     // Keys pressed since the last call, as the command for the next tick.
     virtual input::tick_command poll_keys(std::int64_t now_ns) = 0;
+    // The keyboard's raw bytes waiting now (never blocks), for the input
+    // layer's terminal decoder (platform::input_terminal_bytes). Use either
+    // this or poll_keys, not both: each consumes what it reads.
+    virtual std::size_t read_keyboard(std::uint8_t* out, std::size_t size) = 0;
 };
 
 // Opens the terminal sink: raw mode, alternate screen, hidden cursor.

@@ -1,0 +1,132 @@
+// The program around the games: the shell's screens, menus, kiosk, the
+// running game, its replay and the high scores, driven once per tick by the
+// player's command and drawn once per frame. Portable: every file goes
+// through a host::file_store, every game comes from a shell::game_factory,
+// and time is counted in ticks only.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "host/files.h"
+#include "input/actions.h"
+#include "render/painter.h"
+#include "shell/flow.h"
+#include "shell/game.h"
+#include "shell/highscore.h"
+#include "shell/kiosk.h"
+#include "shell/menu_input.h"
+#include "shell/name_picker.h"
+#include "shell/replay.h"
+#include "shell/run.h"
+#include "shell/settings.h"
+#include "shell/settings_menu.h"
+#include "shell/startup.h"
+
+namespace app {
+
+struct app_options {
+    bool kiosk = false;
+    std::uint64_t seed = 0;         // the first game's seed; game n gets seed + n
+    std::string data_dir;           // high scores and the last replay of each game
+    std::string config_file;        // where the settings menu saves ("" : not saved)
+    std::string record_file;        // also write every game's replay here ("" : no)
+    std::vector<std::string> games; // the ids the factory can build, in menu order
+};
+
+// What the application is showing, for drawing and for tests.
+enum class view { menu, playing, demo, service };
+
+// The items of the kiosk's service screen.
+std::vector<std::string> service_menu_items();
+
+class application {
+public:
+    application(shell::settings& s, host::file_store& files, shell::game_factory factory, app_options options);
+    ~application();
+
+    // One simulation tick with player 1's command. A non-empty hold_notice
+    // (a pad went away) holds the game and is shown instead.
+    void tick(const input::tick_command& command, std::string_view hold_notice = {});
+    // Plays a replay on screen (--replay): returns "" or why it cannot.
+    std::string watch(const shell::replay& r, std::string name);
+    void draw(render::painter& p) const;
+
+    bool quit() const { return quit_; }
+    // A replay shown by watch() differed from its recorded hashes.
+    bool diverged() const { return diverged_; }
+    // One-line messages for the log (saved files, failures, divergences).
+    std::vector<std::string> take_messages();
+
+    const shell::flow& flow() const { return flow_; }
+    view current_view() const;
+    const shell::game* running() const { return game_.get(); }
+    const shell::replay* last_replay() const { return last_replay_ ? &*last_replay_ : nullptr; }
+    const shell::score_table& scores(std::string_view game) const;
+
+private:
+    // A replay being shown: an attract demo, or --replay checked as it plays.
+    struct demo_state {
+        shell::replay recording;
+        std::unique_ptr<shell::game> game;
+        std::unique_ptr<shell::replay_player> player;
+        std::unique_ptr<shell::replay_checker> checker;
+        std::string name;
+        bool attract = false;
+    };
+
+    void menu_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
+    void play_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
+    void handle(shell::flow_event e);
+    void press_menu(shell::menu_key k);
+    bool start_game(std::string_view id);
+    void finish_game(std::string reason);
+    void save_replay();
+    void name_done();
+    bool kiosk_tick(const input::tick_command& c);  // true: the input only woke the cabinet
+    void kiosk_event(shell::kiosk_event e);
+    void start_attract_item();
+    void demo_tick();
+    void service_key(shell::menu_key k);
+    bool available(std::string_view id) const;
+    void say(std::string message) { messages_.push_back(std::move(message)); }
+
+    shell::settings& settings_;
+    host::file_store& files_;
+    shell::game_factory factory_;
+    app_options options_;
+    int tick_rate_;
+
+    shell::flow flow_;
+    shell::menu_input menu_keys_;
+    std::optional<shell::kiosk> kiosk_;
+    std::unique_ptr<shell::settings_menu> settings_menu_;
+    std::unique_ptr<shell::name_picker> picker_;
+
+    std::unique_ptr<shell::game> game_;
+    std::unique_ptr<shell::replay_recorder> recorder_;
+    std::optional<shell::replay> last_replay_;
+    std::uint64_t games_started_ = 0;
+    std::int64_t game_ticks_ = 0;
+    std::uint32_t previous_buttons_ = 0;
+    bool game_ended_ = false;        // a game has ended and the kiosk is not told yet
+    shell::score_entry last_entry_;  // the finished game, for game over and the table
+
+    std::unique_ptr<demo_state> demo_;  // attract demo or --replay playback
+    std::size_t service_cursor_ = 0;
+    bool in_service_ = false;
+    std::string notice_;             // a short message over the screen
+    std::int64_t notice_ticks_ = 0;
+    std::string hold_notice_;
+
+    std::vector<shell::score_table> tables_;
+    std::vector<std::string> messages_;
+    bool quit_ = false;
+    bool diverged_ = false;
+};
+
+}  // namespace app

@@ -1,0 +1,13 @@
+// Drawing one game's frame outside the application (headless dumps).
+#pragma once
+
+#include "render/painter.h"
+#include "shell/game.h"
+
+namespace app {
+
+// The game's own picture when it is a shell::drawable, else its state as
+// text (what its trace record says), on the menus' background.
+void draw_game_frame(render::painter& p, const shell::game& g);
+
+}  // namespace app
