@@ -104,6 +104,11 @@ const char* game_title(std::string_view id) { return id == "ads" ? "Anti-de Sitt
 
 void title_screen(const layout& l, const shell::flow& f, int credits, bool kiosk)
 {
+    if (l.compact()) {
+        l.centred(0, "RELATIVE HELL", palette::accent);
+        l.menu(l.line_height() + 2, f.items(), f.cursor());
+        return;
+    }
     backdrop(l.painter());
     int big = l.scale() * 3;
     if (l.columns(big) < 13) big = l.scale() * 2;

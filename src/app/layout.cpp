@@ -26,6 +26,7 @@ layout::layout(render::painter& p)
     : painter_(p), width_(p.target().width), height_(p.target().height), scale_(body_scale(width_, height_)),
       line_(font().height() * scale_ + scale_ * 2), margin_(std::max(2, width_ / 40))
 {
+    if (compact()) line_ = font().height() + 1;
 }
 
 int layout::columns(int text_scale) const
@@ -79,25 +80,28 @@ std::string layout::fit(std::string_view s, int columns)
 int layout::heading(std::string_view title) const
 {
     int big = scale_ * 2;
-    if (columns(big) < static_cast<int>(title.size())) big = scale_;
-    int y = line_ / 2;
+    if (compact() || columns(big) < static_cast<int>(title.size())) big = scale_;
+    int y = compact() ? 0 : line_ / 2;
     centred(y, title, palette::accent, big);
-    y += font().height() * big + scale_ * 4;
+    y += font().height() * big + (compact() ? 0 : scale_ * 4);
     painter_.fill_rect(margin_, y, width_ - 2 * margin_, std::max(1, scale_), {palette::dim, 255});
-    return y + line_ / 2;
+    return y + (compact() ? 2 : line_ / 2);
 }
 
 void layout::footer(std::string_view hint) const
 {
-    centred(height_ - line_, hint, palette::dim);
+    if (!compact()) centred(height_ - line_, hint, palette::dim);
 }
 
 void layout::menu(int y, const std::vector<std::string>& items, std::size_t cursor) const
 {
-    for (std::size_t i = 0; i < items.size(); ++i, y += line_) {
+    int room = std::max(1, (height_ - y - (compact() ? 0 : line_)) / line_);
+    std::size_t shown = static_cast<std::size_t>(room), first = 0;
+    if (items.size() > shown && cursor >= shown / 2) first = std::min(cursor - shown / 2, items.size() - shown);
+    for (std::size_t i = first; i < items.size() && i < first + shown; ++i, y += line_) {
         bool at = i == cursor;
         if (at) painter_.fill_rect(margin_, y - scale_, width_ - 2 * margin_, line_, {palette::highlight, 255});
-        text(margin_ + font().width() * scale_, y, (at ? "> " : "  ") + items[i], at ? palette::accent : palette::text);
+        text(margin_ + (compact() ? 0 : font().width() * scale_), y, (at ? ">" : " ") + items[i], at ? palette::accent : palette::text);
     }
 }
 

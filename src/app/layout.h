@@ -31,6 +31,9 @@ public:
     int scale() const { return scale_; }          // body text: font pixels per glyph pixel
     int line_height() const { return line_; }     // body line, with spacing
     int margin() const { return margin_; }
+    // Under 240 rows (a terminal of 40 lines has 80) only the essentials
+    // are drawn: no subtitles, no key hints, menus scrolled to the cursor.
+    bool compact() const { return height_ < 240; }
     int columns(int text_scale) const;            // glyphs that fit between the margins
 
     // Text at (x, y), cut to fit the width left from x. Returns its width.
@@ -47,6 +50,7 @@ public:
     // A hint line at the bottom (the keys of this screen).
     void footer(std::string_view hint) const;
     // A vertical menu from y; the item under the cursor is highlighted.
+    // Only the items that fit above the footer are shown, around the cursor.
     void menu(int y, const std::vector<std::string>& items, std::size_t cursor) const;
 
     render::painter& painter() const { return painter_; }
