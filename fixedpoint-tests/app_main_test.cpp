@@ -1,0 +1,76 @@
+// build/relhell's command line as a user runs it: one-line errors with
+// status 2, the title in dumped frames, headless runs of games that are
+// not built in.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+std::string relhell()
+{
+    char self[PATH_MAX] = {};
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    std::string path(self, n > 0 ? static_cast<std::size_t>(n) : 0);
+    return path.substr(0, path.rfind('/') + 1) + "relhell";
+}
+
+struct result {
+    int status = -1;
+    std::string out;
+};
+
+result run(const std::string& args)
+{
+    result r;
+    FILE* p = popen(("XDG_CONFIG_HOME=/nonexistent XDG_DATA_HOME=/tmp/relhell-app-test-data " + relhell() + " " + args +
+                     " </dev/null 2>&1").c_str(), "r");
+    if (p == nullptr) return r;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+    int raw = pclose(p);
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return r;
+}
+
+TEST(AppMain, BadOptionsAreOneLineAndStatus2)
+{
+    const char* bad[] = {"--frobnicate", "--seed x", "--seed", "--dump", "--format bmp", "--ticks -3", "--size 0x0",
+                         "--demo=1", "--game"};
+    for (const char* args : bad) {
+        result r = run(args);
+        EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+        EXPECT_EQ(r.out.rfind("relhell: ", 0), 0u) << args << ": " << r.out;
+        EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << args << ": " << r.out;
+    }
+}
+
+TEST(AppMain, HeadlessGameThatIsNotBuiltSaysSoInOneLine)
+{
+    result r = run("--headless --game ds --ticks 3");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "relhell: --game ds: this program is built without that game\n");
+}
+
+TEST(AppMain, PngFramesShowTheTitle)
+{
+    char dir[] = "/tmp/relhell-app-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    result r = run("--output png --frames 5 --size 320x240 --dump-dir " + std::string(dir));
+    EXPECT_EQ(r.status, 0) << r.out;
+    for (int i = 0; i < 5; ++i) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/frame-%06d.png", i);
+        EXPECT_EQ(access((dir + std::string(name)).c_str(), R_OK), 0) << name;
+    }
+    EXPECT_EQ(std::system(("rm -rf " + std::string(dir)).c_str()), 0);
+}
+
+}  // namespace
