@@ -1,0 +1,55 @@
+// Contact times of worldlines with the ship over one tick.
+#include "ds/collide.h"
+
+#include <cmath>
+
+
+namespace ds {
+
+// Only rows 2 and 3 of M = L^{-s} A matter (x3 of M L^t O fixes t, x2 is the closeness), and
+// L^{-s} mixes just those rows: r2 cosh s - r3 sinh s, r3 cosh s - r2 sinh s. So a sample costs
+// a few products instead of a matrix product and a full crossing.
+std::optional<double> closeness(const math::mat4& a, double s)
+{
+    double ch = std::cosh(s), sh = std::sinh(s);
+    double m22 = ch * a[2][2] - sh * a[3][2], m23 = ch * a[2][3] - sh * a[3][3];
+    double m32 = ch * a[3][2] - sh * a[2][2], m33 = ch * a[3][3] - sh * a[2][3];
+    double q = -m32 / m33;
+    if (!(std::fabs(q) < 1)) return std::nullopt;
+    double t = std::atanh(q);
+    return std::cosh(t) * m22 + std::sinh(t) * m23;
+}
+
+namespace {
+
+bool inside(const math::mat4& a, double s, double cos_reach)
+{
+    auto c = closeness(a, s);
+    return c && *c > cos_reach;
+}
+
+}  // namespace
+
+std::optional<double> contact(const math::mat4& a, double dt, double reach)
+{
+    double cos_reach = std::cos(reach);
+    if (inside(a, 0, cos_reach)) return std::nullopt;
+    // A tick is short against any crossing of the disc (the relative speed is below light's,
+    // so the distance changes by at most about dt per tick while the reach is ~0.15), so the
+    // end and the middle of the tick find every entry.
+    double hit = -1;
+    for (double s : {dt / 2, dt})
+        if (inside(a, s, cos_reach)) {
+            hit = s;
+            break;
+        }
+    if (hit < 0) return std::nullopt;
+    double lo = hit == dt ? dt / 2 : 0, hi = hit;
+    for (int i = 0; i < 48; ++i) {
+        double mid = 0.5 * (lo + hi);
+        (inside(a, mid, cos_reach) ? hi : lo) = mid;
+    }
+    return hi;
+}
+
+}  // namespace ds
