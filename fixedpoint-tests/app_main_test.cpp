@@ -1,6 +1,6 @@
 // build/relhell's command line as a user runs it: one-line errors with
-// status 2, the title in dumped frames, headless runs of games that are
-// not built in.
+// status 2, the title in dumped frames, a headless run with its trace,
+// dumps and replay.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -52,11 +52,26 @@ TEST(AppMain, BadOptionsAreOneLineAndStatus2)
     }
 }
 
-TEST(AppMain, HeadlessGameThatIsNotBuiltSaysSoInOneLine)
+TEST(AppMain, HeadlessRunWritesTheTraceAndDumpsEveryKTicks)
 {
-    result r = run("--headless --game ds --ticks 3");
-    EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.out, "relhell: --game ds: this program is built without that game\n");
+    char dir[] = "/tmp/relhell-app-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    std::string d(dir);
+    result r = run("--headless --game ds --ticks 6 --trace " + d + "/t.jsonl --dump " + d + "/frames --dump-every 3 --size 320x240"
+                   " --record " + d + "/r.rhr");
+    EXPECT_EQ(r.status, 0) << r.out;
+    FILE* t = std::fopen((d + "/t.jsonl").c_str(), "r");
+    ASSERT_NE(t, nullptr);
+    int lines = 0;
+    for (int c; (c = std::fgetc(t)) != EOF;) lines += c == '\n';
+    std::fclose(t);
+    EXPECT_EQ(lines, 6);
+    EXPECT_EQ(access((d + "/frames/frame-000001.png").c_str(), R_OK), 0);
+    EXPECT_NE(access((d + "/frames/frame-000002.png").c_str(), R_OK), 0) << "6 ticks, every 3: two frames";
+    result back = run("--headless --replay " + d + "/r.rhr");
+    EXPECT_EQ(back.status, 0) << back.out;
+    EXPECT_EQ(back.out, "relhell: " + d + "/r.rhr: 6 ticks replayed, every hash matches\n");
+    EXPECT_EQ(std::system(("rm -rf " + d).c_str()), 0);
 }
 
 TEST(AppMain, PngFramesShowTheTitle)
