@@ -125,6 +125,21 @@ TEST(AppFlow, TheGameChoiceOffersOnlyTheGamesBuiltIn)
     EXPECT_EQ(none.app->running(), nullptr);
 }
 
+TEST(AppFlow, OnlyGameSkipsTheChoice)
+{
+    shell::settings s;
+    shell::define_game_settings(s);
+    host::memory_files files;
+    app::app_options o;
+    o.games = {"ads"};
+    o.only_game = "ads";
+    app::application a(s, files, toy_factory(), o);
+    input::tick_command ok;
+    ok.buttons = input::bit(action::menu_ok);
+    a.tick(ok);
+    EXPECT_EQ(a.current_view(), app::view::playing);
+}
+
 TEST(AppFlow, SettingsMenuChangesAndSavesTheFile)
 {
     app_fixture f;

@@ -2,8 +2,10 @@
 // application on the chosen screen, input polled once per tick), a
 // headless run or replay check, the device listing, or the demonstration
 // scene of the renderer.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +45,7 @@ const char* program_usage()
 {
     return "usage: relhell [options]\n"
            "the game:\n"
-           "  --game ads|ds       start that game's menu entry only (skips nothing else)\n"
+           "  --game ads|ds       Play starts this game (no game choice); the game of --headless\n"
            "  --seed N            seed of the first game (then N+1, ...), 0..2^64-1\n"
            "  --kiosk             cabinet mode: attract mode, never exits on its own\n"
            "  --replay FILE       watch a replay, checking its hashes\n"
@@ -281,6 +283,7 @@ int main(int argc, char** argv)
         ao.config_file = so.config_file.empty() ? shell::user_config_file(env) : so.config_file;
         ao.record_file = so.record_file;
         ao.games = app::built_in_game_ids();
+        ao.only_game = so.game;
         app::application a(settings, host::system_files(), app::built_in_games(), ao);
         print_messages(a);
         if (replay) {

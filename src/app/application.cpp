@@ -195,7 +195,11 @@ void application::press_menu(shell::menu_key k)
         return;
     }
     shell::flow_event e = flow_.press(k);
-    if (flow_.current() == shell::screen::choose_game) {
+    if (flow_.current() == shell::screen::choose_game && available(options_.only_game)) {
+        for (std::size_t n = 0; n < flow_.items().size() && game_of_item(flow_.items()[flow_.cursor()]) != options_.only_game; ++n)
+            flow_.press(shell::menu_key::down);
+        e = flow_.press(shell::menu_key::ok);
+    } else if (flow_.current() == shell::screen::choose_game) {
         // Skip the games that are not built, so the cursor rests on one that is.
         shell::menu_key step = k == shell::menu_key::up ? shell::menu_key::up : shell::menu_key::down;
         for (std::size_t n = 0; n < flow_.items().size() && !available(game_of_item(flow_.items()[flow_.cursor()])); ++n)

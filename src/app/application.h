@@ -36,6 +36,7 @@ struct app_options {
     std::string config_file;        // where the settings menu saves ("" : not saved)
     std::string record_file;        // also write every game's replay here ("" : no)
     std::vector<std::string> games; // the ids the factory can build, in menu order
+    std::string only_game;          // Play starts this game without the choice (--game)
 };
 
 // What the application is showing, for drawing and for tests.
