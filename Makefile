@@ -141,7 +141,7 @@ install: install-restore-console
 install-restore-console: $(BUILD)/relhell-restore-console
 	install -d $(DESTDIR)$(BINDIR)
 	install -m 755 $(BUILD)/relhell-restore-console $(DESTDIR)$(BINDIR)/
-# tools/output-guest: the sinks' checks for the QEMU guest (README.output.md).
+# tools/output-guest: the sinks' checks for the QEMU guest (README.md, "For tests and the QEMU guest").
 output-guest: $(BUILD)/rh-kdmode $(BUILD)/relhell $(BUILD)/relhell-restore-console
 $(BUILD)/rh-kdmode: $(call obj,tools/output-guest/rh-kdmode.cpp)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
@@ -210,7 +210,7 @@ $(BUILD)/tiling-bench: $(call obj,$(wildcard tools/tiling-bench/*.cpp)) $(core_l
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
 
 # --- guest ---
-# Device tests under a real kernel in a QEMU guest (see README.guest.md). Not part of
+# Device tests under a real kernel in a QEMU guest (see tools/guest/README.md). Not part of
 # `make test`: `make device-test` installs the guest packages, builds the programs below and
 # boots the guest. The programs use kernel uAPI headers, libdrm's (header only), hidapi,
 # libgpiod and libusb.

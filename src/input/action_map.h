@@ -1,6 +1,6 @@
 // The one action map: which key, pad button or GPIO line drives which game
 // action, with defaults for every source and overrides from the
-// configuration file ([input], [keys], [pad], [gpio]; see README.input.md).
+// configuration file ([input], [keys], [pad], [gpio]; see README.md, "Input devices").
 #pragma once
 
 #include <array>

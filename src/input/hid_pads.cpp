@@ -1,5 +1,5 @@
 // Report decoders for DualShock 4, DualSense, Switch Pro, Xbox 360 and
-// descriptor-driven generic HID gamepads (byte layouts in README.input.md).
+// descriptor-driven generic HID gamepads (see src/input/README.md).
 #include "input/hid_pads.h"
 
 #include <algorithm>

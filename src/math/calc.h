@@ -1,4 +1,4 @@
-// The rhcalc protocol: one command line in, one answer line out (see README.math.md).
+// The rhcalc protocol: one command line in, one answer line out (see README.md, rhcalc).
 //
 //   ads point F...        y1 y2 y3 y4 h      canonical shift point of F1...Fn applied to O
 //   ads inv F...          y1 y2 y3 y4 h      the same for the inverse

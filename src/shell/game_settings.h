@@ -1,5 +1,5 @@
 // The parameters of the two games and of the shell, with the reference
-// game's defaults and ranges (Relative Hell 1.1; see README.shell.md).
+// game's defaults and ranges (Relative Hell 1.1; see README.md, settings).
 #pragma once
 
 #include "shell/settings.h"
