@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "../platform/png.h"
+
 namespace {
 
 std::string relhell()
@@ -85,6 +87,26 @@ TEST(AppMain, PngFramesShowTheTitle)
         std::snprintf(name, sizeof name, "/frame-%06d.png", i);
         EXPECT_EQ(access((dir + std::string(name)).c_str(), R_OK), 0) << name;
     }
+    EXPECT_EQ(std::system(("rm -rf " + std::string(dir)).c_str()), 0);
+}
+
+// display.rotate in the configuration turns the picture for a vertical
+// monitor; --rotate on the command line wins over it.
+TEST(AppMain, RotationComesFromTheConfigurationUnlessGiven)
+{
+    char dir[] = "/tmp/relhell-rot-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    auto frame_size = [&](const std::string& extra) {
+        result r = run("--output png --frames 1 --size 320x240 --dump-dir " + std::string(dir) + " " + extra);
+        EXPECT_EQ(r.status, 0) << r.out;
+        render::canvas c;
+        std::string error;
+        EXPECT_TRUE(platform::read_png(std::string(dir) + "/frame-000000.png", c, error)) << error;
+        return std::make_pair(c.width(), c.height());
+    };
+    EXPECT_EQ(frame_size(""), std::make_pair(320, 240));
+    EXPECT_EQ(frame_size("--set display.rotate=90"), std::make_pair(240, 320));
+    EXPECT_EQ(frame_size("--set display.rotate=90 --rotate 180"), std::make_pair(320, 240));
     EXPECT_EQ(std::system(("rm -rf " + std::string(dir)).c_str()), 0);
 }
 

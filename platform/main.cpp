@@ -253,6 +253,7 @@ int main(int argc, char** argv)
     shell::environment env = environment_from_os();
     for (const std::string& d : shell::configure(host::system_files(), env, so, settings))
         std::fprintf(stderr, "relhell: %s\n", d.c_str());
+    if (!o.rotate_given) platform::parse_rotation(settings.choice("display.rotate"), o.rotate);
     if (so.headless) return run_headless(so, p, o, settings);
 
     std::optional<shell::replay> replay;

@@ -34,20 +34,6 @@ bool parse_output(std::string_view v, output_kind& out)
     return false;
 }
 
-bool parse_rotation(std::string_view v, render::rotation& out)
-{
-    if (v == "0")
-        out = render::rotation::r0;
-    else if (v == "90")
-        out = render::rotation::r90;
-    else if (v == "180")
-        out = render::rotation::r180;
-    else if (v == "270")
-        out = render::rotation::r270;
-    else
-        return false;
-    return true;
-}
 
 bool parse_size(std::string_view v, int& w, int& h)
 {
@@ -66,7 +52,7 @@ bool apply_valued(std::string_view name, std::string_view v, options& o)
     if (name == "--drm")
         return o.drm_device = v, !v.empty();
     if (name == "--rotate")
-        return parse_rotation(v, o.rotate);
+        return o.rotate_given = true, parse_rotation(v, o.rotate);
     if (name == "--frames")
         return parse_number<long long>(v, 0, 1LL << 40, o.frames);
     if (name == "--seed")
@@ -176,3 +162,18 @@ const char* usage_text()
 }
 
 }  // namespace platform
+
+bool platform::parse_rotation(std::string_view v, render::rotation& out)
+{
+    if (v == "0")
+        out = render::rotation::r0;
+    else if (v == "90")
+        out = render::rotation::r90;
+    else if (v == "180")
+        out = render::rotation::r180;
+    else if (v == "270")
+        out = render::rotation::r270;
+    else
+        return false;
+    return true;
+}

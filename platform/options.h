@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "render/convert.h"
 #include "term/screen.h"
@@ -16,6 +17,7 @@ struct options {
     std::string fb_device = "/dev/fb0";
     std::string drm_device = "/dev/dri/card0";
     render::rotation rotate = render::rotation::r0;
+    bool rotate_given = false;       // --rotate on the command line (else display.rotate)
     bool dither = true;
     bool vsync = true;
     bool console = true;             // take over the VT (graphics mode, keyboard off)
@@ -39,6 +41,8 @@ struct options {
 // Fills `o` from argv. On a bad option returns false with `error` set to
 // one line naming the option and what was wrong.
 bool parse_options(int argc, const char* const* argv, options& o, std::string& error);
+// "0", "90", "180" or "270" (degrees clockwise); false for anything else.
+bool parse_rotation(std::string_view degrees, render::rotation& out);
 
 // The --help text.
 const char* usage_text();

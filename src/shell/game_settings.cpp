@@ -63,6 +63,8 @@ void define_common(settings& s)
 
 void define_view(settings& s)
 {
+    s.define_choice("display.rotate", {"0", "90", "180", "270"}, 0, view,
+                    "clockwise screen rotation in degrees, for vertical monitors (--rotate overrides)");
     s.define_bool("view.auto_angle", true, view, "AdS: turn the map with the ship's heading");
     s.define_bool("view.auto_rotate", false, view, "AdS: show the ship's frame rotating with the spacetime");
     s.define_bool("view.proper_times", false, view, "label objects with their proper times");
