@@ -56,7 +56,6 @@ TEST(DsView, HeadlessFrameShowsTheStarBesideTheShip)
 {
     shell::settings s;
     shell::define_game_settings(s);
-    define_settings(s);
     auto g = make_game();
     g->reset(s, 7);
     for (int i = 0; i < 240; ++i) g->step({});

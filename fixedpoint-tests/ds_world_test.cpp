@@ -179,7 +179,6 @@ TEST(DsWorld, SeededScriptedRunIsBitIdentical)
 {
     shell::settings s;
     shell::define_game_settings(s);
-    define_settings(s);
     auto run = [&](std::uint64_t seed) {
         auto g = make_game();
         g->reset(s, seed);
@@ -203,7 +202,6 @@ TEST(DsWorld, WavesSettingAndTrace)
 {
     shell::settings s;
     shell::define_game_settings(s);
-    define_settings(s);
     auto g = make_game();
     EXPECT_EQ(g->id(), "ds");
     g->reset(s, 9);

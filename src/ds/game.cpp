@@ -7,15 +7,6 @@
 
 namespace ds {
 
-void define_settings(shell::settings& s)
-{
-    if (!s.find("ds.waves"))
-        s.define_bool("ds.waves", true, shell::setting_scope::gameplay, "dS: bullet waves (off for teaching and exhibits)");
-    if (!s.find("ds.lost_after"))
-        s.define_real("ds.lost_after", 10, 0.5, 100, shell::setting_scope::gameplay,
-                      "dS: ship proper time beyond reach of the home star before the game ends");
-}
-
 namespace {
 
 double real_or(const shell::settings& s, const char* key, double fallback)

@@ -10,10 +10,6 @@
 
 namespace ds {
 
-// Keys this game reads that the shell's table may lack: ds.waves (bool, true) and
-// ds.lost_after (real, 10). Defines the missing ones; harmless when they exist.
-void define_settings(shell::settings& s);
-
 params params_from(const shell::settings& s);
 
 class game final : public shell::game, public shell::drawable {

@@ -50,6 +50,9 @@ void define_ds(settings& s)
     s.define_real("ds.accel", 15 * std::numbers::pi / 10, 0, 30, play, "dS: thrust, in rapidity per unit of proper time");
     s.define_real("ds.invincibility", tau / 8, 0, tau, play, "dS: proper time of invincibility after a crash");
     s.define_real("ds.missile_rapidity", 3, 0, 5, play, "dS: rapidity of the ship's missiles");
+    s.define_bool("ds.waves", true, play, "dS: bullet waves (off for teaching and exhibits)");
+    s.define_real("ds.lost_after", 10, 0.5, 100, play,
+                  "dS: ship proper time beyond reach of the home star before the game ends");
     define_resources(s, "ds", "max", {5, 10, 12 * tau, 20 * tau}, "at the start and at most");
     define_resources(s, "ds", "tank", {1, 2, 8 * tau, 15 * tau}, "in one pickup");
 }
