@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "input/action_map.h"
 #include "shell/input_script.h"
 #include "shell/trace.h"
 
@@ -42,11 +43,12 @@ TEST(ShellInputScript, EveryActionHasAName)
 {
     for (int i = 0; i < static_cast<int>(action::count); ++i) {
         auto a = static_cast<action>(i);
-        std::string_view name = shell::action_name(a);
+        std::string_view name = input::action_name(a);
         ASSERT_FALSE(name.empty()) << i;
-        EXPECT_EQ(shell::action_by_name(name), a) << name;
+        ASSERT_NE(name, "?") << i;
+        EXPECT_EQ(input::action_of_name(name), i) << name;
     }
-    EXPECT_FALSE(shell::action_by_name("warp"));
+    EXPECT_EQ(input::action_of_name("warp"), -1);
 }
 
 TEST(ShellInputScript, ErrorsNameTheFileAndLine)

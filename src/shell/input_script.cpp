@@ -2,19 +2,13 @@
 #include "shell/input_script.h"
 
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <cmath>
 
+#include "input/action_map.h"
+
 namespace shell {
 namespace {
-
-constexpr std::array<std::string_view, static_cast<std::size_t>(input::action::count)> names = {
-    "thrust_up", "thrust_down", "thrust_left", "thrust_right", "rotate_left", "rotate_right", "fire",
-    "pause",     "view",        "projection",  "menu_up",      "menu_down",   "menu_left",    "menu_right",
-    "menu_ok",   "menu_back",   "start",       "coin",         "quit",
-};
-static_assert(!names.back().empty(), "every input::action needs its script name here");
 
 constexpr std::size_t max_diagnostics = 20;
 constexpr std::int64_t max_tick = std::int64_t{1} << 40;
@@ -47,27 +41,15 @@ std::string apply(std::string_view word, input::tick_command& c)
         (name == "stick_x" ? c.stick_x : c.stick_y) = q;
         return {};
     }
-    auto a = action_by_name(name);
-    if (!a) return "unknown action '" + std::string(name) + "'";
+    int index = input::action_of_name(name);
+    if (index < 0) return "unknown action '" + std::string(name) + "'";
+    auto a = static_cast<input::action>(index);
     if (!number || (v != 0 && v != 1)) return std::string(name) + ": '" + std::string(text) + "' is not 0 or 1";
-    c.buttons = v != 0 ? c.buttons | input::bit(*a) : c.buttons & ~input::bit(*a);
+    c.buttons = v != 0 ? c.buttons | input::bit(a) : c.buttons & ~input::bit(a);
     return {};
 }
 
 }  // namespace
-
-std::string_view action_name(input::action a)
-{
-    auto i = static_cast<std::size_t>(a);
-    return i < names.size() ? names[i] : std::string_view();
-}
-
-std::optional<input::action> action_by_name(std::string_view name)
-{
-    auto it = std::find(names.begin(), names.end(), name);
-    if (it == names.end()) return std::nullopt;
-    return static_cast<input::action>(it - names.begin());
-}
 
 input::tick_command input_script::at(std::int64_t tick) const
 {

@@ -12,7 +12,6 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,9 +20,8 @@
 
 namespace shell {
 
-// The script-file name of a digital action ("thrust_up", "fire", ...).
-std::string_view action_name(input::action a);
-std::optional<input::action> action_by_name(std::string_view name);
+// Digital actions are named as the input mapping names them
+// (input::action_name / input::action_of_name: "thrust_up", "fire", ...).
 
 struct input_script {
     struct change {
