@@ -52,4 +52,26 @@ std::optional<double> contact(const math::mat4& a, double dt, double reach)
     return hi;
 }
 
+std::optional<double> tube_entry(const math::mat4& a, double s0, double s1, double radius)
+{
+    double p = a[0][2] * a[0][2] + a[1][2] * a[1][2];
+    double q = a[0][2] * a[0][3] + a[1][2] * a[1][3];
+    double r = a[0][3] * a[0][3] + a[1][3] * a[1][3];
+    double k = std::sin(radius) * std::sin(radius);
+    // f(u) = E e^u + F e^-u + gamma with u = 2s, E = (alpha + beta) / 2, F = (alpha - beta) / 2.
+    double alpha = 0.5 * (p + r), beta = q, gamma = 0.5 * (p - r) - k;
+    double e = 0.5 * (alpha + beta), f = 0.5 * (alpha - beta);
+    double disc = gamma * gamma - 4 * e * f;
+    if (!(gamma < 0) || !(disc >= 0)) return std::nullopt;
+    // Roots of e z^2 + gamma z + f in z = e^u, in the form without cancellation.
+    double big = 0.5 * (-gamma + std::sqrt(disc));
+    double enter = f > 0 ? 0.5 * std::log(f / big) : -HUGE_VAL;
+    double leave = e > 0 ? 0.5 * std::log(big / e) : HUGE_VAL;
+    double s = std::fmax(enter, s0);
+    if (!(s <= s1) || !(s <= leave)) return std::nullopt;
+    double y2 = a[2][2] * std::cosh(s) + a[2][3] * std::sinh(s);
+    if (!(y2 > 0)) return std::nullopt;  // the tube around the disc's antipode
+    return s;
+}
+
 }  // namespace ds

@@ -57,14 +57,15 @@ void game::draw(render::painter& p) const
     std::vector<flat> poly;
     std::vector<render::point> scratch;
     double scale = params_.scale;
-    static const std::vector<flat> pickup = disc_shape(0.06, 16);
+    static const std::vector<flat> pickup = disc_shape(0.06, 16), missile = disc_shape(0.04, 8);
     // Pickups: hull red, ammo grey, fuel orange, oxygen blue.
     static constexpr std::uint32_t pickup_rgb[] = {0xFF4040, 0xB0B0B0, 0xFF9020, 0x4090FF};
     for (const object& o : w.objects) {
         if (!in_window(o, w.ship.tb)) continue;
-        bool is_pickup = o.kind == object_kind::pickup;
-        if (!project_shape(relative_to_ship(w, o.T, o.tb), is_pickup ? pickup : bullet, scale, poly)) continue;
-        std::uint32_t rgb = is_pickup ? pickup_rgb[static_cast<int>(o.what)] : bullet_white;
+        bool is_pickup = o.kind == object_kind::pickup, is_missile = o.kind == object_kind::missile;
+        const std::vector<flat>& shape = is_pickup ? pickup : is_missile ? missile : bullet;
+        if (!project_shape(relative_to_ship(w, o.T, o.tb), shape, scale, poly)) continue;
+        std::uint32_t rgb = is_pickup ? pickup_rgb[static_cast<int>(o.what)] : is_missile ? 0xFF60FF : bullet_white;
         fill(p, s, poly, {rgb, 255}, scratch);
     }
     math::mat4 star = relative_to_ship(w, math::mat4::identity(), w.ship.tb);

@@ -34,6 +34,7 @@ params params_from(const shell::settings& s)
     p.tick_rate = s.find("game.tick_rate") ? s.integer("game.tick_rate") : p.tick_rate;
     p.waves = s.find("ds.waves") ? s.flag("ds.waves") : p.waves;
     p.lost_after = real_or(s, "ds.lost_after", p.lost_after);
+    p.missile_rapidity = real_or(s, "ds.missile_rapidity", p.missile_rapidity);
     return p;
 }
 
@@ -45,7 +46,7 @@ controls controls_from(const input::tick_command& c)
     y += (c.held(action::thrust_up) ? 1 : 0) - (c.held(action::thrust_down) ? 1 : 0);
     double len = std::hypot(x, y);
     if (len > 1) x /= len, y /= len;
-    return {x, y};
+    return {x, y, c.held(action::fire)};
 }
 
 void game::reset(const shell::settings& s, std::uint64_t seed)
@@ -63,11 +64,14 @@ std::uint64_t game::state_hash() const
     for (const auto& row : w.ship.T.m)
         for (double v : row) h.add(v);
     for (double v : {w.ship.tb, w.ship_time, w.score, w.hp, w.ammo, w.fuel, w.oxygen, w.invincible, w.heading,
-                     w.lost_for, w.wave_cursor, w.pickup_cursor, w.last_crash_time})
+                     w.lost_for, w.wave_cursor, w.pickup_cursor, w.last_crash_time, w.last_hit_time})
         h.add(v);
     h.add(w.star_visible);
     h.add(w.ticks);
     h.add(w.crashes);
+    h.add(w.shots);
+    h.add(w.hits);
+    h.add(w.fire_held);
     h.add(std::string_view(w.reason));
     h.add(static_cast<std::uint64_t>(w.objects.size()));
     for (const object& o : w.objects) {
@@ -79,6 +83,7 @@ std::uint64_t game::state_hash() const
         h.add(static_cast<std::uint64_t>(o.pattern));
         h.add(static_cast<std::uint64_t>(o.kind));
         h.add(static_cast<std::uint64_t>(o.what));
+        h.add(o.progress);
     }
     w.random.hash_into(h);
     return h.value();
@@ -101,7 +106,8 @@ void game::trace(shell::trace_record& r) const
     r.objects = live;
     r.game_over = over();
     r.reason = w.reason;
-    r.extra = {{"star_time", w.ship.tb}, {"crashes", static_cast<double>(w.crashes)}};
+    r.extra = {{"star_time", w.ship.tb}, {"crashes", static_cast<double>(w.crashes)},
+               {"shots", static_cast<double>(w.shots)}, {"hits", static_cast<double>(w.hits)}};
 }
 
 std::unique_ptr<shell::game> make_game() { return std::make_unique<game>(); }

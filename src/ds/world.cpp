@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ds/collide.h"
+#include "ds/missiles.h"
 #include "ds/waves.h"
 
 namespace ds {
@@ -75,7 +76,7 @@ void crash(world& w, const params& p, double at, const char* what)
 
 void collect(world& w, const params& p, object& o)
 {
-    o.collected = true;
+    o.gone = true;
     auto fill = [](double& have, double tank, double most) { have = std::min(most, have + tank); };
     switch (o.what) {
     case resource::hull: fill(w.hp, p.tank_hp, p.max_hp); break;
@@ -91,7 +92,7 @@ void collide(world& w, const params& p, double dt)
     double bullet_reach = (p.ship_radius + p.bullet_radius) * p.scale;
     double pickup_reach = (p.ship_radius + p.pickup_radius) * p.scale;
     for (object& o : w.objects) {
-        if (!in_window(o, w.ship.tb)) continue;
+        if (o.kind == object_kind::missile || !in_window(o, w.ship.tb)) continue;
         mat4 a = relative_to_ship(w, o.T, o.tb);
         bool pickup = o.kind == object_kind::pickup;
         if (auto at = contact(a, dt, pickup ? pickup_reach : bullet_reach)) {
@@ -99,7 +100,7 @@ void collide(world& w, const params& p, double dt)
             else crash(w, p, *at, "crashed into a star");
         }
     }
-    std::erase_if(w.objects, [](const object& o) { return o.collected; });
+    std::erase_if(w.objects, [](const object& o) { return o.gone; });
     mat4 star = relative_to_ship(w, mat4::identity(), w.ship.tb);
     if (auto at = contact(star, dt, (p.ship_radius + p.star_radius) * p.scale)) crash(w, p, *at, "crashed into the home star");
 }
@@ -133,6 +134,7 @@ void step(world& w, const params& p, const controls& c)
     if (over(w)) return;
     double dt = p.tick_time();
     thrust(w, p, c, dt);
+    fire(w, p, c);
     collide(w, p, dt);
     w.ship.T = w.ship.T * math::ds_time(dt);
     math::ds_renormalise(w.ship.T);
@@ -141,6 +143,7 @@ void step(world& w, const params& p, const controls& c)
     w.oxygen -= dt;
     w.invincible = std::max(0.0, w.invincible - dt);
     reanchor(w, dt);
+    fly_missiles(w, p);
     forget_past(w);
     if (p.waves && w.star_visible)
         schedule(default_patterns(), w.ship.tb + p.future_shown, p.scale, w.random, w.wave_cursor, w.objects);

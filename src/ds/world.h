@@ -36,11 +36,13 @@ struct params {
     double ship_radius = 0.05;        // (x scale)
     double star_radius = 0.1;         // (x scale)
     double pickup_radius = 0.06;      // (x scale)
+    double missile_rapidity = 3;      // ds.missile_rapidity
+    double missile_radius = 0.04;     // drawn size (x scale); it hits as a point
 
     double tick_time() const { return simspeed / static_cast<double>(tick_rate); }
 };
 
-enum class object_kind : std::uint8_t { bullet, pickup };
+enum class object_kind : std::uint8_t { bullet, pickup, missile };
 enum class resource : std::uint8_t { hull, ammo, fuel, oxygen };
 
 // An object of a wave: frame T relative to the main star at star time tb; it is evaluated
@@ -52,13 +54,15 @@ struct object {
     object_kind kind = object_kind::bullet;
     std::uint8_t pattern = 0;  // index into the wave table (waves.h)
     resource what = resource::hull;  // for pickups
-    bool collected = false;
+    bool gone = false;               // collected, shot down, or a missile that hit
+    double progress = 0;             // missiles: own proper time up to which hits were checked
 };
 
 // What the player asks for in one tick: a thrust direction in the ship's frame (length <= 1;
 // x right = ship x0, y up = ship x1).
 struct controls {
     double thrust_x = 0, thrust_y = 0;
+    bool fire = false;  // held; a missile leaves on each press
 };
 
 struct world {
@@ -74,7 +78,11 @@ struct world {
     double pickup_cursor = 1;     // star time up to which pickups are scheduled
     std::int64_t ticks = 0;
     std::int64_t crashes = 0;
+    std::int64_t shots = 0;       // missiles fired
+    std::int64_t hits = 0;        // bullets shot down
+    bool fire_held = false;       // fire was held the tick before (one missile per press)
     double last_crash_time = -1;  // ship proper time of the last crash's contact
+    double last_hit_time = -1;    // missile proper time of the last missile's hit
     std::string reason;           // why the game ended, "" while playing
     std::vector<object> objects;
     shell::rng random{0, shell::gameplay_stream};
