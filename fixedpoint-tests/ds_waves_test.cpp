@@ -50,18 +50,19 @@ const double pi = std::acos(-1.0);
 
 }  // namespace
 
-TEST(DsWaves, TableHasTheNinePatterns)
+TEST(DsWaves, TableHasTheNinePatternsAndTheDeathSpiral)
 {
     std::set<std::string_view> names;
     for (const pattern& p : default_patterns()) names.insert(p.name);
-    EXPECT_EQ(names.size(), 9u);
+    EXPECT_EQ(names.size(), 10u);
+    EXPECT_TRUE(names.count("death spiral"));
 }
 
 // Death crosses and the machine-gun: every bullet is at the star at its scheduled star time,
 // and not before or after (it moves).
 TEST(DsWaves, ThroughTheStarPatternsHitItOnTime)
 {
-    for (auto [name, count] : {std::pair{"death cross of four", 4}, {"death cross of three", 3}, {"machine-gun", -1}}) {
+    for (auto [name, count] : {std::pair{"death cross of four", 4}, {"death cross of three", 3}, {"machine-gun", -1}, {"death spiral", -1}}) {
         for (std::uint64_t seed : {1, 2, 3}) {
             auto bullets = wave(name, seed);
             if (count > 0) EXPECT_EQ(bullets.size(), static_cast<std::size_t>(count)) << name;
@@ -196,4 +197,35 @@ TEST(DsWaves, ScheduleCoversAheadWithEveryPattern)
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].tb, b[i].tb);
     EXPECT_FALSE(a.size() == c.size() && a[0].tb == c[0].tb);
+}
+
+// The death spiral: one bullet after another through the star, each at its own scheduled star
+// time, their directions turning by the same angle; later, on one slice of the star, they lie
+// on an arm whose distance from the star falls with the bullet's lateness and whose direction
+// turns with it.
+TEST(DsWaves, DeathSpiralUnwindsFromTheStar)
+{
+    const pattern* spiral = nullptr;
+    for (const pattern& p : default_patterns())
+        if (std::string_view(p.name) == "death spiral") spiral = &p;
+    ASSERT_TRUE(spiral);
+    for (std::uint64_t seed : {4, 5}) {
+        auto bullets = wave("death spiral", seed);
+        ASSERT_GE(bullets.size(), 30u);
+        double last = bullets.back().tb + 0.01;
+        double previous_distance = 10;
+        for (std::size_t k = 0; k < bullets.size(); ++k) {
+            const object& o = bullets[k];
+            if (k > 0) {
+                EXPECT_GT(o.tb, bullets[k - 1].tb);
+            }
+            seen now = on_star_slice(o, last);
+            EXPECT_LT(now.distance, previous_distance);  // the later, the closer
+            previous_distance = now.distance;
+            if (k == 0) continue;
+            seen before = on_star_slice(bullets[k - 1], last);
+            double turned = std::remainder(std::atan2(now.x[1], now.x[0]) - std::atan2(before.x[1], before.x[0]), 2 * pi);
+            EXPECT_NEAR(std::fabs(turned), spiral->turn, 1e-9);
+        }
+    }
 }

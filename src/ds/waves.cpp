@@ -116,6 +116,22 @@ double emit_machine_gun(const pattern& p, std::uint8_t index, double cursor, she
     return cursor;
 }
 
+// The reference's death spiral sent every bullet through the star at one instant (rapidities
+// e^{(i-15)/5}, directions 168 degrees apart), which reads as a burst, not a spiral. Here the
+// bullets leave through the star one after another at one rapidity, each direction turned by
+// `turn` from the last, like water from a turning hose: in space they lie on a spiral arm that
+// unwinds from the star.
+double emit_death_spiral(const pattern& p, std::uint8_t index, double cursor, shell::rng& r, std::vector<object>& out)
+{
+    double alpha = r.uniform(0, tau), rapidity = pick(r, p.rapidity), step = pick(r, p.step);
+    int n = pick_count(r, p);
+    for (int k = 0; k < n; ++k) {
+        cursor += step;
+        add(out, spin(alpha + k * p.turn) * launch(rapidity), cursor, index);
+    }
+    return cursor;
+}
+
 }  // namespace
 
 mat4 divergent_rotation()
@@ -145,6 +161,7 @@ std::span<const pattern> default_patterns()
         {"rack", construction::rack, 1, {0, 0}, {0, 0}, {1, 3}, {0.45, 0.75}, 3, 6, 0, 0},
         {"hyperboloid", construction::hyperboloid, 1, {2, 3}, {2, 3}, {-3, 3}, {0, 0}, 20, 29, 0.4, 0.2},
         {"machine-gun", construction::machine_gun, 1, {0, 0}, {0, 0}, {3, 6}, {0.1, 0.15}, 10, 29, 0, 0},
+        {"death spiral", construction::death_spiral, 1, {0.5, 1}, {0.5, 1}, {1, 2}, {0.06, 0.09}, 30, 45, 0, 0, tau / 20},
     };
     return table;
 }
@@ -161,6 +178,7 @@ double emit(const pattern& p, std::uint8_t index, double cursor, double scale, s
     case construction::rack: cursor = emit_rack(p, index, cursor, scale, r, out); break;
     case construction::hyperboloid: emit_hyperboloid(p, index, cursor, scale, r, out); break;
     case construction::machine_gun: cursor = emit_machine_gun(p, index, cursor, r, out); break;
+    case construction::death_spiral: cursor = emit_death_spiral(p, index, cursor, r, out); break;
     }
     return cursor + pick(r, p.tail);
 }

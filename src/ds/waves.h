@@ -28,6 +28,7 @@ enum class construction : std::uint8_t {
     rack,         // rows of bullets on a great circle through the star, moving across it
     hyperboloid,  // a ring off the star, each bullet moving along the ring
     machine_gun,  // a stream of fast bullets through the star along one line
+    death_spiral, // a stream through the star from a turning direction: a spiral arm
 };
 
 struct pattern {
@@ -40,9 +41,10 @@ struct pattern {
     int count_lo, count_hi;// bullets (or rows for the rack)
     double radius;         // ring radius (hyperboloid)
     double offset;         // ring centre offset (hyperboloid)
+    double turn = 0;       // angle between successive bullets (death spiral)
 };
 
-// The nine waves of the reference, with its numbers.
+// The nine waves of the reference, with its numbers, and the death spiral.
 std::span<const pattern> default_patterns();
 
 // Appends one wave of `p` starting at star time `cursor`, returns the cursor after it.
