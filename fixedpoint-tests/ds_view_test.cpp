@@ -26,8 +26,9 @@ bool yellowish(std::uint32_t px)
 TEST(DsView, ShapeAtTheCentreProjectsInClosedForm)
 {
     auto disc = disc_shape(0.1, 24);
+    shape sh = make_shape(disc, 1);
     std::vector<flat> out;
-    ASSERT_TRUE(project_shape(math::mat4::identity(), disc, 1, out));
+    ASSERT_TRUE(project_shape(math::mat4::identity(), sh, slice::present, out));
     for (std::size_t i = 0; i < disc.size(); ++i) {
         double vx = disc[i].x, vy = disc[i].y, den = 1 + std::cos(vx) * std::cos(vy);
         EXPECT_NEAR(out[i].x, std::sin(vx) * std::cos(vy) / den, 1e-12);
@@ -36,15 +37,15 @@ TEST(DsView, ShapeAtTheCentreProjectsInClosedForm)
     // Mirrored (a reflection x0 -> -x0), the image is back-facing and culled.
     math::mat4 mirror = math::mat4::identity();
     mirror[0][0] = -1;
-    EXPECT_FALSE(project_shape(mirror, disc, 1, out));
+    EXPECT_FALSE(project_shape(mirror, sh, slice::present, out));
 }
 
 // A fast object is drawn Lorentz-contracted along its motion: each vertex on its own geodesic.
 TEST(DsView, MovingShapeIsContractedAlongItsMotion)
 {
-    auto disc = disc_shape(0.1, 24);
+    shape sh = make_shape(disc_shape(0.1, 24), 1);
     std::vector<flat> out;
-    ASSERT_TRUE(project_shape(math::boost(0, 3, 1.5), disc, 1, out));
+    ASSERT_TRUE(project_shape(math::boost(0, 3, 1.5), sh, slice::present, out));
     double wx = 0, wy = 0;
     for (const flat& f : out) wx = std::fmax(wx, std::fabs(f.x)), wy = std::fmax(wy, std::fabs(f.y));
     EXPECT_NEAR(wx / wy, 1 / std::cosh(1.5), 0.02);

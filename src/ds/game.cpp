@@ -38,6 +38,15 @@ params params_from(const shell::settings& s)
     return p;
 }
 
+view_options view_from(const shell::settings& s)
+{
+    view_options v;
+    v.labels = s.find("view.proper_times") ? s.flag("view.proper_times") : v.labels;
+    v.time_unit = real_or(s, "view.ds_time_unit", v.time_unit);
+    v.label_scale = real_or(s, "view.label_scale", v.label_scale);
+    return v;
+}
+
 controls controls_from(const input::tick_command& c)
 {
     using input::action;
@@ -53,9 +62,74 @@ void game::reset(const shell::settings& s, std::uint64_t seed)
 {
     params_ = params_from(s);
     world_ = new_world(params_, seed);
+    slice which = view_.which;
+    view_ = view_from(s);
+    view_.which = which;
+    pause_speed_ = real_or(s, "view.pause_speed", pause_speed_);
+    camera_detached_ = false;
+    looking_ = false;
+    projection_held_ = view_held_ = false;
 }
 
-void game::step(const input::tick_command& command) { ds::step(world_, params_, controls_from(command)); }
+void game::step(const input::tick_command& command)
+{
+    using input::action;
+    bool view_press = command.held(action::view) && !view_held_;
+    bool look_press = command.held(action::projection) && !projection_held_;
+    view_held_ = command.held(action::view);
+    projection_held_ = command.held(action::projection);
+    if (view_press) next_view();
+    if (look_press) {
+        looking_ = !looking_;
+        camera_detached_ = false;  // looking starts at the ship; leaving it returns there
+    }
+    if (looking_) camera_tick(command);
+    else ds::step(world_, params_, controls_from(command));
+}
+
+void game::next_view() { view_.which = static_cast<slice>((static_cast<int>(view_.which) + 1) % slice_count); }
+
+observer game::eye() const { return camera_detached_ ? observer{camera_, false} : observer{world_.ship, true}; }
+
+// While looking: thrust boosts the camera (as the ship's thrust, without fuel), thrust with
+// fire held moves it on its slice at view.pause_speed, rotate left / right move it back / on
+// in time at the game's speed.
+void game::camera_tick(const input::tick_command& command)
+{
+    using input::action;
+    controls c = controls_from(command);
+    double dt = params_.tick_time();
+    shell::camera_move m;
+    if (c.fire) {
+        double d = pause_speed_ / static_cast<double>(params_.tick_rate);
+        m.shift_x = d * c.thrust_x, m.shift_y = d * c.thrust_y;
+    } else {
+        m.boost_x = params_.accel * dt * c.thrust_x, m.boost_y = params_.accel * dt * c.thrust_y;
+    }
+    m.time = ((command.held(action::rotate_right) ? 1 : 0) - (command.held(action::rotate_left) ? 1 : 0)) * dt;
+    move_camera(m);
+}
+
+void game::move_camera(const shell::camera_move& m)
+{
+    if (!camera_detached_) camera_ = world_.ship;
+    camera_detached_ = true;
+    math::mat4& T = camera_.T;
+    T = T * math::ds_time(m.time);
+    if (double b = std::hypot(m.boost_x, m.boost_y); b > 0) T = T * thrust_boost(m.boost_x / b, m.boost_y / b, b);
+    if (double d = std::hypot(m.shift_x, m.shift_y); d > 0) {
+        double h = std::atan2(m.shift_y, m.shift_x);  // rotation(0, 1, -h) turns e0 to (cos h, sin h)
+        T = T * math::rotation(0, 1, -h) * math::rotation(0, 2, d) * math::rotation(0, 1, h);
+    }
+    math::ds_renormalise(T);
+    // As the ship: star time moves out of T into tb, so T stays near the identity.
+    if (auto c = math::ds_slice_crossing(math::isometry_inverse(math::ds_signature, T))) {
+        T = math::ds_time(-c->t) * T;
+        camera_.tb += c->t;
+    }
+}
+
+void game::draw(render::painter& p) const { draw_view(p, world_, params_, view_, eye()); }
 
 std::uint64_t game::state_hash() const
 {
@@ -72,6 +146,8 @@ std::uint64_t game::state_hash() const
     h.add(w.shots);
     h.add(w.hits);
     h.add(w.fire_held);
+    h.add(looking_);
+    h.add(projection_held_);
     h.add(std::string_view(w.reason));
     h.add(static_cast<std::uint64_t>(w.objects.size()));
     for (const object& o : w.objects) {

@@ -1,9 +1,10 @@
 // The de Sitter game as the shell runs it: settings in, tick commands in, state hash, trace
-// and the drawn frame out.
+// and the drawn frame out, and a camera that can leave the ship.
 #pragma once
 
 #include <memory>
 
+#include "ds/draw.h"
 #include "ds/world.h"
 #include "shell/drawable.h"
 #include "shell/game.h"
@@ -11,8 +12,9 @@
 namespace ds {
 
 params params_from(const shell::settings& s);
+view_options view_from(const shell::settings& s);
 
-class game final : public shell::game, public shell::drawable {
+class game final : public shell::game, public shell::drawable, public shell::movable_view {
 public:
     std::string_view id() const override { return "ds"; }
     void reset(const shell::settings& s, std::uint64_t seed) override;
@@ -22,16 +24,37 @@ public:
     bool over() const override { return ds::over(world_); }
     void draw(render::painter& p) const override;
 
+    void move_camera(const shell::camera_move& m) override;
+    void follow_player() override { camera_detached_ = false; }
+    bool follows_player() const override { return !camera_detached_; }
+    void next_view() override;
+
     const world& state() const { return world_; }
     world& state() { return world_; }
     const ds::params& parameters() const { return params_; }
+    view_options& view() { return view_; }
+    // The in-game paused camera (the projection action toggles it): the simulation stands
+    // still and the controls move the camera. It follows from the commands, so it is
+    // simulated state (hashed), unlike the camera's position.
+    bool looking() const { return looking_; }
+    // Who looks now: the ship, or the detached camera.
+    observer eye() const;
 
 private:
+    void camera_tick(const input::tick_command& command);
+
     ds::params params_;
     world world_;
+    view_options view_;
+    double pause_speed_ = 0.5;       // view.pause_speed: camera distance per real second
+    bool camera_detached_ = false;
+    math::ds_frame camera_;
+    bool looking_ = false;
+    bool projection_held_ = false;   // for the press of the projection action
+    bool view_held_ = false;         // for the press of the view action (cosmetic)
 };
 
-// The game; the object is also a shell::drawable (dynamic_cast to reach it).
+// The game; the object is also a shell::drawable and a shell::movable_view (dynamic_cast).
 std::unique_ptr<shell::game> make_game();
 
 // The thrust a tick command asks for: the direction buttons plus the stick, at most 1 long.

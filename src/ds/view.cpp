@@ -1,11 +1,19 @@
-// Per-vertex projection of dS objects onto the ship's present slice.
+// Per-vertex projection of dS objects onto the observer's slice or light cones.
 #include "ds/view.h"
 
 #include <cmath>
 
-#include "math/ds.h"
-
 namespace ds {
+
+const char* slice_name(slice s)
+{
+    switch (s) {
+    case slice::present: return "present";
+    case slice::past: return "past light cone";
+    case slice::future: return "future light cone";
+    }
+    return "?";
+}
 
 std::optional<flat> stereographic(const math::vec4& x)
 {
@@ -14,15 +22,72 @@ std::optional<flat> stereographic(const math::vec4& x)
     return flat{x[0] / d, x[1] / d};
 }
 
-bool project_shape(const math::mat4& a, std::span<const flat> shape, double scale, std::vector<flat>& out)
+worldline worldline_of(const math::mat4& a) { return {a.column(2), a.column(3)}; }
+
+namespace {
+
+// x3(t) = p3 cosh t + q3 sinh t = 0: tanh t = -p3 / q3. With c = cosh t = 1 / sqrt(1 - tanh^2)
+// and sinh t = c tanh t the event costs a square root, no exponential.
+std::optional<math::ds_crossing> meet_present(const worldline& w)
+{
+    double h = -w.p[3] / w.q[3];
+    if (!(std::fabs(h) < 1)) return std::nullopt;
+    double c = 1 / std::sqrt(1 - h * h), s = c * h;
+    math::vec4 x{{c * w.p[0] + s * w.q[0], c * w.p[1] + s * w.q[1], c * w.p[2] + s * w.q[2], 0}};
+    return math::ds_crossing{std::atanh(h), x};
+}
+
+std::optional<math::ds_crossing> meet_cone(const worldline& w, math::ds_cone which)
+{
+    math::mat4 a = math::mat4::identity();
+    for (int i = 0; i < 4; ++i) a[i][2] = w.p[i], a[i][3] = w.q[i];
+    auto c = math::ds_cone_crossing(a, which);
+    if (!c) return std::nullopt;
+    math::vec4& x = c->event;
+    double n = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    x = {{x[0] / n, x[1] / n, x[2] / n, 0}};
+    return c;
+}
+
+}  // namespace
+
+std::optional<math::ds_crossing> meet(const worldline& w, slice s)
+{
+    switch (s) {
+    case slice::present: return meet_present(w);
+    case slice::past: return meet_cone(w, math::ds_cone::past);
+    case slice::future: return meet_cone(w, math::ds_cone::future);
+    }
+    return std::nullopt;
+}
+
+shape make_shape(std::span<const flat> outline, double scale)
+{
+    shape s;
+    s.outline.assign(outline.begin(), outline.end());
+    for (const flat& v : outline) {
+        s.points.push_back((math::rotation(0, 2, v.x * scale) * math::rotation(1, 2, v.y * scale)).column(2));
+        s.radius = std::fmax(s.radius, scale * std::hypot(v.x, v.y));
+    }
+    return s;
+}
+
+bool project_shape(const math::mat4& a, const shape& s, slice which, std::vector<flat>& out, int step)
 {
     out.clear();
-    auto centre = math::ds_slice_crossing(a);
+    auto centre = meet(worldline_of(a), which);
     if (!centre) return false;
-    math::mat4 at = a * math::ds_time(centre->t);
-    for (const flat& v : shape) {
-        math::mat4 vertex = at * math::rotation(0, 2, v.x * scale) * math::rotation(1, 2, v.y * scale);
-        auto c = math::ds_slice_crossing(vertex);
+    // The object's frame at its centre's crossing, A L^s: only its columns 0..2 (which carry
+    // the vertex points) and 3 (the common time direction) are needed.
+    double ch = std::cosh(centre->t), sh = std::sinh(centre->t);
+    math::mat4 at = a;
+    for (int i = 0; i < 4; ++i) {
+        at[i][2] = ch * a[i][2] + sh * a[i][3];
+        at[i][3] = sh * a[i][2] + ch * a[i][3];
+    }
+    math::vec4 q = at.column(3);
+    for (std::size_t k = 0; k < s.points.size(); k += static_cast<std::size_t>(step)) {
+        auto c = meet({at * s.points[k], q}, which);
         if (!c) return false;
         auto f = stereographic(c->event);
         if (!f || !std::isfinite(f->x) || !std::isfinite(f->y)) return false;
@@ -30,8 +95,8 @@ bool project_shape(const math::mat4& a, std::span<const flat> shape, double scal
     }
     double area = 0;
     for (std::size_t i = 0, n = out.size(); i < n; ++i) {
-        const flat &p = out[i], &q = out[(i + 1) % n];
-        area += p.x * q.y - q.x * p.y;
+        const flat &p = out[i], &r = out[(i + 1) % n];
+        area += p.x * r.y - r.x * p.y;
     }
     return area > 0;
 }

@@ -111,6 +111,7 @@ void reanchor(world& w, double dt)
     auto c = math::ds_slice_crossing(math::isometry_inverse(math::ds_signature, w.ship.T));
     // Within reach: the star is on the ship's side of the slice (closer than its horizon).
     w.star_visible = c && c->event[2] > 0;
+    w.star_rate = c ? c->t / dt : 0;
     if (c) {
         w.ship.T = math::ds_time(-c->t) * w.ship.T;
         w.ship.tb += c->t;
@@ -135,6 +136,8 @@ void step(world& w, const params& p, const controls& c)
     double dt = p.tick_time();
     thrust(w, p, c, dt);
     fire(w, p, c);
+    w.history.push_back({w.ship, w.ship_time, w.heading});
+    if (w.history.size() > history_kept) w.history.pop_front();
     collide(w, p, dt);
     w.ship.T = w.ship.T * math::ds_time(dt);
     math::ds_renormalise(w.ship.T);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,15 @@ struct controls {
     bool fire = false;  // held; a missile leaves on each press
 };
 
+// The ship at the start of one tick (after its thrust): it then coasts on T L^s O for s in
+// [0, dt]. Kept for the ghosts of the paused camera.
+struct ship_state {
+    math::ds_frame frame;
+    double ship_time = 0;
+    double heading = 0;
+};
+inline constexpr std::size_t history_kept = 24000;  // ticks (200 s at 120 ticks per second)
+
 struct world {
     math::ds_frame ship;          // ship frame; ship.tb is the star time its slice crosses
     double ship_time = 0;         // ship proper time
@@ -74,6 +84,7 @@ struct world {
     double heading = 0;           // direction of the last thrust (radians, for drawing)
     bool star_visible = true;     // the star crosses the present slice within the ship's reach
     double lost_for = 0;          // ship proper time since the star was last within reach
+    double star_rate = 1;         // star time seen per unit of ship proper time, last tick
     double wave_cursor = 2;       // star time up to which waves are scheduled
     double pickup_cursor = 1;     // star time up to which pickups are scheduled
     std::int64_t ticks = 0;
@@ -85,6 +96,7 @@ struct world {
     double last_hit_time = -1;    // missile proper time of the last missile's hit
     std::string reason;           // why the game ended, "" while playing
     std::vector<object> objects;
+    std::deque<ship_state> history;  // the last history_kept ticks (a function of the above)
     shell::rng random{0, shell::gameplay_stream};
 };
 

@@ -17,4 +17,26 @@ public:
     virtual void draw(render::painter& p) const = 0;
 };
 
+// A move of a camera, in the camera's own frame and screen directions (x right, y up).
+struct camera_move {
+    double time = 0;                  // along the camera's clock (proper time; < 0 goes back)
+    double boost_x = 0, boost_y = 0;  // rapidity
+    double shift_x = 0, shift_y = 0;  // distance on the camera's slice
+};
+
+// Optional, beside drawable: a view that can leave the player's eyes (the paused camera, a
+// free camera, a replay watched from elsewhere). Like drawing, it never changes the simulation
+// or its hash. Reach it with dynamic_cast.
+class movable_view {
+public:
+    virtual ~movable_view() = default;
+    // Moves the camera; the first move detaches it where the player is.
+    virtual void move_camera(const camera_move& m) = 0;
+    // The view follows the player again.
+    virtual void follow_player() = 0;
+    virtual bool follows_player() const = 0;
+    // The next kind of view (present slice, past light cone, future light cone, ...).
+    virtual void next_view() = 0;
+};
+
 }  // namespace shell
