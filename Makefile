@@ -248,3 +248,14 @@ $(GUEST_BIN)/guest-usbpad: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidr
 $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+
+# --- ds ---
+# make bench also prints the dS frame figures (build/ds-bench: heavy wave scene at 1280x720).
+.PHONY: bench-ds
+bench: bench-ds
+bench-ds: $(BUILD)/ds-bench
+	@$(BUILD)/ds-bench
+$(BUILD)/ds-bench: $(call obj,$(wildcard tools/ds-bench/*.cpp)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
+# The bullets' pixel runs (src/ds/spans.cpp) are loops written to be vectorised, as the renderer's.
+$(BUILD)/obj/src/ds/spans.o: CXXFLAGS += -O3

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "ds/draw.h"
 #include "ds/game.h"
+#include "ds/spans.h"
 #include "ds/view.h"
 #include "../platform/png.h"
 #include "shell/game_settings.h"
@@ -81,4 +83,65 @@ TEST(DsView, HeadlessFrameShowsTheStarBesideTheShip)
     EXPECT_EQ(far, 0);
     std::string error;
     EXPECT_TRUE(platform::write_png("build/ds_present.png", frame.view(), error)) << error;
+}
+
+namespace {
+
+double coverage(const render::canvas& c)
+{
+    double sum = 0;
+    for (int y = 0; y < c.height(); ++y)
+        for (int x = 0; x < c.width(); ++x) sum += (c.row(y)[x] & 255) / 255.0;
+    return sum;
+}
+
+}  // namespace
+
+// Bullets are drawn as pixel runs: a circle and an ellipse cover their areas, and a fast
+// bullet's image (the ellipse through four vertices on their own geodesics) spans what the full
+// 24-vertex per-vertex polygon spans.
+TEST(DsView, BulletRunsCoverTheirShapes)
+{
+    const double pi = std::acos(-1.0);
+    render::canvas c(120, 100);
+    render::painter p(c.view());
+    p.clear(0);
+    fill_ellipse(p, 50.3, 40.7, 20, 0, 0, 20, {0xFFFFFF, 255});
+    EXPECT_NEAR(coverage(c), pi * 400, 0.01 * pi * 400);
+    p.clear(0);
+    fill_ellipse(p, 60, 50, 30, 10, -5, 12, {0xFFFFFF, 255});
+    EXPECT_NEAR(coverage(c), pi * 410, 0.015 * pi * 410);
+    p.clear(0);
+    fill_ring(p, 60, 50, 30, 31, {0xFFFFFF, 255});
+    EXPECT_NEAR(coverage(c), pi * (31 * 31 - 30 * 30), 0.05 * pi * 61);
+
+    // One bullet 0.3 to the ship's right, moving up at rapidity 2: drawn contracted.
+    params prm;
+    world w = new_world(prm, 1);
+    w.objects.clear();
+    object o;
+    o.T = math::rotation(0, 2, prm.start_offset + 0.3) * math::boost(1, 3, 2.0);
+    w.objects.push_back(o);
+    render::canvas frame(640, 480);
+    render::painter fp(frame.view());
+    draw_view(fp, w, prm, {}, {w.ship, true});
+    int x0 = 640, x1 = -1, y0 = 480, y1 = -1;
+    for (int y = 100; y < 400; ++y)
+        for (int x = 340; x < 640; ++x)
+            if ((frame.row(y)[x] & 255) > 127 && (frame.row(y)[x] >> 16 & 255) > 127) {
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            }
+    std::vector<flat> poly;
+    ASSERT_TRUE(project_shape(relative_to_ship(w, o.T, o.tb), make_shape(disc_shape(prm.bullet_radius, 24), 1),
+                              slice::present, poly));
+    double r = 0.95 * 240, px0 = 1e9, px1 = -1e9, py0 = 1e9, py1 = -1e9;
+    for (const flat& f : poly) {
+        px0 = std::min(px0, 320 + r * f.x), px1 = std::max(px1, 320 + r * f.x);
+        py0 = std::min(py0, 240 - r * f.y), py1 = std::max(py1, 240 - r * f.y);
+    }
+    EXPECT_NEAR(x0, px0, 1.5);
+    EXPECT_NEAR(x1 + 1, px1, 1.5);
+    EXPECT_NEAR(y0, py0, 1.5);
+    EXPECT_NEAR(y1 + 1, py1, 1.5);
+    EXPECT_LT((py1 - py0) * 2.5, px1 - px0);  // contracted along its motion (y), cosh 2 = 3.76
 }

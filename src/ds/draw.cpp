@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "ds/spans.h"
 #include "render/font.h"
 
 namespace ds {
@@ -30,7 +31,7 @@ struct screen {
 };
 
 struct shapes {
-    shape bullet, pickup, missile, star_disc, black_star, dart;
+    shape bullet, bullet_axes, pickup, missile, star_disc, black_star, dart;
 };
 
 std::vector<flat> dart_outline()
@@ -43,7 +44,8 @@ std::vector<flat> dart_outline()
 shapes make_shapes(const params& prm)
 {
     double k = prm.scale;
-    return {make_shape(disc_shape(prm.bullet_radius, 24), k), make_shape(disc_shape(prm.pickup_radius, 16), k),
+    return {make_shape(disc_shape(prm.bullet_radius, 24), k),   make_shape(disc_shape(prm.bullet_radius, 4), k),
+            make_shape(disc_shape(prm.pickup_radius, 16), k),
             make_shape(disc_shape(prm.missile_radius, 8), k),  make_shape(disc_shape(prm.star_radius, 24), k),
             make_shape(star_shape(0.09, 0.045, 16), k),         make_shape(dart_outline(), k)};
 }
@@ -64,43 +66,63 @@ struct painter_state {
 
 // The image of a round disc of radius R whose centre is the unit vector e on the slice: the
 // stereographic image of a circle is a circle, spanning tan((d - R) / 2) to tan((d + R) / 2)
-// from the centre along e's direction (d the distance of e from O).
+// from the centre along e's direction (d the distance of e from O). With t = tan(d / 2) =
+// |(e0, e1)| / (1 + e2) and k = tan(R / 2) these are (t -+ k) / (1 +- t k): no trigonometry.
 struct circle {
     flat centre;
     double radius;
 };
-std::optional<circle> image_circle(const math::vec4& e, double R)
+std::optional<circle> image_circle(const math::vec4& e, double tan_half_r)
 {
-    double d = std::acos(std::clamp(e[2], -1.0, 1.0));
-    if (d + R > pi - 0.02) return std::nullopt;  // at the antipode the image is unbounded
-    double lo = std::tan((d - R) / 2), hi = std::tan((d + R) / 2), n = std::hypot(e[0], e[1]);
+    double n = std::sqrt(e[0] * e[0] + e[1] * e[1]), t = n / (1 + e[2]), k = tan_half_r;
+    if (!(1 - t * k > 0.02)) return std::nullopt;  // near the antipode the image is unbounded
+    double lo = (t - k) / (1 + t * k), hi = (t + k) / (1 - t * k);
     double ux = n > 0 ? e[0] / n : 1, uy = n > 0 ? e[1] / n : 0, mid = (lo + hi) / 2;
     return circle{{mid * ux, mid * uy}, (hi - lo) / 2};
 }
 
-// A bullet, cheaply: one crossing decides whether it is on the screen at all, and one whose
-// Lorentz contraction is under half a pixel (-g(u, e3) = u3 against the observer's comoving
-// frame at the event) is the circle of its image. Others take the per-vertex path, with fewer
-// vertices when small.
-void draw_bullet(painter_state& ps, const math::mat4& a, const shape& sh, slice which, render::colour c)
+// A bullet, cheaply. One crossing decides whether it is on the screen at all. One whose
+// Lorentz contraction is under half a pixel (gamma = -g(u, e3) = u3 against the observer's
+// comoving frame at the event) is the circle of its image. A small moving one is the ellipse
+// through the images of four of its points, each on its own geodesic (to first order in its
+// size the image of a disc is that ellipse); a large one is the full per-vertex polygon.
+// Circles and ellipses go to the painter as pixel runs.
+void draw_bullet(painter_state& ps, const math::mat4& a, const shapes& sh, slice which, render::colour c)
 {
     worldline wl = worldline_of(a);
-    auto m = meet(wl, which);
-    if (!m) return;
-    auto image = image_circle(m->event, sh.radius);
-    if (!image) return;
-    double rad = image->radius * ps.s.r;
+    math::vec4 event;
+    double gamma = 0;  // only for the present slice
     bool present = which == slice::present;
-    if (!ps.s.visible(image->centre, present ? rad + 1 : 3 * rad + 2)) return;
     if (present) {
-        double gamma = std::sinh(m->t) * wl.p[3] + std::cosh(m->t) * wl.q[3];
-        if (rad * (1 - 1 / gamma) < 0.5) {
-            ps.p.fill_circle(ps.s.at(image->centre), render::fixed::from_double(rad), c);
-            return;
-        }
+        // tanh t = -p3 / q3 (as meet): cosh t and sinh t without exponentials.
+        double h = -wl.p[3] / wl.q[3];
+        if (!(std::fabs(h) < 1)) return;
+        double ch = 1 / std::sqrt(1 - h * h), shh = ch * h;
+        event = ch * wl.p + shh * wl.q;
+        gamma = shh * wl.p[3] + ch * wl.q[3];
+    } else {
+        auto m = meet(wl, which);
+        if (!m) return;
+        event = m->event;
     }
-    int step = rad < 6 ? 3 : rad < 12 ? 2 : 1;
-    if (project_shape(a, sh, which, ps.poly, step)) ps.fill(c);
+    auto image = image_circle(event, std::tan(sh.bullet.radius / 2));
+    if (!image) return;
+    const screen& s = ps.s;
+    double rad = image->radius * s.r;
+    if (!s.visible(image->centre, present ? rad + 1 : 3 * rad + 2)) return;
+    if (present && rad * (1 - 1 / gamma) < 0.5) {
+        fill_ellipse(ps.p, s.cx + s.r * image->centre.x, s.cy - s.r * image->centre.y, rad, 0, 0, rad, c);
+        return;
+    }
+    if (rad > 100) {
+        if (project_shape(a, sh.bullet, which, ps.poly)) ps.fill(c);
+        return;
+    }
+    if (!project_shape(a, sh.bullet_axes, which, ps.poly)) return;
+    const std::vector<flat>& q = ps.poly;  // images of (R, 0), (0, R), (-R, 0), (0, -R)
+    double mx = (q[0].x + q[1].x + q[2].x + q[3].x) / 4, my = (q[0].y + q[1].y + q[2].y + q[3].y) / 4;
+    fill_ellipse(ps.p, s.cx + s.r * mx, s.cy - s.r * my, s.r * (q[0].x - q[2].x) / 2, -s.r * (q[0].y - q[2].y) / 2,
+                 s.r * (q[1].x - q[3].x) / 2, -s.r * (q[1].y - q[3].y) / 2, c);
 }
 
 void label(painter_state& ps, const view_options& v, const flat& at, double proper_time, std::uint32_t rgb)
@@ -121,14 +143,27 @@ std::optional<flat> centre_of(const math::mat4& a, slice which, double* t = null
     return stereographic(m->event);
 }
 
+// E L^d T (E the observer's inverse): L^d mixes only rows 2 and 3 of T, so it is applied as
+// two row combinations instead of a matrix product.
+math::mat4 seen_from(const math::mat4& to_eye, double d, const math::mat4& T)
+{
+    double e = std::exp(d), ch = 0.5 * (e + 1 / e), sh = 0.5 * (e - 1 / e);
+    math::mat4 b = T;
+    for (int j = 0; j < 4; ++j) {
+        b[2][j] = ch * T[2][j] + sh * T[3][j];
+        b[3][j] = sh * T[2][j] + ch * T[3][j];
+    }
+    return to_eye * b;
+}
+
 void draw_objects(painter_state& ps, const world& w, const shapes& sh, const view_options& v, const observer& eye)
 {
     math::mat4 to_eye = math::isometry_inverse(math::ds_signature, eye.frame.T);
     for (const object& o : w.objects) {
         if (!in_window(o, eye.frame.tb)) continue;
-        math::mat4 a = to_eye * math::ds_time(o.tb - eye.frame.tb) * o.T;
+        math::mat4 a = seen_from(to_eye, o.tb - eye.frame.tb, o.T);
         if (o.kind == object_kind::bullet) {
-            draw_bullet(ps, a, sh.bullet, v.which, {bullet_white, 255});
+            draw_bullet(ps, a, sh, v.which, {bullet_white, 255});
         } else {
             bool pickup = o.kind == object_kind::pickup;
             if (!project_shape(a, pickup ? sh.pickup : sh.missile, v.which, ps.poly)) continue;
@@ -230,8 +265,7 @@ void draw_view(render::painter& p, const world& w, const params& prm, const view
     painter_state ps{p, {width / 2, height / 2, 0.95 * std::fmin(width, height) / 2, width, height}, {}, {}};
     p.clear(0x000000);
     // The observer's horizon (distance pi/2 on its slice) is the unit circle.
-    p.stroke_circle(render::pt(ps.s.cx, ps.s.cy), render::fixed::from_double(ps.s.r), render::fixed::from_double(1),
-                    {0x304060, 255});
+    fill_ring(p, ps.s.cx, ps.s.cy, ps.s.r - 0.5, ps.s.r + 0.5, {0x304060, 255});
     shapes sh = make_shapes(prm);
     draw_objects(ps, w, sh, v, eye);
     draw_star(ps, sh, v, eye);

@@ -28,13 +28,23 @@ namespace {
 
 // x3(t) = p3 cosh t + q3 sinh t = 0: tanh t = -p3 / q3. With c = cosh t = 1 / sqrt(1 - tanh^2)
 // and sinh t = c tanh t the event costs a square root, no exponential.
-std::optional<math::ds_crossing> meet_present(const worldline& w)
+struct present_point {
+    double cosh_t, sinh_t;
+    math::vec4 event;
+};
+std::optional<present_point> present_crossing(const worldline& w)
 {
     double h = -w.p[3] / w.q[3];
     if (!(std::fabs(h) < 1)) return std::nullopt;
     double c = 1 / std::sqrt(1 - h * h), s = c * h;
-    math::vec4 x{{c * w.p[0] + s * w.q[0], c * w.p[1] + s * w.q[1], c * w.p[2] + s * w.q[2], 0}};
-    return math::ds_crossing{std::atanh(h), x};
+    return present_point{c, s, {{c * w.p[0] + s * w.q[0], c * w.p[1] + s * w.q[1], c * w.p[2] + s * w.q[2], 0}}};
+}
+
+std::optional<math::ds_crossing> meet_present(const worldline& w)
+{
+    auto m = present_crossing(w);
+    if (!m) return std::nullopt;
+    return math::ds_crossing{std::atanh(m->sinh_t / m->cosh_t), m->event};
 }
 
 std::optional<math::ds_crossing> meet_cone(const worldline& w, math::ds_cone which)
@@ -75,11 +85,18 @@ shape make_shape(std::span<const flat> outline, double scale)
 bool project_shape(const math::mat4& a, const shape& s, slice which, std::vector<flat>& out, int step)
 {
     out.clear();
-    auto centre = meet(worldline_of(a), which);
-    if (!centre) return false;
+    double ch = 0, sh = 0;
+    if (which == slice::present) {
+        auto centre = present_crossing(worldline_of(a));
+        if (!centre) return false;
+        ch = centre->cosh_t, sh = centre->sinh_t;
+    } else {
+        auto centre = meet(worldline_of(a), which);
+        if (!centre) return false;
+        ch = std::cosh(centre->t), sh = std::sinh(centre->t);
+    }
     // The object's frame at its centre's crossing, A L^s: only its columns 0..2 (which carry
     // the vertex points) and 3 (the common time direction) are needed.
-    double ch = std::cosh(centre->t), sh = std::sinh(centre->t);
     math::mat4 at = a;
     for (int i = 0; i < 4; ++i) {
         at[i][2] = ch * a[i][2] + sh * a[i][3];
@@ -87,9 +104,15 @@ bool project_shape(const math::mat4& a, const shape& s, slice which, std::vector
     }
     math::vec4 q = at.column(3);
     for (std::size_t k = 0; k < s.points.size(); k += static_cast<std::size_t>(step)) {
-        auto c = meet({at * s.points[k], q}, which);
-        if (!c) return false;
-        auto f = stereographic(c->event);
+        worldline vertex{at * s.points[k], q};
+        std::optional<math::vec4> x;
+        if (which == slice::present) {
+            if (auto c = present_crossing(vertex)) x = c->event;
+        } else if (auto c = meet(vertex, which)) {
+            x = c->event;
+        }
+        if (!x) return false;
+        auto f = stereographic(*x);
         if (!f || !std::isfinite(f->x) || !std::isfinite(f->y)) return false;
         out.push_back(*f);
     }

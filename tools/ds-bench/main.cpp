@@ -1,0 +1,184 @@
+// make bench, dS part: frames of a heavy wave scene (static starry fields, racks and
+// machine-guns at once, at least 2,000 live bullets) drawn at 1280x720 and converted to
+// XRGB8888: median and 99th-percentile frame time, the ratio to a memcpy of the frame measured
+// in the same run, and callgrind's instruction count per frame (the program runs itself under
+// valgrind when it is installed). Also the simulation's time per tick in that scene.
+#include <time.h>
+#include <valgrind/callgrind.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ds/draw.h"
+#include "ds/waves.h"
+#include "render/convert.h"
+#include "../../platform/png.h"
+
+namespace {
+
+constexpr int width = 1280, height = 720;
+
+// This thread's CPU time: time stolen by other load on a shared machine does not count.
+double cpu_ms()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+const ds::pattern& named(std::string_view name)
+{
+    for (const ds::pattern& p : ds::default_patterns())
+        if (name == p.name) return p;
+    std::fprintf(stderr, "ds-bench: no wave named %.*s\n", static_cast<int>(name.size()), name.data());
+    std::exit(2);
+}
+
+// The scene: static starry fields, racks and machine-guns one after another through the
+// star time of the evaluation window around the ship (-5 tau .. 5 tau), pass after pass until at
+// least 2,000 bullets are live, as in a game where these waves come densely. Most bullets are
+// then far in star time from the ship, near its horizon, as in play; the ship cannot die (it
+// only records its crashes).
+struct scene {
+    ds::params p;
+    ds::world w;
+};
+
+std::size_t live_bullets(const ds::world& w)
+{
+    std::size_t live = 0;
+    for (const ds::object& o : w.objects) live += o.kind == ds::object_kind::bullet && ds::in_window(o, w.ship.tb) ? 1 : 0;
+    return live;
+}
+
+scene heavy_scene()
+{
+    scene s;
+    s.p.waves = false;
+    s.p.invincibility = 1e9;
+    s.p.max_hp = 1e9;
+    s.w = ds::new_world(s.p, 2024);
+    s.w.objects.clear();
+    s.w.pickup_cursor = 1e9;
+    shell::rng r(2024, shell::gameplay_stream);
+    const char* waves[] = {"static starry field", "rack", "machine-gun"};
+    for (int pass = 0; live_bullets(s.w) < 2000; ++pass)
+        for (double cursor = -5 * ds::tau + 0.37 * pass, k = 0; cursor < 5 * ds::tau; ++k)
+            cursor = ds::emit(named(waves[static_cast<int>(k) % 3]), 0, cursor, 1, r, s.w.objects);
+    return s;
+}
+
+struct frame_target {
+    render::canvas frame{width, height};
+    std::vector<std::uint8_t> out = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 4);
+
+    void draw(const scene& s)
+    {
+        render::painter p(frame.view());
+        ds::draw_view(p, s.w, s.p, {}, {s.w.ship, true});
+        render::convert(frame.view(), render::pixel_format::xrgb8888, out.data(), static_cast<std::size_t>(width) * 4,
+                        false);
+    }
+};
+
+double memcpy_ms()
+{
+    std::vector<std::uint8_t> a(static_cast<std::size_t>(width) * height * 4, 1), b(a.size());
+    std::vector<double> t;
+    for (int run = 0; run < 21; ++run) {
+        int reps = 0;
+        double start = cpu_ms(), now = start;
+        do {
+            std::memcpy(b.data(), a.data(), a.size());
+            a[static_cast<std::size_t>(reps) % a.size()] ^= b[7];  // keep the copies
+            ++reps;
+            now = cpu_ms();
+        } while (now - start < 2.0);
+        t.push_back((now - start) / reps);
+    }
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+}
+
+// `frames` frames, a tick of the simulation between them; under callgrind only the frames
+// are counted (--collect-atstart=no, toggled here).
+int counted_frames(int frames)
+{
+    scene s = heavy_scene();
+    frame_target f;
+    for (int i = 0; i < frames; ++i) {
+        CALLGRIND_TOGGLE_COLLECT;
+        f.draw(s);
+        CALLGRIND_TOGGLE_COLLECT;
+        ds::step(s.w, s.p, {});
+    }
+    std::printf("%d frames drawn\n", frames);
+    if (const char* png = std::getenv("DS_BENCH_FRAME")) {  // the last frame, to look at the scene
+        f.draw(s);
+        std::string error;
+        if (!platform::write_png(png, f.frame.view(), error)) std::fprintf(stderr, "ds-bench: %s\n", error.c_str());
+    }
+    return 0;
+}
+
+// Runs this program under callgrind for `frames` frames; the instructions counted, or -1.
+double instructions_per_frame(const char* self, int frames)
+{
+    std::string cmd = std::string("valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file=/dev/null ") +
+                      self + " --count " + std::to_string(frames) + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) return -1;
+    char line[512];
+    double collected = -1;
+    while (std::fgets(line, sizeof line, pipe)) {
+        const char* at = std::strstr(line, "Collected : ");
+        if (at) collected = std::atof(at + 12);
+    }
+    if (pclose(pipe) != 0) return -1;
+    return collected < 0 ? -1 : collected / frames;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    if (argc == 3 && std::strcmp(argv[1], "--count") == 0) return counted_frames(std::max(1, std::atoi(argv[2])));
+    if (argc > 1) {
+        std::fprintf(stderr, "ds-bench: unknown option %s (only --count N)\n", argv[1]);
+        return 2;
+    }
+    scene s = heavy_scene();
+    std::size_t live = live_bullets(s.w);
+    double copy = memcpy_ms();
+    frame_target f;
+    f.draw(s);  // warm caches and scratch buffers
+    std::vector<double> frame_ms, tick_ms;
+    for (int i = 0; i < 240; ++i) {
+        double t0 = cpu_ms();
+        f.draw(s);
+        double t1 = cpu_ms();
+        ds::step(s.w, s.p, {});
+        double t2 = cpu_ms();
+        frame_ms.push_back(t1 - t0);
+        tick_ms.push_back(t2 - t1);
+    }
+    std::sort(frame_ms.begin(), frame_ms.end());
+    std::sort(tick_ms.begin(), tick_ms.end());
+    double median = frame_ms[frame_ms.size() / 2], p99 = frame_ms[frame_ms.size() * 99 / 100];
+    std::printf("dS benchmark: heavy wave scene (static fields, racks, machine-guns), %zu live bullets, 1280x720\n"
+                "(thread CPU time, 240 frames; targets: median <= 12x memcpy, <= 30 M instructions per frame)\n",
+                live);
+    std::printf("  memcpy of a 1280x720 XRGB8888 frame   %8.3f ms\n", copy);
+    std::printf("  frame (draw + convert), median         %8.3f ms  %6.2fx memcpy\n", median, median / copy);
+    std::printf("  frame, 99th percentile                 %8.3f ms  %6.2fx memcpy\n", p99, p99 / copy);
+    std::printf("  simulation tick, median                %8.3f ms\n", tick_ms[tick_ms.size() / 2]);
+    double instructions = instructions_per_frame(argv[0], 10);
+    if (instructions < 0) std::printf("  instructions per frame: valgrind not available\n");
+    else std::printf("  instructions per frame (callgrind)     %8.2f M\n", instructions / 1e6);
+    return 0;
+}
