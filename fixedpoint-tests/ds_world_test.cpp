@@ -249,3 +249,64 @@ TEST(DsWorld, PickupIsCollectedAndCapped)
     EXPECT_NEAR(w.oxygen, 10 + p.tank_oxygen - w.ship_time, 0.01);
     EXPECT_EQ(w.crashes, 0);
 }
+
+namespace {
+
+// A pilot that keeps the home star close: it thrusts along (star velocity + 2 x star position)
+// as seen from the ship (so the star comes back towards the ship and then stays), and fires a
+// missile every 0.75 s. Its commands are a function of the state, so a run is a function of
+// (settings, seed).
+input::tick_command pilot(const world& w, std::int64_t t)
+{
+    input::tick_command c;
+    math::mat4 star = relative_to_ship(w, math::mat4::identity(), w.ship.tb);
+    if (auto x = math::ds_slice_crossing(star)) {
+        double ch = std::cosh(x->t), sh = std::sinh(x->t);
+        double ax = sh * star[0][2] + ch * star[0][3] + 2 * x->event[0];
+        double ay = sh * star[1][2] + ch * star[1][3] + 2 * x->event[1];
+        double n = std::hypot(ax, ay), k = 32000 * std::min(1.0, n) / n;
+        if (n > 0.05) c.stick_x = static_cast<std::int16_t>(k * ax), c.stick_y = static_cast<std::int16_t>(k * ay);
+    }
+    if (t % 90 < 3) c.buttons |= input::bit(input::action::fire);
+    return c;
+}
+
+}  // namespace
+
+// A seeded 10-minute game (72,000 ticks at 120 per second) through shell::game, with thrust,
+// missiles, crashes and pickups, is bit-identical twice; another seed is not. Hull and oxygen
+// are raised so that the game lasts the ten minutes.
+TEST(DsWorld, SeededTenMinuteGameIsBitIdentical)
+{
+    shell::settings s;
+    shell::define_game_settings(s);
+    ASSERT_EQ(s.set("ds.max_hp", "100"), "");
+    ASSERT_EQ(s.set("ds.max_oxygen", "628"), "");
+    ASSERT_EQ(s.set("ds.lost_after", "100"), "");
+    struct outcome {
+        std::vector<std::uint64_t> hashes;
+        world end;
+    };
+    auto run = [&](std::uint64_t seed, std::int64_t ticks) {
+        game g;
+        g.reset(s, seed);
+        outcome o;
+        for (std::int64_t t = 0; t < ticks && !g.over(); ++t) {
+            g.step(pilot(g.state(), t));
+            if (t % 600 == 599) o.hashes.push_back(g.state_hash());
+        }
+        o.end = g.state();
+        return o;
+    };
+    outcome first = run(77, 72000);
+    ASSERT_EQ(first.end.ticks, 72000) << first.end.reason;
+    EXPECT_GT(first.end.crashes, 10);
+    EXPECT_GT(first.end.hits, 0);
+    EXPECT_GT(first.end.score, 100);
+    outcome second = run(77, 72000);
+    EXPECT_EQ(first.hashes, second.hashes);
+    EXPECT_EQ(first.end.last_crash_time, second.end.last_crash_time);
+    auto other = run(78, 6000).hashes;
+    ASSERT_EQ(other.size(), 10u);
+    for (std::size_t i = 0; i < other.size(); ++i) EXPECT_NE(other[i], first.hashes[i]);
+}

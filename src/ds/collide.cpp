@@ -14,10 +14,10 @@ std::optional<double> closeness(const math::mat4& a, double s)
     double ch = std::cosh(s), sh = std::sinh(s);
     double m22 = ch * a[2][2] - sh * a[3][2], m23 = ch * a[2][3] - sh * a[3][3];
     double m32 = ch * a[3][2] - sh * a[2][2], m33 = ch * a[3][3] - sh * a[2][3];
-    double q = -m32 / m33;
+    double q = -m32 / m33;  // tanh t of the crossing
     if (!(std::fabs(q) < 1)) return std::nullopt;
-    double t = std::atanh(q);
-    return std::cosh(t) * m22 + std::sinh(t) * m23;
+    double c = 1 / std::sqrt(1 - q * q);  // cosh t; sinh t = c q
+    return c * (m22 + q * m23);
 }
 
 namespace {
@@ -33,7 +33,12 @@ bool inside(const math::mat4& a, double s, double cos_reach)
 std::optional<double> contact(const math::mat4& a, double dt, double reach)
 {
     double cos_reach = std::cos(reach);
-    if (inside(a, 0, cos_reach)) return std::nullopt;
+    auto start = closeness(a, 0);
+    if (start && *start > cos_reach) return std::nullopt;  // inside already: no entry
+    // On the ship's slices (static coordinates, lapse cos d) a causal worldline's distance from
+    // the ship changes at most as fast as the ship's proper time, so one farther than
+    // reach + dt at the start cannot come within reach during the tick.
+    if (start && *start < std::cos(std::fmin(reach + 1.001 * dt + 1e-12, 3.14159))) return std::nullopt;
     // A tick is short against any crossing of the disc (the relative speed is below light's,
     // so the distance changes by at most about dt per tick while the reach is ~0.15), so the
     // end and the middle of the tick find every entry.

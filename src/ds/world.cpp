@@ -86,14 +86,28 @@ void collect(world& w, const params& p, object& o)
     }
 }
 
+// Rows 2 and 3, columns 2 and 3 of S L^d T (S the ship's inverse), the other entries 0: all
+// that closeness() reads. L^d mixes only rows 2 and 3 of T, so this costs 24 products.
+mat4 clock_block(const mat4& S, double d, const mat4& T)
+{
+    double e = std::exp(d), ch = 0.5 * (e + 1 / e), sh = 0.5 * (e - 1 / e);
+    mat4 a{};
+    for (int j = 2; j < 4; ++j) {
+        double c2 = ch * T[2][j] + sh * T[3][j], c3 = sh * T[2][j] + ch * T[3][j];
+        for (int i = 2; i < 4; ++i) a[i][j] = S[i][0] * T[0][j] + S[i][1] * T[1][j] + S[i][2] * c2 + S[i][3] * c3;
+    }
+    return a;
+}
+
 // Ship against bullets, pickups and the star over the coming tick of proper time dt.
 void collide(world& w, const params& p, double dt)
 {
     double bullet_reach = (p.ship_radius + p.bullet_radius) * p.scale;
     double pickup_reach = (p.ship_radius + p.pickup_radius) * p.scale;
+    mat4 to_ship = math::isometry_inverse(math::ds_signature, w.ship.T);
     for (object& o : w.objects) {
         if (o.kind == object_kind::missile || !in_window(o, w.ship.tb)) continue;
-        mat4 a = relative_to_ship(w, o.T, o.tb);
+        mat4 a = clock_block(to_ship, o.tb - w.ship.tb, o.T);
         bool pickup = o.kind == object_kind::pickup;
         if (auto at = contact(a, dt, pickup ? pickup_reach : bullet_reach)) {
             if (pickup) collect(w, p, o);
