@@ -13,6 +13,7 @@
 #include "app/frame.h"
 #include "app/games.h"
 #include "choose.h"
+#include "ds_texture.h"
 #include "demo/scene.h"
 #include "headless.h"
 #include "host/clock.h"
@@ -189,6 +190,10 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
     }
     shell::game* current = nullptr;
     shell::game_factory games = app::built_in_games();
+    if (std::string e; !platform::with_ds_texture(games, e)) {
+        std::fprintf(stderr, "relhell: %s\n", e.c_str());
+        return shell::exit_bad_input;
+    }
     shell::game_factory watched = [&](std::string_view id) {
         std::unique_ptr<shell::game> g = games(id);
         current = g.get();
@@ -285,7 +290,13 @@ int main(int argc, char** argv)
         ao.record_file = so.record_file;
         ao.games = app::built_in_game_ids();
         ao.only_game = so.game;
-        app::application a(settings, host::system_files(), app::built_in_games(), ao);
+        shell::game_factory games = app::built_in_games();
+        if (std::string e; !platform::with_ds_texture(games, e)) {
+            out.sink.reset();
+            platform::input_close();
+            return std::fprintf(stderr, "relhell: %s\n", e.c_str()), 2;
+        }
+        app::application a(settings, host::system_files(), std::move(games), ao);
         print_messages(a);
         if (replay) {
             if (std::string e = a.watch(*replay, so.replay_file); !e.empty()) {

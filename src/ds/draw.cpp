@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ds/spans.h"
+#include "ds/texture.h"
 #include "render/font.h"
 
 namespace ds {
@@ -264,6 +265,7 @@ void draw_view(render::painter& p, const world& w, const params& prm, const view
     double width = target.width, height = target.height;
     painter_state ps{p, {width / 2, height / 2, 0.95 * std::fmin(width, height) / 2, width, height}, {}, {}};
     p.clear(0x000000);
+    if (v.background) draw_texture(p, *v.background, eye.frame.T, eye.frame.tb, v.which, ps.s.cx, ps.s.cy, ps.s.r);
     // The observer's horizon (distance pi/2 on its slice) is the unit circle.
     fill_ring(p, ps.s.cx, ps.s.cy, ps.s.r - 0.5, ps.s.r + 0.5, {0x304060, 255});
     shapes sh = make_shapes(prm);

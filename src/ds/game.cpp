@@ -66,6 +66,17 @@ void game::reset(const shell::settings& s, std::uint64_t seed)
     view_ = view_from(s);
     view_.which = which;
     pause_speed_ = real_or(s, "view.pause_speed", pause_speed_);
+    bool textured = s.find("view.ds_texture") ? s.flag("view.ds_texture") : true;
+    texture_ = {};
+    if (textured) {
+        texture_.image = player_image_ ? player_image_ : std::make_shared<const texture_image>(generated_image(seed));
+        double aspect = static_cast<double>(texture_.image->width) / texture_.image->height;
+        texture_.windows = texture_schedule(aspect, seed, 20000);
+        if (s.find("view.ds_texture_x")) texture_.columns = static_cast<int>(s.integer("view.ds_texture_x"));
+        if (s.find("view.ds_texture_y")) texture_.rows = static_cast<int>(s.integer("view.ds_texture_y"));
+        if (s.find("view.ds_texture_alpha")) texture_.alpha = static_cast<int>(s.integer("view.ds_texture_alpha"));
+        view_.background = &texture_;
+    }
     camera_detached_ = false;
     looking_ = false;
     projection_held_ = view_held_ = false;

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "ds/draw.h"
+#include "ds/texture.h"
 #include "ds/world.h"
 #include "shell/drawable.h"
 #include "shell/game.h"
@@ -39,6 +40,10 @@ public:
     bool looking() const { return looking_; }
     // Who looks now: the ship, or the detached camera.
     observer eye() const;
+    // The player's picture for the background (decoded by the platform); without one, and
+    // with view.ds_texture on, each game generates its own. Takes effect at the next reset.
+    void set_texture_image(std::shared_ptr<const texture_image> image) { player_image_ = std::move(image); }
+    const texture& background() const { return texture_; }
 
 private:
     void camera_tick(const input::tick_command& command);
@@ -52,6 +57,8 @@ private:
     bool looking_ = false;
     bool projection_held_ = false;   // for the press of the projection action
     bool view_held_ = false;         // for the press of the view action (cosmetic)
+    std::shared_ptr<const texture_image> player_image_;
+    texture texture_;
 };
 
 // The game; the object is also a shell::drawable and a shell::movable_view (dynamic_cast).

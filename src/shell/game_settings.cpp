@@ -81,6 +81,7 @@ void define_view(settings& s)
     s.define_integer("view.ghost_color", 0x800080FF, 0, 0xFFFFFFFF, view, "dS dual view: colour of ghost outlines (0xRRGGBBAA)");
     s.define_integer("view.draw_per_frame", 200, 0, 3000, view, "AdS: tiles drawn per frame");
     s.define_integer("view.draw_per_frame_equal", 200, 0, 3000, view, "AdS: extra tiles drawn at the same distance");
+    s.define_bool("view.ds_texture", true, view, "dS: the background picture flying out from the home star");
     s.define_integer("view.ds_texture_x", 48, 4, 512, view, "dS: texture grid columns");
     s.define_integer("view.ds_texture_y", 48, 4, 512, view, "dS: texture grid rows");
     s.define_integer("view.ds_texture_alpha", 32, 0, 255, view, "dS: texture opacity");

@@ -1,0 +1,189 @@
+// The background texture: schedule, closed-form positions, quads.
+#include "ds/texture.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shell/random.h"
+
+namespace ds {
+
+namespace {
+
+constexpr double pi = 3.141592653589793;
+
+double smoothstep(double x)
+{
+    x = std::clamp(x, 0.0, 1.0);
+    return x * x * (3 - 2 * x);
+}
+
+// A smooth value noise on the sphere's (u, v), from a lattice of random values.
+struct noise {
+    int n;
+    std::vector<double> lattice;
+    noise(shell::rng& r, int size) : n(size), lattice(static_cast<std::size_t>(size * size))
+    {
+        for (double& x : lattice) x = r.uniform01();
+    }
+    double operator()(double u, double v) const
+    {
+        double x = u * n, y = v * (n - 1);
+        int i = static_cast<int>(std::floor(x)), j = std::min(static_cast<int>(y), n - 2);
+        double fx = smoothstep(x - i), fy = smoothstep(y - j);
+        auto at = [&](int a, int b) { return lattice[static_cast<std::size_t>(b * n + ((a % n) + n) % n)]; };
+        double top = at(i, j) + (at(i + 1, j) - at(i, j)) * fx;
+        double bottom = at(i, j + 1) + (at(i + 1, j + 1) - at(i, j + 1)) * fx;
+        return top + (bottom - top) * fy;
+    }
+};
+
+// A convex polygon (screen pixels) filled at the pixel centres, blended at `alpha`: shared
+// edges of neighbouring quads cover each pixel once.
+void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_t rgb, std::uint32_t alpha)
+{
+    double xs[8], ys[8];
+    double top = 1e30, bottom = -1e30;
+    for (int i = 0; i < n; ++i) {
+        xs[i] = q[i].x.to_double(), ys[i] = q[i].y.to_double();
+        top = std::min(top, ys[i]), bottom = std::max(bottom, ys[i]);
+    }
+    const render::image_view& t = p.target();
+    int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5))), y1 = std::min(t.height - 1, static_cast<int>(std::ceil(bottom - 0.5)) - 1);
+    std::uint32_t w = alpha + (alpha >> 7), v = 256 - w, srb = (rgb & 0xFF00FFu) * w, sg = (rgb & 0xFF00u) * w;
+    for (int y = y0; y <= y1; ++y) {
+        double yc = y + 0.5, left = 1e30, right = -1e30;
+        for (int i = 0; i < n; ++i) {
+            double ax = xs[i], ay = ys[i], bx = xs[(i + 1) % n], by = ys[(i + 1) % n];
+            if ((ay <= yc) == (by <= yc)) continue;
+            double x = ax + (yc - ay) * (bx - ax) / (by - ay);
+            left = std::min(left, x), right = std::max(right, x);
+        }
+        int a = std::max(0, static_cast<int>(std::ceil(left - 0.5))), b = std::min(t.width, static_cast<int>(std::ceil(right - 0.5)));
+        std::uint32_t* row = t.row(y);
+        for (int x = a; x < b; ++x) {
+            std::uint32_t d = row[x];
+            row[x] = ((srb + (d & 0xFF00FFu) * v) >> 8 & 0xFF00FFu) | ((sg + (d & 0xFF00u) * v) >> 8 & 0xFF00u);
+        }
+    }
+}
+
+}  // namespace
+
+std::uint32_t texture_image::at(double u, double v) const
+{
+    int x = static_cast<int>(std::floor(u * width)) % width;
+    if (x < 0) x += width;
+    int y = std::clamp(static_cast<int>(v * height), 0, height - 1);
+    return pixels[static_cast<std::size_t>(y * width + x)];
+}
+
+texture_image image_from(const render::image_view& v)
+{
+    texture_image t{v.width, v.height, {}};
+    t.pixels.reserve(static_cast<std::size_t>(v.width) * static_cast<std::size_t>(v.height));
+    for (int y = 0; y < v.height; ++y)
+        for (int x = 0; x < v.width; ++x) t.pixels.push_back(v.row(y)[x] & 0xFFFFFFu);
+    return t;
+}
+
+texture_image generated_image(std::uint64_t seed, int width, int height)
+{
+    shell::rng r(seed, shell::cosmetic_stream);
+    noise coarse(r, 8), fine(r, 32);
+    texture_image t{width, height, {}};
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            double u = (x + 0.5) / width, v = (y + 0.5) / height;
+            double h = 0.7 * coarse(u, v) + 0.3 * fine(u, v), polar = std::fabs(v - 0.5) * 2;
+            std::uint32_t c = h < 0.5 ? 0x1040A0 : h < 0.53 ? 0xC8B070 : h < 0.68 ? 0x2E8B3A : 0x7A6A50;
+            if (polar > 0.85 - 0.1 * h) c = 0xF0F4FF;  // ice near both poles
+            t.pixels.push_back(c);
+        }
+    return t;
+}
+
+std::vector<texture_window> texture_schedule(double aspect, std::uint64_t seed, double until)
+{
+    shell::rng r(seed ^ 0x7E47u, shell::cosmetic_stream);
+    double length = pi * aspect + 6;
+    std::vector<texture_window> w{{0, length}};
+    while (w.back().centre + w.back().length < until) {
+        double end = w.back().centre + w.back().length;
+        w.push_back({end + r.uniform(1, 3) + length, length});
+    }
+    return w;
+}
+
+worldline texture_point(double theta, double phi, double s)
+{
+    double n0 = std::sin(theta) * std::cos(phi), n1 = std::sin(theta) * std::sin(phi), n2 = std::cos(theta);
+    double th = std::tanh(s), cs = std::cosh(s), ss = std::sinh(s);
+    double ct = 1 / std::sqrt(1 - n2 * n2 * th * th);
+    worldline w;
+    w.p = {{n0 * ct, n1 * ct, n2 / cs * ct, 0}};
+    w.q = {{ct * n0 * n2 * th, ct * n1 * n2 * th, ct * (n2 * n2 - 1) * ss, ct * (cs - n2 * n2 * ss * th)}};
+    return w;
+}
+
+double texture_fade(const std::vector<texture_window>& w, double now, std::size_t* window)
+{
+    auto it = std::lower_bound(w.begin(), w.end(), now,
+                               [](const texture_window& a, double t) { return a.centre + a.length < t; });
+    if (it == w.end() || now < it->centre - it->length) return 0;
+    if (window) *window = static_cast<std::size_t>(it - w.begin());
+    return smoothstep((now - (it->centre - it->length)) / 2) * smoothstep((it->centre + it->length - now) / 2);
+}
+
+void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T, double eye_tb, slice which,
+                  double cx, double cy, double r)
+{
+    std::size_t index = 0;
+    double fade = texture_fade(t.windows, eye_tb, &index);
+    auto alpha = static_cast<std::uint32_t>(std::lround(t.alpha * fade));
+    if (!t.image || alpha == 0) return;
+    double s = eye_tb - t.windows[index].centre;
+    math::mat4 to_eye = math::isometry_inverse(math::ds_signature, eye_T);
+    int cols = t.columns, rows = t.rows;
+    // Grid corner (i, j): longitude 2 pi i / cols, polar angle pi j / rows; each seen from the
+    // observer (its worldline carried by the observer's inverse frame) and met with the slice.
+    std::vector<std::optional<flat>> at(static_cast<std::size_t>((cols + 1) * (rows + 1)));
+    for (int j = 0; j <= rows; ++j)
+        for (int i = 0; i <= cols; ++i) {
+            worldline w = texture_point(pi * j / rows, 2 * pi * i / cols, s);
+            auto m = meet({to_eye * w.p, to_eye * w.q}, which);
+            std::optional<flat> f = m ? stereographic(m->event) : std::nullopt;
+            if (f && !(std::fabs(f->x) < 30 && std::fabs(f->y) < 30)) f.reset();
+            at[static_cast<std::size_t>(j * (cols + 1) + i)] = f;
+        }
+    const render::image_view& target = p.target();
+    for (int j = 0; j < rows; ++j)
+        for (int i = 0; i < cols; ++i) {
+            const std::optional<flat>* c[4] = {&at[static_cast<std::size_t>(j * (cols + 1) + i)],
+                                               &at[static_cast<std::size_t>(j * (cols + 1) + i + 1)],
+                                               &at[static_cast<std::size_t>((j + 1) * (cols + 1) + i + 1)],
+                                               &at[static_cast<std::size_t>((j + 1) * (cols + 1) + i)]};
+            render::point q[4];
+            double area = 0, minx = 1e30, maxx = -1e30, miny = 1e30, maxy = -1e30;
+            bool ok = true;
+            for (int k = 0; k < 4 && ok; ++k) {
+                if (!*c[k]) ok = false;
+                else {
+                    double x = cx + r * (*c[k])->x, y = cy - r * (*c[k])->y;
+                    q[k] = render::pt(x, y);
+                    minx = std::min(minx, x), maxx = std::max(maxx, x), miny = std::min(miny, y), maxy = std::max(maxy, y);
+                }
+            }
+            if (!ok || maxx < 0 || maxy < 0 || minx > target.width || miny > target.height) continue;
+            for (int k = 0; k < 4; ++k) {
+                const render::point &a = q[k], &b = q[(k + 1) % 4];
+                area += a.x.to_double() * b.y.to_double() - b.x.to_double() * a.y.to_double();
+            }
+            // The grid runs clockwise on the screen where the sphere is seen from the front:
+            // a quad turned over (folded by a light-cone view) is culled.
+            if (!(area > 0)) continue;
+            fill_convex(p, q, 4, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha);
+        }
+}
+
+}  // namespace ds
