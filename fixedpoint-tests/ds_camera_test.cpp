@@ -147,3 +147,37 @@ TEST(DsCamera, PausedCameraFreezesTheGameAndShowsTheGhost)
     EXPECT_GT(w.ship_time, ship_time);
     EXPECT_NE(g->state_hash(), before);
 }
+
+// A coasting ship in the waves: its crashes come at the same proper times (1e-9) at 30, 120
+// and 240 ticks per second, and drawing every 5th tick in the present, past or future view
+// changes none of them.
+TEST(DsCamera, CrashesTheSameInEveryViewAtEveryTickRate)
+{
+    std::vector<double> reference;
+    for (int rate : {30, 120, 240})
+        for (int view = 0; view < slice_count; ++view) {
+            shell::settings s;
+            shell::define_game_settings(s);
+            ASSERT_EQ(s.set("game.tick_rate", std::to_string(rate)), "");
+            ASSERT_EQ(s.set("ds.max_hp", "100"), "");
+            game g;
+            g.reset(s, 11);
+            for (int k = 0; k < view; ++k) g.next_view();
+            render::canvas frame(96, 72);
+            render::painter p(frame.view());
+            std::vector<double> crashes;
+            std::int64_t seen = 0;
+            for (int t = 0; t < 8 * rate && !g.over(); ++t) {
+                g.step({});
+                if (t % 5 == 0) g.draw(p);
+                if (g.state().crashes != seen) crashes.push_back(g.state().last_crash_time), seen = g.state().crashes;
+            }
+            if (reference.empty()) {
+                reference = crashes;
+                ASSERT_GE(reference.size(), 2u);  // the waves reach the ship
+                continue;
+            }
+            ASSERT_EQ(crashes.size(), reference.size()) << rate << " " << view;
+            for (std::size_t i = 0; i < crashes.size(); ++i) EXPECT_NEAR(crashes[i], reference[i], 1e-9) << rate << " " << view;
+        }
+}

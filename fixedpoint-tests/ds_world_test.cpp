@@ -147,10 +147,14 @@ TEST(DsWorld, CollisionAtExactContactTimeAtAnyTickRate)
 {
     double a = 0.2, reach = 0.15;
     math::mat4 bullet = math::rotation(0, 2, 0.9) * math::boost(0, 3, -1.0);  // moving towards -x0
-    math::mat4 seen0 = math::isometry_inverse(math::ds_signature, math::rotation(0, 2, a)) * bullet;
+    // The ship's worldline in the bullet's coordinates, and the distance of its event at ship
+    // time s from the bullet's centre in the bullet's rest frame (the event carried back along
+    // the bullet's clock to the bullet's slice through it).
+    math::mat4 ship_seen = math::isometry_inverse(math::ds_signature, bullet) * math::rotation(0, 2, a);
     auto dist = [&](double s) {
-        auto c = math::ds_slice_crossing(math::ds_time(-s) * seen0);
-        return std::atan2(std::hypot(c->event[0], c->event[1]), c->event[2]);
+        math::vec4 y = ship_seen * math::vec4{{0, 0, std::cosh(s), std::sinh(s)}};
+        math::vec4 back = math::ds_time(-std::atanh(y[3] / y[2])) * y;
+        return std::atan2(std::hypot(back[0], back[1]), back[2]);
     };
     double lo = 0, hi = 1.2;  // it passes through the ship at about 1.25
     ASSERT_GT(dist(lo), reach);

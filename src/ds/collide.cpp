@@ -20,44 +20,7 @@ std::optional<double> closeness(const math::mat4& a, double s)
     return c * (m22 + q * m23);
 }
 
-namespace {
-
-bool inside(const math::mat4& a, double s, double cos_reach)
-{
-    auto c = closeness(a, s);
-    return c && *c > cos_reach;
-}
-
-}  // namespace
-
-std::optional<double> contact(const math::mat4& a, double dt, double reach)
-{
-    double cos_reach = std::cos(reach);
-    auto start = closeness(a, 0);
-    if (start && *start > cos_reach) return std::nullopt;  // inside already: no entry
-    // On the ship's slices (static coordinates, lapse cos d) a causal worldline's distance from
-    // the ship changes at most as fast as the ship's proper time, so one farther than
-    // reach + dt at the start cannot come within reach during the tick.
-    if (start && *start < std::cos(std::fmin(reach + 1.001 * dt + 1e-12, 3.14159))) return std::nullopt;
-    // A tick is short against any crossing of the disc (the relative speed is below light's,
-    // so the distance changes by at most about dt per tick while the reach is ~0.15), so the
-    // end and the middle of the tick find every entry.
-    double hit = -1;
-    for (double s : {dt / 2, dt})
-        if (inside(a, s, cos_reach)) {
-            hit = s;
-            break;
-        }
-    if (hit < 0) return std::nullopt;
-    double lo = hit == dt ? dt / 2 : 0, hi = hit;
-    for (int i = 0; i < 48; ++i) {
-        double mid = 0.5 * (lo + hi);
-        (inside(a, mid, cos_reach) ? hi : lo) = mid;
-    }
-    return hi;
-}
-
-std::optional<double> tube_entry(const math::mat4& a, double s0, double s1, double radius)
+std::optional<tube_stay> tube_interval(const math::mat4& a, double radius)
 {
     double p = a[0][2] * a[0][2] + a[1][2] * a[1][2];
     double q = a[0][2] * a[0][3] + a[1][2] * a[1][3];
@@ -70,12 +33,21 @@ std::optional<double> tube_entry(const math::mat4& a, double s0, double s1, doub
     if (!(gamma < 0) || !(disc >= 0)) return std::nullopt;
     // Roots of e z^2 + gamma z + f in z = e^u, in the form without cancellation.
     double big = 0.5 * (-gamma + std::sqrt(disc));
-    double enter = f > 0 ? 0.5 * std::log(f / big) : -HUGE_VAL;
-    double leave = e > 0 ? 0.5 * std::log(big / e) : HUGE_VAL;
-    double s = std::fmax(enter, s0);
-    if (!(s <= s1) || !(s <= leave)) return std::nullopt;
+    tube_stay stay{f > 0 ? 0.5 * std::log(f / big) : -HUGE_VAL, e > 0 ? 0.5 * std::log(big / e) : HUGE_VAL};
+    // The same tube also surrounds the disc's antipode (y2 < 0); a timelike worldline keeps to
+    // one of the two along its stay, so the sign at any inside moment decides.
+    double s = std::isfinite(stay.enter) ? stay.enter : std::isfinite(stay.leave) ? stay.leave : 0;
     double y2 = a[2][2] * std::cosh(s) + a[2][3] * std::sinh(s);
-    if (!(y2 > 0)) return std::nullopt;  // the tube around the disc's antipode
+    if (!(y2 > 0)) return std::nullopt;
+    return stay;
+}
+
+std::optional<double> tube_entry(const math::mat4& a, double s0, double s1, double radius)
+{
+    auto stay = tube_interval(a, radius);
+    if (!stay) return std::nullopt;
+    double s = std::fmax(stay->enter, s0);
+    if (!(s <= s1) || !(s <= stay->leave)) return std::nullopt;
     return s;
 }
 

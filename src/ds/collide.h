@@ -1,5 +1,6 @@
-// Collisions between worldlines: the ship against the bullets and the main star, found in the
-// simulation over each tick, with the proper time of first contact (not from drawn frames).
+// Collisions between worldlines: the ship and its missiles against the bullets, pickups and the
+// main star, found in the simulation over each tick in closed form, with the proper time of
+// first contact (not from drawn frames).
 #pragma once
 
 #include <optional>
@@ -13,10 +14,6 @@ namespace ds {
 // worldline does not cross that slice.
 std::optional<double> closeness(const math::mat4& a, double s);
 
-// The ship proper time in [0, dt] at which the worldline comes within `reach` of the ship, if
-// it is outside at 0 and inside at some sampled time of the tick; refined by bisection.
-std::optional<double> contact(const math::mat4& a, double dt, double reach);
-
 // A point moving on A L^s O, seen in the rest frame of a disc of radius R on L^t O (A is the
 // point's frame in the disc's coordinates). In those coordinates the disc's body is the tube
 // y0^2 + y1^2 <= sin^2 R, y2 > 0 (a point at distance r from the centre's worldline is
@@ -25,5 +22,12 @@ std::optional<double> contact(const math::mat4& a, double dt, double reach);
 // function of 2s, so the proper times inside form one interval, found in closed form
 // (exact over any step: nothing tunnels through). Returns the first s in [s0, s1] inside.
 std::optional<double> tube_entry(const math::mat4& a, double s0, double s1, double radius);
+
+// The whole stay inside that tube: the proper times [enter, leave] of the worldline A L^s O
+// (enter may be -inf, leave +inf), if it passes through the disc's side of the tube at all.
+struct tube_stay {
+    double enter, leave;
+};
+std::optional<tube_stay> tube_interval(const math::mat4& a, double radius);
 
 }  // namespace ds

@@ -99,24 +99,41 @@ mat4 clock_block(const mat4& S, double d, const mat4& T)
     return a;
 }
 
-// Ship against bullets, pickups and the star over the coming tick of proper time dt.
+// Ship against bullets, pickups and the star over the coming tick of proper time dt. The ship
+// (a point, the reaches adding its radius) enters an object where its worldline enters the
+// object's body in the object's rest frame (tube_interval: closed form, so exact at any tick
+// rate); an entry in (0, dt] is this tick's, one at 0 or before was the last tick's. Objects
+// whose distance on the ship's slice exceeds reach + dt at the start are skipped after one
+// evaluation: that distance changes at most as fast as the ship's proper time (static
+// coordinates, lapse cos d), and it never exceeds the distance in the object's rest frame.
+// The tick's contacts are applied in the order of their times, so invincibility from the first
+// absorbs the next ones whatever the tick rate.
 void collide(world& w, const params& p, double dt)
 {
     double bullet_reach = (p.ship_radius + p.bullet_radius) * p.scale;
     double pickup_reach = (p.ship_radius + p.pickup_radius) * p.scale;
     mat4 to_ship = math::isometry_inverse(math::ds_signature, w.ship.T);
-    for (object& o : w.objects) {
+    w.contacts.clear();
+    auto consider = [&](const mat4& T, double tb, double reach, std::size_t index) {
+        auto near = closeness(clock_block(to_ship, tb - w.ship.tb, T), 0);
+        if (near && *near < std::cos(std::fmin(reach + 1.001 * dt + 1e-12, 3.14159))) return;
+        auto stay = tube_interval(math::ds_relative({T, tb}, w.ship), reach);
+        if (stay && stay->enter > 0 && stay->enter <= dt) w.contacts.push_back({stay->enter, index});
+    };
+    for (std::size_t i = 0; i < w.objects.size(); ++i) {
+        const object& o = w.objects[i];
         if (o.kind == object_kind::missile || !in_window(o, w.ship.tb)) continue;
-        mat4 a = clock_block(to_ship, o.tb - w.ship.tb, o.T);
-        bool pickup = o.kind == object_kind::pickup;
-        if (auto at = contact(a, dt, pickup ? pickup_reach : bullet_reach)) {
-            if (pickup) collect(w, p, o);
-            else crash(w, p, *at, "crashed into a star");
-        }
+        consider(o.T, o.tb, o.kind == object_kind::pickup ? pickup_reach : bullet_reach, i);
+    }
+    consider(mat4::identity(), w.ship.tb, (p.ship_radius + p.star_radius) * p.scale, home_star);
+    std::sort(w.contacts.begin(), w.contacts.end(),
+              [](const contact_event& a, const contact_event& b) { return a.at < b.at || (a.at == b.at && a.index < b.index); });
+    for (const contact_event& c : w.contacts) {
+        if (c.index == home_star) crash(w, p, c.at, "crashed into the home star");
+        else if (w.objects[c.index].kind == object_kind::pickup) collect(w, p, w.objects[c.index]);
+        else crash(w, p, c.at, "crashed into a star");
     }
     std::erase_if(w.objects, [](const object& o) { return o.gone; });
-    mat4 star = relative_to_ship(w, mat4::identity(), w.ship.tb);
-    if (auto at = contact(star, dt, (p.ship_radius + p.star_radius) * p.scale)) crash(w, p, *at, "crashed into the home star");
 }
 
 // Moves the ship's star time to where its present slice crosses the star's worldline.

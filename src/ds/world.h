@@ -75,6 +75,14 @@ struct ship_state {
 };
 inline constexpr std::size_t history_kept = 24000;  // ticks (200 s at 120 ticks per second)
 
+// One contact of the ship in the last tick: the ship proper time into the tick, and the
+// object's index (home_star for the main star).
+struct contact_event {
+    double at;
+    std::size_t index;
+};
+inline constexpr std::size_t home_star = static_cast<std::size_t>(-1);
+
 struct world {
     math::ds_frame ship;          // ship frame; ship.tb is the star time its slice crosses
     double ship_time = 0;         // ship proper time
@@ -97,6 +105,7 @@ struct world {
     std::string reason;           // why the game ended, "" while playing
     std::vector<object> objects;
     std::deque<ship_state> history;  // the last history_kept ticks (a function of the above)
+    std::vector<contact_event> contacts;  // the last tick's contacts, in time order (ditto)
     shell::rng random{0, shell::gameplay_stream};
 };
 
