@@ -88,9 +88,40 @@ std::optional<circle> image_circle(const math::vec4& e, double tan_half_r)
 // through the images of four of its points, each on its own geodesic (to first order in its
 // size the image of a disc is that ellipse); a large one is the full per-vertex polygon.
 // Circles and ellipses go to the painter as pixel runs.
-void draw_bullet(painter_state& ps, const math::mat4& a, const shapes& sh, slice which, render::colour c)
+// E L^d T (E the observer's inverse): L^d mixes only rows 2 and 3 of T, so it is applied as
+// two row combinations instead of a matrix product.
+math::mat4 seen_from(const math::mat4& to_eye, double ch, double sh, const math::mat4& T)
 {
-    worldline wl = worldline_of(a);
+    math::mat4 b = T;
+    for (int j = 0; j < 4; ++j) {
+        b[2][j] = ch * T[2][j] + sh * T[3][j];
+        b[3][j] = sh * T[2][j] + ch * T[3][j];
+    }
+    return to_eye * b;
+}
+
+// Only columns 2 and 3 of E L^d T: the centre's worldline, all a bullet needs until it is
+// known to be on the screen and moving.
+worldline worldline_seen(const math::mat4& to_eye, double ch, double sh, const math::mat4& T)
+{
+    worldline w;
+    for (int j = 2; j < 4; ++j) {
+        math::vec4 col{{T[0][j], T[1][j], ch * T[2][j] + sh * T[3][j], sh * T[2][j] + ch * T[3][j]}};
+        (j == 2 ? w.p : w.q) = to_eye * col;
+    }
+    return w;
+}
+
+struct seen_object {
+    const math::mat4& to_eye;
+    double ch, sh;
+    const math::mat4& T;
+    math::mat4 full() const { return seen_from(to_eye, ch, sh, T); }
+};
+
+void draw_bullet(painter_state& ps, const seen_object& o, const shapes& sh, slice which, render::colour c)
+{
+    worldline wl = worldline_seen(o.to_eye, o.ch, o.sh, o.T);
     math::vec4 event;
     double gamma = 0;  // only for the present slice
     bool present = which == slice::present;
@@ -115,6 +146,7 @@ void draw_bullet(painter_state& ps, const math::mat4& a, const shapes& sh, slice
         fill_ellipse(ps.p, s.cx + s.r * image->centre.x, s.cy - s.r * image->centre.y, rad, 0, 0, rad, c);
         return;
     }
+    math::mat4 a = o.full();
     if (rad > 100) {
         if (project_shape(a, sh.bullet, which, ps.poly)) ps.fill(c);
         return;
@@ -144,28 +176,18 @@ std::optional<flat> centre_of(const math::mat4& a, slice which, double* t = null
     return stereographic(m->event);
 }
 
-// E L^d T (E the observer's inverse): L^d mixes only rows 2 and 3 of T, so it is applied as
-// two row combinations instead of a matrix product.
-math::mat4 seen_from(const math::mat4& to_eye, double d, const math::mat4& T)
-{
-    double e = std::exp(d), ch = 0.5 * (e + 1 / e), sh = 0.5 * (e - 1 / e);
-    math::mat4 b = T;
-    for (int j = 0; j < 4; ++j) {
-        b[2][j] = ch * T[2][j] + sh * T[3][j];
-        b[3][j] = sh * T[2][j] + ch * T[3][j];
-    }
-    return to_eye * b;
-}
-
 void draw_objects(painter_state& ps, const world& w, const shapes& sh, const view_options& v, const observer& eye)
 {
     math::mat4 to_eye = math::isometry_inverse(math::ds_signature, eye.frame.T);
     for (const object& o : w.objects) {
         if (!in_window(o, eye.frame.tb)) continue;
-        math::mat4 a = seen_from(to_eye, o.tb - eye.frame.tb, o.T);
+        double e = std::exp(o.tb - eye.frame.tb), ch = 0.5 * (e + 1 / e), shh = 0.5 * (e - 1 / e);
         if (o.kind == object_kind::bullet) {
-            draw_bullet(ps, a, sh, v.which, {bullet_white, 255});
-        } else {
+            draw_bullet(ps, {to_eye, ch, shh, o.T}, sh, v.which, {bullet_white, 255});
+            if (!v.labels) continue;
+        }
+        math::mat4 a = seen_from(to_eye, ch, shh, o.T);
+        if (o.kind != object_kind::bullet) {
             bool pickup = o.kind == object_kind::pickup;
             if (!project_shape(a, pickup ? sh.pickup : sh.missile, v.which, ps.poly)) continue;
             ps.fill({pickup ? pickup_rgb[static_cast<int>(o.what)] : missile_pink, 255});
