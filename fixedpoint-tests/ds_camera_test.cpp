@@ -181,3 +181,23 @@ TEST(DsCamera, CrashesTheSameInEveryViewAtEveryTickRate)
             for (std::size_t i = 0; i < crashes.size(); ++i) EXPECT_NEAR(crashes[i], reference[i], 1e-9) << rate << " " << view;
         }
 }
+
+// The light-cone circle of the paused view: light from the ship's event, seen on the slice of
+// a camera that went on along the ship's worldline by s, is at distance atan(sinh s) all round
+// (the null line e2 + t (1, 0, 0, 1) meets that slice at t = tanh s); a camera gone back sees
+// the circle of the light that will arrive, on the other side of the event.
+TEST(DsCamera, LightCircleIsWhereTheShipsLightHasGone)
+{
+    for (double s : {0.3, 1.0}) {
+        auto front = light_circle(math::ds_time(-s), 90);
+        ASSERT_TRUE(front);
+        EXPECT_TRUE(front->future);
+        for (const math::vec4& x : front->points) {
+            EXPECT_NEAR(std::atan2(std::hypot(x[0], x[1]), x[2]), std::atan(std::sinh(s)), 1e-12);
+            EXPECT_NEAR(x[0] * x[0] + x[1] * x[1] + x[2] * x[2], 1, 1e-12);
+        }
+    }
+    auto back = light_circle(math::ds_time(0.5), 90);
+    ASSERT_TRUE(back);
+    EXPECT_FALSE(back->future);
+}

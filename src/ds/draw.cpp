@@ -208,6 +208,22 @@ void draw_star(painter_state& ps, const shapes& sh, const view_options& v, const
         if (auto f = centre_of(star, v.which, &t)) label(ps, v, *f, eye.frame.tb + t, star_yellow);
 }
 
+// The light sent from the ship's real event, on the camera's slice: a red outline, the disc
+// darkened where the light has already been (the slice after the event), lightened before.
+void draw_light_circle(painter_state& ps, const math::mat4& ship_seen)
+{
+    auto front = light_circle(ship_seen, 360);
+    if (!front) return;
+    ps.poly.clear();
+    for (const math::vec4& x : front->points) {
+        auto f = stereographic(x);
+        if (!f || !(std::fabs(f->x) < 50 && std::fabs(f->y) < 50)) return;
+        ps.poly.push_back(*f);
+    }
+    ps.fill(front->future ? render::colour{0x000000, 90} : render::colour{0xFFFFFF, 30});
+    ps.p.polyline(ps.scratch, render::fixed::from_double(1.5), {0xFF3030, 255}, true);
+}
+
 // The ship: its dart at the centre when it is the observer, else its ghost.
 void draw_ship(painter_state& ps, const world& w, const params& prm, const shapes& sh, const view_options& v,
                const observer& eye)
@@ -221,6 +237,7 @@ void draw_ship(painter_state& ps, const world& w, const params& prm, const shape
         if (v.labels) label(ps, v, {0, 0}, w.ship_time, ship_cyan);
         return;
     }
+    if (v.which == slice::present) draw_light_circle(ps, math::ds_relative(eye.frame, w.ship));
     auto g = find_ghost(w, prm, eye, v.which);
     if (!g) return;
     double heading = w.history[g->index].heading;
@@ -240,10 +257,13 @@ void draw_hud(render::painter& p, const world& w, const params& prm, const view_
     // how fast the one runs against the other now.
     std::snprintf(line, sizeof line, "star time %.2f  ship time %.2f  (x%.3f)", w.score, w.ship_time, w.star_rate);
     render::draw_text(p, f, 8, 30, line, {star_yellow, 255});
-    std::string status = std::string("view: ") + slice_name(v.which);
-    if (!eye.is_ship) status += "  |  paused camera: thrust boosts, fire+thrust moves, rotate goes back/on in time";
-    render::draw_text(p, f, 8, 52, status, {0x90A0B0, 255});
-    if (!w.star_visible) render::draw_text(p, f, 8, 74, "the home star is beyond reach", {0xFF6060, 255});
+    render::draw_text(p, f, 8, 52, std::string("view: ") + slice_name(v.which), {0x90A0B0, 255});
+    int y = 74;
+    if (!eye.is_ship) {
+        render::draw_text(p, f, 8, y, "paused camera: thrust boosts, fire+thrust moves, Q/E time", {0x90A0B0, 255});
+        y += 22;
+    }
+    if (!w.star_visible) render::draw_text(p, f, 8, y, "the home star is beyond reach", {0xFF6060, 255});
     if (!w.reason.empty()) render::draw_text(p, f, 8, p.target().height - 28, "game over: " + w.reason, {0xFF6060, 255});
 }
 
@@ -260,6 +280,24 @@ bool before_slice(const math::vec4& x, slice which)
 }
 
 }  // namespace
+
+std::optional<light_front> light_circle(const math::mat4& a, int n)
+{
+    light_front out;
+    for (int k = 0; k < n; ++k) {
+        double f = 2 * pi * k / n, c = std::cos(f), sn = std::sin(f);
+        double den = c * a[3][0] + sn * a[3][1] + a[3][3];
+        if (!(std::fabs(den) > 1e-12)) return std::nullopt;
+        double t = -a[3][2] / den;
+        if (k == 0) out.future = t > 0;
+        else if ((t > 0) != out.future) return std::nullopt;
+        math::vec4 x;
+        for (int i = 0; i < 3; ++i) x[i] = a[i][2] + t * (c * a[i][0] + sn * a[i][1] + a[i][3]);
+        x[3] = 0;
+        out.points.push_back(x);
+    }
+    return out;
+}
 
 std::optional<ghost> find_ghost(const world& w, const params& prm, const observer& eye, slice which)
 {

@@ -39,4 +39,15 @@ struct ghost {
 };
 std::optional<ghost> find_ghost(const world& w, const params& prm, const observer& eye, slice which);
 
+// The reference's light-cone circle of the paused view: where light sent from the event A O
+// (the ship's real event, A its frame seen from the observer) in n directions meets the
+// observer's present slice. Light is the straight line A (e2 + t (cos f, sin f, 0, 1)) of the
+// embedding; its x3 = 0 at t = -A32 / (cos f A30 + sin f A31 + A33). `future` is whether the
+// slice lies after the event (t > 0: the disc is where the ship's light has already been).
+struct light_front {
+    std::vector<math::vec4> points;
+    bool future = true;
+};
+std::optional<light_front> light_circle(const math::mat4& a, int n);
+
 }  // namespace ds
