@@ -257,5 +257,6 @@ bench-ds: $(BUILD)/ds-bench
 	@$(BUILD)/ds-bench
 $(BUILD)/ds-bench: $(call obj,$(wildcard tools/ds-bench/*.cpp)) $(platform_lib) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
-# The bullets' pixel runs (src/ds/spans.cpp) are loops written to be vectorised, as the renderer's.
-$(BUILD)/obj/src/ds/spans.o: CXXFLAGS += -O3
+# The bullets' pixel runs (src/ds/spans.cpp) are loops written to be vectorised, as the renderer's;
+# -fno-math-errno lets the square roots vectorise (it changes no result, only errno).
+$(BUILD)/obj/src/ds/spans.o: CXXFLAGS += -O3 -fno-math-errno

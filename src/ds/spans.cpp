@@ -66,12 +66,21 @@ void fill_ellipse(render::painter& p, double cx, double cy, double ax, double ay
     int y0 = std::max(0, static_cast<int>(std::floor(cy - reach_y)));
     int y1 = std::min(t.height - 1, static_cast<int>(std::ceil(cy + reach_y)));
     double over = 1 / n11;
-    for (int y = y0; y <= y1; ++y) {
-        double dy = y + 0.5 - cy;
-        double b = n12 * dy, disc = b * b - n11 * (n22 * dy * dy - 1);
-        if (!(disc > 0)) continue;
-        double root = std::sqrt(disc);
-        row(p, y, cx + (-b - root) * over, cx + (-b + root) * over, t.width, c);
+    // The rows' ends are computed a chunk at a time apart from the stores, so that the square
+    // roots run as a vector loop (a row the ellipse misses gets an empty span).
+    constexpr int chunk = 64;
+    double lo[chunk], hi[chunk];
+    for (int y = y0; y <= y1; y += chunk) {
+        int n = std::min(chunk, y1 - y + 1);
+        for (int k = 0; k < n; ++k) {
+            double dy = y + k + 0.5 - cy;
+            double b = n12 * dy, disc = b * b - n11 * (n22 * dy * dy - 1);
+            double root = std::sqrt(std::max(disc, 0.0));
+            lo[k] = cx + (-b - root) * over;
+            hi[k] = cx + (-b + root) * over;
+        }
+        for (int k = 0; k < n; ++k)
+            if (hi[k] > lo[k]) row(p, y + k, lo[k], hi[k], t.width, c);
     }
 }
 
