@@ -92,12 +92,13 @@ std::optional<circle> image_circle(const math::vec4& e, double tan_half_r)
 // two row combinations instead of a matrix product.
 math::mat4 seen_from(const math::mat4& to_eye, double ch, double sh, const math::mat4& T)
 {
-    math::mat4 b = T;
+    math::mat4 a;
     for (int j = 0; j < 4; ++j) {
-        b[2][j] = ch * T[2][j] + sh * T[3][j];
-        b[3][j] = sh * T[2][j] + ch * T[3][j];
+        math::vec4 col{{T[0][j], T[1][j], ch * T[2][j] + sh * T[3][j], sh * T[2][j] + ch * T[3][j]}};
+        math::vec4 seen = to_eye * col;
+        for (int i = 0; i < 4; ++i) a[i][j] = seen[i];
     }
-    return to_eye * b;
+    return a;
 }
 
 // Only columns 2 and 3 of E L^d T: the centre's worldline, all a bullet needs until it is

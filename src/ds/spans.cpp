@@ -9,7 +9,7 @@ namespace ds {
 namespace {
 
 // One pixel at x with `cover` of it inside (0..1), blended straight into the target.
-void edge_pixel(render::painter& p, int x, int y, double cover, render::colour c)
+[[gnu::always_inline]] inline void edge_pixel(render::painter& p, int x, int y, double cover, render::colour c)
 {
     auto a = static_cast<std::uint32_t>(cover * c.alpha + 0.5);
     if (a == 0) return;
@@ -27,7 +27,7 @@ void edge_pixel(render::painter& p, int x, int y, double cover, render::colour c
 
 // The row y covered over [x0, x1): full pixels as one run (opaque ones stored straight), the
 // partial ends by their coverage.
-void row(render::painter& p, int y, double x0, double x1, int width, render::colour c)
+[[gnu::always_inline]] inline void row(render::painter& p, int y, double x0, double x1, int width, render::colour c)
 {
     x0 = std::max(x0, 0.0);
     x1 = std::min(x1, static_cast<double>(width));
