@@ -72,22 +72,45 @@ rasterizer& painter::begin_path()
     return raster_;
 }
 
-// Coverage times the colour's opacity gives each run's alpha; full runs of an
-// opaque colour become plain stores.
+// Coverage times the colour's opacity gives each pixel's alpha; full
+// coverage of an opaque colour becomes plain stores. blend() with weight 256
+// (alpha 255) gives the colour and with weight 0 the pixel, exactly, so the
+// per-pixel path below draws what a run of the same alpha would.
+namespace {
+
+struct span_painter {
+    const image_view& target;
+    std::uint32_t rgb;
+    std::int64_t opacity;
+
+    std::uint32_t alpha(std::int32_t coverage) const
+    {
+        return static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
+    }
+    void run(int y, int x, int length, std::int32_t coverage) const
+    {
+        const std::uint32_t a = alpha(coverage);
+        std::uint32_t* p = target.row(y) + x;
+        if (length == 1 && a < 255)
+            *p = blend(*p, rgb, weight(a));  // edge pixels
+        else if (a)
+            blend_span(p, length, rgb, a);
+    }
+    void pixels(int y, int x, int n, const std::int32_t* coverage) const
+    {
+        std::uint32_t* p = target.row(y) + x;
+        for (int i = 0; i < n; ++i)
+            p[i] = blend(p[i], rgb, weight(alpha(coverage[i])));
+    }
+};
+
+}  // namespace
+
 void painter::fill_path(colour c, fill_rule rule)
 {
     if (c.alpha == 0 || raster_.empty())
         return;
-    const std::uint32_t rgb = c.rgb & 0xffffffu;
-    const std::int64_t opacity = c.alpha;
-    raster_.sweep(rule, [&](int y, int x, int length, std::int32_t coverage) {
-        const auto alpha = static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
-        std::uint32_t* p = target_.row(y) + x;
-        if (length == 1 && alpha < 255)
-            *p = blend(*p, rgb, weight(alpha));  // edge pixels: most runs
-        else if (alpha)
-            blend_span(p, length, rgb, alpha);
-    });
+    raster_.sweep_spans(rule, span_painter{target_, c.rgb & 0xffffffu, c.alpha});
 }
 
 void painter::fill_polygon(std::span<const point> contour, colour c, fill_rule rule)

@@ -144,55 +144,70 @@ struct stepper {
 }  // namespace
 
 // Walks a top-to-bottom edge (16.16, inside the canvas) through the pixel
-// cells it crosses, in order. The crossings with row boundaries (x at each
-// y = k*ONE) and with column boundaries (y at each x = k*ONE) are the floors
-// of the exact values, stepped from the edge's ends by two steppers, so two
-// polygons sharing the edge deposit bit-identical pieces.
-template <class Target>
-void rasterizer::walk_line(const edge& e, Target& target)
+// cells it crosses, in order, one row at a time. The crossings with row
+// boundaries (x at each y = k*ONE) and with column boundaries (y at each
+// x = k*ONE) are the floors of the exact values, stepped from the edge's ends
+// by two steppers, so two polygons sharing the edge deposit bit-identical
+// pieces. The target (a copy, so its fields stay in registers) is told the
+// first row, then per row the pieces (deposit), the row's column range, and
+// the step to the next row.
+namespace {
+
+enum class heading { right, left, down };
+
+template <heading dir, class Target>
+void walk_edge(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, Target target)
 {
-    const std::int64_t x0 = e.x0, y0 = e.y0, x1 = e.x1, y1 = e.y1;
-    const int sign = e.sign;
+    constexpr std::int64_t col_inc = dir == heading::right ? 1 : -1;
+    constexpr std::int64_t col_step = col_inc * grid_one;
     const std::int64_t dx = x1 - x0, dy = y1 - y0;
     std::int64_t row = y0 >> grid_bits;
     const std::int64_t last_row = (y1 - 1) >> grid_bits;
-    std::int64_t col, last_col, boundary;  // the next column boundary crossed
-    stepper ycross, xcross;
-    if (dx > 0) {
+    std::int64_t col, last_col, boundary = 0;  // the next column boundary crossed
+    stepper ycross, xcross;                    // their q include y0 and x0
+    if constexpr (dir == heading::right) {
         col = x0 >> grid_bits;
         last_col = (x1 - 1) >> grid_bits;
         boundary = (col + 1) << grid_bits;
         ycross.start((boundary - x0) * dy, grid_one * dy, dx);
-    } else if (dx < 0) {
+    } else if constexpr (dir == heading::left) {
         col = (x0 - 1) >> grid_bits;
         last_col = x1 >> grid_bits;
         boundary = col << grid_bits;
         ycross.start((x0 - boundary) * dy, grid_one * dy, -dx);
     } else {
         col = last_col = x0 >> grid_bits;
-        boundary = 0;
     }
-    const std::int64_t col_step = dx > 0 ? grid_one : -grid_one;
+    ycross.q += y0;
     std::int64_t next_y = (row + 1) << grid_bits;
     xcross.start((next_y - y0) * dx, grid_one * dx, dy);
+    xcross.q += x0;
     std::int64_t x = x0, y = y0;
+    target.first_row(static_cast<int>(row));
     for (;;) {
         const bool last = row == last_row;
-        const std::int64_t row_end_x = last ? x1 : x0 + xcross.q, row_end_y = last ? y1 : next_y;
-        const std::int64_t base_x = col << grid_bits, base_y = row << grid_bits;
-        if (col != last_col) {
-            const std::int64_t yc = std::min(std::max(y0 + ycross.q, y), row_end_y);
-            if (yc < row_end_y || last) {
-                target.deposit(static_cast<int>(row), col, x - base_x, boundary - base_x, (yc - base_y) - (y - base_y), sign);
+        const std::int64_t row_end_x = last ? x1 : xcross.q, row_end_y = last ? y1 : next_y;
+        const std::int64_t row_first_col = col;
+        std::int64_t base_x = col << grid_bits;
+        if constexpr (dir != heading::down) {
+            while (col != last_col) {
+                const std::int64_t yc = std::min(std::max(ycross.q, y), row_end_y);
+                if (yc >= row_end_y && !last)
+                    break;  // the next column boundary is crossed on a later row
+                target.deposit(col, x - base_x, boundary - base_x, yc - y);
                 x = boundary;
                 y = yc;
-                col += dx > 0 ? 1 : -1;
+                col += col_inc;
+                base_x += col_step;
                 boundary += col_step;
                 ycross.next();
-                continue;
             }
         }
-        target.deposit(static_cast<int>(row), col, x - base_x, row_end_x - base_x, row_end_y - y, sign);
+        target.deposit(col, x - base_x, row_end_x - base_x, row_end_y - y);
+        if constexpr (dir == heading::right)
+            target.columns(row_first_col, col);
+        else
+            target.columns(col, row_first_col);
         if (last)
             return;
         x = row_end_x;
@@ -200,49 +215,86 @@ void rasterizer::walk_line(const edge& e, Target& target)
         ++row;
         next_y += grid_one;
         xcross.next();
+        target.next_row();
+    }
+}
+
+}  // namespace
+
+template <class Target>
+void rasterizer::walk_line(const edge& e, Target& target)
+{
+    target.sign = e.sign;
+    if (e.x1 > e.x0) {
+        walk_edge<heading::right>(e.x0, e.y0, e.x1, e.y1, target);
+    } else if (e.x1 < e.x0) {
+        walk_edge<heading::left>(e.x0, e.y0, e.x1, e.y1, target);
+    } else if ((e.x0 >> grid_bits) < target.width) {
+        // (A vertical edge on the right border covers only what lies right
+        // of every pixel: nothing to deposit.)
+        walk_edge<heading::down>(e.x0, e.y0, e.x1, e.y1, target);
     }
 }
 
 // Consecutive pieces in one pixel (an edge leaving the pixel it entered, two
 // edges meeting at a vertex) merge into the last cell.
 struct rasterizer::cell_list {
-    std::vector<cell>& cells;
+    std::vector<cell>* cells;
     int width;
+    int sign = 1;
+    int row = 0;
 
-    void deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign)
-    {
-        if (dy == 0 || col >= width)
-            return;
-        const std::int64_t cover = sign * dy, area = sign * dy * (fx0 + fx1);
-        if (!cells.empty() && cells.back().x == col && cells.back().row == row) {
-            cells.back().cover += cover;
-            cells.back().area += area;
-            return;
-        }
-        cells.push_back({static_cast<std::int32_t>(col), row, cover, area});
-    }
-};
-
-// The dense buffer's deposit: two additions and the row's touched range.
-struct rasterizer::dense_grid {
-    std::int64_t* slots;
-    std::int32_t* first;
-    std::int32_t* last;
-    std::size_t stride;
-    int col0, row0, width;
-
-    void deposit(int row, std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy, int sign)
+    void first_row(int r) { row = r; }
+    void next_row() { ++row; }
+    void columns(std::int64_t, std::int64_t) {}
+    void deposit(std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy)
     {
         if (dy == 0 || col >= width)
             return;
         const std::int64_t cover = sign * dy, area = cover * (fx0 + fx1);
-        const auto r = static_cast<std::size_t>(row - row0);
-        const int x = static_cast<int>(col) - col0;
-        std::int64_t* s = slots + r * stride + static_cast<std::size_t>(x);
-        s[0] += 2 * grid_one * cover - area;
-        s[1] += area;
-        first[r] = std::min(first[r], x);
-        last[r] = std::max(last[r], x + 1);
+        if (!cells->empty() && cells->back().x == col && cells->back().row == row) {
+            cells->back().cover += cover;
+            cells->back().area += area;
+            return;
+        }
+        cells->push_back({static_cast<std::int32_t>(col), row, cover, area});
+    }
+};
+
+// The dense buffer's deposit: two additions; the row's touched range is
+// widened once per row. Pieces of zero height add zero and are not tested
+// for (they may widen a range by a slot of zeros, which the sweeps skip).
+struct rasterizer::dense_grid {
+    std::int64_t* slots;  // of the box's first row
+    std::int32_t* first;
+    std::int32_t* last;
+    std::ptrdiff_t stride;
+    int col0, row0, width;
+    int sign = 1;
+    std::ptrdiff_t at = 0;  // slots[at + col] is the current row's slot of col
+
+    void first_row(int r)
+    {
+        at = (r - row0) * stride - col0;
+        first += r - row0;
+        last += r - row0;
+    }
+    void next_row()
+    {
+        at += stride;
+        ++first;
+        ++last;
+    }
+    void deposit(std::int64_t col, std::int64_t fx0, std::int64_t fx1, std::int64_t dy)
+    {
+        const std::int64_t cover = sign * dy, area = cover * (fx0 + fx1);
+        slots[at + col] += 2 * grid_one * cover - area;
+        slots[at + col + 1] += area;
+    }
+    void columns(std::int64_t from, std::int64_t to)
+    {
+        *first = std::min(*first, static_cast<std::int32_t>(from - col0));
+        *last = std::max(*last, static_cast<std::int32_t>(to - col0 + 1));
     }
 };
 
@@ -266,7 +318,7 @@ bool rasterizer::build_dense()
     }
     dense_col_ = col0;
     dense_stride_ = static_cast<int>(stride);
-    dense_grid grid{dense_.data(), row_first_.data(), row_last_.data(), stride, col0, min_row_, width_};
+    dense_grid grid{dense_.data(), row_first_.data(), row_last_.data(), static_cast<std::ptrdiff_t>(stride), col0, min_row_, width_};
     for (const edge& e : edges_)
         walk_line(e, grid);
     return true;
@@ -277,7 +329,7 @@ bool rasterizer::build_dense()
 void rasterizer::build_sorted_cells()
 {
     cells_.clear();
-    cell_list list{cells_, width_};
+    cell_list list{&cells_, width_};
     for (const edge& e : edges_)
         walk_line(e, list);
     min_row_ = height_;
