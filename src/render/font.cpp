@@ -53,6 +53,7 @@ bool font::parse_psf(std::span<const unsigned char> bytes, font& out, std::strin
     if (!ok)
         return false;
     f.index_unicode();
+    f.find_ink();
     out = std::move(f);
     return true;
 }
@@ -173,6 +174,23 @@ void font::index_unicode()
         auto it = std::lower_bound(unicode_.begin(), unicode_.end(), c, [](const auto& e, char32_t v) { return e.first < v; });
         if (it != unicode_.end() && it->first == c)
             latin_[c] = it->second;
+    }
+}
+
+void font::find_ink()
+{
+    ink_.assign(static_cast<std::size_t>(count_), {0, 0});
+    const int stride = row_bytes();
+    for (int g = 0; g < count_; ++g) {
+        const std::uint8_t* bits = glyph(g);
+        int first = height_, last = 0;
+        for (int y = 0; y < height_; ++y) {
+            if (std::any_of(bits + y * stride, bits + (y + 1) * stride, [](std::uint8_t v) { return v != 0; })) {
+                first = std::min(first, y);
+                last = y + 1;
+            }
+        }
+        ink_[static_cast<std::size_t>(g)] = first < last ? std::pair{first, last} : std::pair{0, 0};
     }
 }
 

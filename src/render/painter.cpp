@@ -66,6 +66,68 @@ void painter::fill_rect(int x, int y, int w, int h, colour c)
 
 void painter::blend_run(int x, int y, int length, colour c) { blend_span(target_.row(y) + x, length, c.rgb, c.alpha); }
 
+// Two loops without branches on the mask, which compilers vectorise.
+void painter::fill_mask(int x, int y, const std::uint8_t* mask, int length, colour c)
+{
+    std::uint32_t* p = target_.row(y) + x;
+    const std::uint32_t rgb = c.rgb & 0xffffffu;
+    if (c.alpha == 255) {
+        for (int i = 0; i < length; ++i)
+            p[i] = mask[i] ? rgb : p[i];
+        return;
+    }
+    const std::uint32_t a = weight(c.alpha);
+    for (int i = 0; i < length; ++i)
+        p[i] = blend(p[i], rgb, mask[i] ? a : 0);
+}
+
+namespace {
+
+// The pixel masks of the 16 patterns of four bits, the top bit leftmost.
+struct nibble_masks {
+    std::uint32_t m[16][4];
+};
+
+constexpr nibble_masks make_nibble_masks()
+{
+    nibble_masks t{};
+    for (int n = 0; n < 16; ++n)
+        for (int k = 0; k < 4; ++k)
+            t.m[n][k] = (n >> (3 - k)) & 1 ? 0xffffffffu : 0;
+    return t;
+}
+
+constexpr nibble_masks nibbles = make_nibble_masks();
+
+}  // namespace
+
+// Four pixels at a time: a nibble of the row picks the mask of four pixels,
+// and (p & ~m) | (colour & m) is one vector select once compiled.
+void painter::fill_bits(int x, int y, std::uint64_t bits, int length, colour c)
+{
+    std::uint32_t* p = target_.row(y) + x;
+    const std::uint32_t rgb = c.rgb & 0xffffffu;
+    if (c.alpha != 255) {
+        const std::uint32_t a = weight(c.alpha);
+        for (int i = 0; i < length; ++i, bits <<= 1)
+            if (bits >> 63)
+                p[i] = blend(p[i], rgb, a);
+        return;
+    }
+    int i = 0;
+    for (; i + 4 <= length; i += 4, bits <<= 4) {
+        std::uint32_t m[4], q[4];  // copies: the compiler need not fear aliasing
+        std::memcpy(m, nibbles.m[bits >> 60], sizeof m);
+        std::memcpy(q, p + i, sizeof q);
+        for (int k = 0; k < 4; ++k)
+            q[k] = (q[k] & ~m[k]) | (rgb & m[k]);
+        std::memcpy(p + i, q, sizeof q);
+    }
+    for (; i < length; ++i, bits <<= 1)
+        if (bits >> 63)
+            p[i] = rgb;
+}
+
 rasterizer& painter::begin_path()
 {
     raster_.reset(target_.width, target_.height);

@@ -1,7 +1,7 @@
-// Bitmap text: glyph rows become runs of set bits, each blended as one span
-// per scaled row, clipped to the canvas.
+// Bitmap text: each glyph row is its byte mask (font.h), widened for integer
+// scales, drawn by painter::fill_mask on every row it covers, clipped to the
+// canvas.
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 
 #include "render/font.h"
@@ -10,6 +10,12 @@
 namespace render {
 
 namespace {
+
+// Scales beyond max_scale would make glyphs larger than any screen (and
+// their pixel coordinates overflow int); fonts are at most 64 pixels wide
+// (font.cpp).
+constexpr int max_scale = 256;
+constexpr int max_glyph_row = 64 * max_scale;
 
 // Next code point of UTF-8 text at s[i]; malformed bytes give U+FFFD and
 // advance by one so that text is never read past its end.
@@ -44,44 +50,39 @@ std::uint64_t row_bits(const std::uint8_t* bits, int bytes)
     return v;
 }
 
+// The rows of the glyph that hold ink, clipped to the canvas: at scale 1 each
+// row's bits go to painter::fill_bits, at larger scales the row is widened
+// into a byte mask once and drawn `scale` times by painter::fill_mask.
 void draw_glyph(painter& p, const font& f, int glyph, int x, int y, colour c, int scale)
 {
     const image_view& t = p.target();
-    const std::uint8_t* bits = f.glyph(glyph);
     const int w = f.width(), stride = f.row_bytes();
-    const bool opaque = c.alpha == 255;
-    for (int row = 0; row < f.height(); ++row, bits += stride) {
+    const auto [ink_top, ink_bottom] = f.ink_rows(glyph);
+    const int left = std::max(x, 0), right = std::min(x + w * scale, t.width);
+    if (left >= right)
+        return;
+    std::uint8_t wide[max_glyph_row];
+    const std::uint8_t* bitmap = f.glyph(glyph);
+    for (int row = ink_top; row < ink_bottom; ++row) {
         const int top = std::max(y + row * scale, 0), bottom = std::min(y + (row + 1) * scale, t.height);
-        std::uint64_t v = row_bits(bits, stride);
-        if (top >= bottom || v == 0)
+        if (top >= bottom)
             continue;
-        // Runs of set bits, found by counting leading zeros and ones.
-        int col = 0;
-        while (v != 0 && col < w) {
-            const int skip = std::countl_zero(v);
-            v <<= skip;
-            const int len = std::countl_one(v);
-            v = len < 64 ? v << len : 0;
-            const int start = col + skip, end = std::min(start + len, w);
-            col = end;
-            const int left = std::max(x + start * scale, 0), right = std::min(x + end * scale, t.width);
-            if (left >= right)
-                continue;
-            for (int yy = top; yy < bottom; ++yy) {
-                if (opaque)
-                    std::fill(t.row(yy) + left, t.row(yy) + right, c.rgb & 0xffffffu);
-                else
-                    p.blend_run(left, yy, right - left, c);
-            }
+        const std::uint64_t bits = row_bits(bitmap + row * stride, stride) & (~std::uint64_t{0} << (64 - w));
+        if (bits == 0)
+            continue;
+        if (scale == 1) {
+            p.fill_bits(left, top, bits << (left - x), right - left, c);
+            continue;
         }
+        for (int i = 0; i < w; ++i)
+            std::fill(wide + i * scale, wide + (i + 1) * scale, static_cast<std::uint8_t>((bits << i) >> 63));
+        for (int yy = top; yy < bottom; ++yy)
+            p.fill_mask(left, yy, wide + (left - x), right - left, c);
     }
 }
 
 }  // namespace
 
-// Scales beyond max_scale would make glyphs larger than any screen (and
-// their pixel coordinates overflow int).
-constexpr int max_scale = 256;
 
 int draw_text(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale)
 {
