@@ -168,3 +168,36 @@ TEST(RenderConvert, RotatedSixteenBitDithersInScreenCoordinates)
 }
 
 }  // namespace
+
+// The fused pass writes the bytes convert() writes and leaves every pixel of
+// the canvas (padding columns untouched) at the clear colour: every format,
+// dithered or not, every rotation, widths that are not a multiple of the
+// vector and chunk sizes.
+TEST(RenderConvert, ConvertAndClearMatchesConvertThenClear)
+{
+    for (const int w : {1, 7, 523, 1029}) {
+        const int h = 6, stride = w + 3;
+        for (pixel_format f : {pixel_format::xrgb8888, pixel_format::xbgr8888, pixel_format::rgb565, pixel_format::bgr565}) {
+            for (rotation rot : {rotation::r0, rotation::r90, rotation::r180, rotation::r270}) {
+                for (const bool dither : {false, true}) {
+                    const bool quarter = rot == rotation::r90 || rot == rotation::r270;
+                    const int bpp = render::bytes_per_pixel(f);
+                    const std::size_t dst_stride = static_cast<std::size_t>((quarter ? h : w) * bpp + 5);
+                    const std::size_t size = dst_stride * static_cast<std::size_t>(quarter ? w : h);
+                    std::vector<std::uint8_t> want(size, 0xab), got(size, 0xab);
+                    render::canvas a = pattern(w, h, stride), b = pattern(w, h, stride);
+                    for (int y = 0; y < h; ++y)
+                        b.row(y)[w] = a.row(y)[w] = 0x123456;  // a padding pixel
+                    render::convert(a.view(), f, want.data(), dst_stride, dither, rot);
+                    render::convert_and_clear(b.view(), f, got.data(), dst_stride, dither, 0xff102030, rot);
+                    ASSERT_EQ(got, want) << render::format_name(f) << " width " << w << " rotation " << static_cast<int>(rot);
+                    for (int y = 0; y < h; ++y) {
+                        for (int x = 0; x < w; ++x)
+                            ASSERT_EQ(b.row(y)[x], 0x102030u) << x << "," << y;
+                        ASSERT_EQ(b.row(y)[w], 0x123456u);
+                    }
+                }
+            }
+        }
+    }
+}

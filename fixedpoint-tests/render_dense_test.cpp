@@ -1,5 +1,6 @@
 // The two accumulations of the rasterizer (dense buffer over the path's box,
-// sorted cells) give the same coverage, bit for bit, on random paths.
+// sorted cells) give the same coverage, bit for bit, on random paths, and so
+// do the two ways of handing it over (runs, or pixel batches and runs).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,6 +26,39 @@ std::vector<std::int64_t> swept(render::rasterizer& r, fill_rule rule)
         for (int i = 0; i < length; ++i)
             cov[static_cast<std::size_t>(y * width + x + i)] += c;
     });
+    return cov;
+}
+
+// The same through sweep_spans, checking that spans come in row order,
+// left to right, inside the canvas.
+std::vector<std::int64_t> swept_spans(render::rasterizer& r, fill_rule rule)
+{
+    struct sink {
+        std::vector<std::int64_t>& cov;
+        int last_y = -1, next_x = 0;
+        void at(int y, int x, int length)
+        {
+            ASSERT_TRUE(x >= 0 && length > 0 && x + length <= width && y >= 0 && y < height);
+            ASSERT_TRUE(y > last_y || (y == last_y && x >= next_x)) << y << "," << x;
+            last_y = y;
+            next_x = x + length;
+        }
+        void run(int y, int x, int length, std::int32_t c)
+        {
+            at(y, x, length);
+            ASSERT_NE(c, 0);
+            for (int i = 0; i < length; ++i)
+                cov[static_cast<std::size_t>(y * width + x + i)] += c;
+        }
+        void pixels(int y, int x, int n, const std::int32_t* c)
+        {
+            at(y, x, n);
+            for (int i = 0; i < n; ++i)
+                cov[static_cast<std::size_t>(y * width + x + i)] += c[i];
+        }
+    };
+    std::vector<std::int64_t> cov(width * height, 0);
+    r.sweep_spans(rule, sink{cov});
     return cov;
 }
 
@@ -68,6 +102,8 @@ TEST(RenderDense, SameCoverageAsSortedCells)
             }
         // Sweeping again gives the same: the dense buffer was left zero.
         ASSERT_EQ(swept(dense, rule), a) << "path " << i;
+        ASSERT_EQ(swept_spans(dense, rule), a) << "path " << i;
+        ASSERT_EQ(swept_spans(sorted, rule), a) << "path " << i;
     }
     EXPECT_GT(nonempty, 200);
 }

@@ -45,7 +45,7 @@ constexpr channel_tables tables = make_tables();
 // The source pixel that lands on destination (dx, dy) is src(x0 + dx*step_x
 // + dy*step_y): for each rotation a start and two pointer steps.
 struct walk {
-    const std::uint32_t* origin;
+    std::uint32_t* origin;
     std::ptrdiff_t along;  // per destination pixel
     std::ptrdiff_t down;   // per destination row
 };
@@ -53,7 +53,7 @@ struct walk {
 walk make_walk(const image_view& src, rotation rot)
 {
     const std::ptrdiff_t s = src.stride;
-    const std::uint32_t* p = src.pixels;
+    std::uint32_t* p = src.pixels;
     const int w = src.width, h = src.height;
     switch (rot) {
     case rotation::r0: return {p, 1, s};
@@ -113,8 +113,21 @@ inline std::uint16_t level(std::uint32_t channel, std::uint16_t max, std::uint16
     return div255(static_cast<std::uint16_t>(scaled + t));
 }
 
+// Four pixels per store.
+void fill_row(std::uint32_t* p, int length, std::uint32_t rgb)
+{
+    const std::uint32_t quad[4] = {rgb, rgb, rgb, rgb};
+    int i = 0;
+    for (; i + 4 <= length; i += 4)
+        std::memcpy(p + i, quad, sizeof quad);
+    for (; i < length; ++i)
+        p[i] = rgb;
+}
+
+// `clear`, when not null, is the colour the source row is set to once read
+// (chunk by chunk, while it is in the cache).
 template <bool red_high>
-void row_565_straight(const std::uint32_t* s, int width, std::uint8_t* d, const std::uint16_t* threshold)
+void row_565_straight(std::uint32_t* s, int width, std::uint8_t* d, const std::uint16_t* threshold, const std::uint32_t* clear)
 {
     std::uint16_t out[chunk];
     for (int x0 = 0; x0 < width; x0 += chunk) {
@@ -130,6 +143,31 @@ void row_565_straight(const std::uint32_t* s, int width, std::uint8_t* d, const 
             out[i] = static_cast<std::uint16_t>(red_high ? (r << 11 | g << 5 | b) : (b << 11 | g << 5 | r));
         }
         std::memcpy(d + 2 * x0, out, static_cast<std::size_t>(n) * 2);
+        if (clear)
+            fill_row(s + x0, n, *clear);
+    }
+}
+
+// A copy and a clear in one loop of 16-byte loads and stores: one pass at
+// the speed of a memcpy of the row (a memcpy and then a fill of the row take
+// nearly twice as long).
+template <bool swap>
+void row_8888_clear(std::uint32_t* s, int width, std::uint8_t* d, std::uint32_t rgb)
+{
+    const std::uint32_t quad[4] = {rgb, rgb, rgb, rgb};
+    int i = 0;
+    for (; i + 4 <= width; i += 4) {
+        std::uint32_t q[4];
+        std::memcpy(q, s + i, sizeof q);
+        for (std::uint32_t& c : q)
+            c = swap ? swap_red_blue(c) : c & 0x00ffffffu;
+        std::memcpy(d + 4 * i, q, sizeof q);
+        std::memcpy(s + i, quad, sizeof quad);
+    }
+    for (; i < width; ++i) {
+        const std::uint32_t c = swap ? swap_red_blue(s[i]) : s[i] & 0x00ffffffu;
+        std::memcpy(d + 4 * i, &c, 4);
+        s[i] = rgb;
     }
 }
 
@@ -145,9 +183,10 @@ void row_8888(const std::uint32_t* s, std::ptrdiff_t along, int width, std::uint
     }
 }
 
-}  // namespace
-
-void convert(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither, rotation rot)
+// Converts destination rows one at a time. With `clear` (unrotated only)
+// each source row is set to *clear once converted.
+void convert_rows(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither, rotation rot,
+                  const std::uint32_t* clear)
 {
     const bool quarter = rot == rotation::r90 || rot == rotation::r270;
     const int width = quarter ? src.height : src.width;
@@ -162,22 +201,56 @@ void convert(const image_view& src, pixel_format format, void* dst, std::size_t 
         thresholds[4][i] = 127;
     }
     for (int y = 0; y < height; ++y) {
-        const std::uint32_t* s = w.origin + y * w.down;
+        std::uint32_t* s = w.origin + y * w.down;
+        std::uint32_t* row = clear ? s : nullptr;  // unrotated when clearing: s is row y
         std::uint8_t* d = out + static_cast<std::size_t>(y) * dst_stride;
+        const std::uint16_t* threshold = thresholds[dither ? (y & 3) : 4];
         switch (format) {
-        case pixel_format::xrgb8888: row_8888(s, w.along, width, d, false); break;
-        case pixel_format::xbgr8888: row_8888(s, w.along, width, d, true); break;
+        case pixel_format::xrgb8888:
+        case pixel_format::xbgr8888: {
+            const bool swap = format == pixel_format::xbgr8888;
+            if (row && swap)
+                row_8888_clear<true>(row, width, d, *clear);
+            else if (row)
+                row_8888_clear<false>(row, width, d, *clear);
+            else
+                row_8888(s, w.along, width, d, swap);
+            break;
+        }
         case pixel_format::rgb565:
         case pixel_format::bgr565:
             if (w.along == 1 && format == pixel_format::rgb565)
-                row_565_straight<true>(s, width, d, thresholds[dither ? (y & 3) : 4]);
+                row_565_straight<true>(s, width, d, threshold, clear);
             else if (w.along == 1)
-                row_565_straight<false>(s, width, d, thresholds[dither ? (y & 3) : 4]);
+                row_565_straight<false>(s, width, d, threshold, clear);
             else
                 row_565(s, w.along, width, d, format == pixel_format::rgb565, dither ? bayer4[y & 3] : nullptr);
             break;
         }
     }
+}
+
+}  // namespace
+
+void convert(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither, rotation rot)
+{
+    convert_rows(src, format, dst, dst_stride, dither, rot, nullptr);
+}
+
+// Unrotated, destination row y is source row y: it is cleared in the same
+// pass. Rotated, a destination row reads a source column, so the clear
+// follows the whole conversion.
+void convert_and_clear(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither,
+                       std::uint32_t clear_rgb, rotation rot)
+{
+    const std::uint32_t rgb = clear_rgb & 0xffffffu;
+    if (rot == rotation::r0) {
+        convert_rows(src, format, dst, dst_stride, dither, rot, &rgb);
+        return;
+    }
+    convert_rows(src, format, dst, dst_stride, dither, rot, nullptr);
+    for (int y = 0; y < src.height; ++y)
+        fill_row(src.row(y), src.width, rgb);
 }
 
 void unpack(const void* src, std::size_t src_stride, pixel_format format, const image_view& dst)

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "render/canvas.h"
 
@@ -21,6 +22,13 @@ enum class rotation { r0, r90, r180, r270 };
 // 8 bits per channel, and is ignored otherwise.
 void convert(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither,
              rotation rot = rotation::r0);
+
+// convert(), then every pixel of src set to clear_rgb: the end of one frame
+// and the start of the next in one pass over the canvas (each row is
+// cleared right after it is converted, while it is still in the cache).
+// Same bytes in dst as convert().
+void convert_and_clear(const image_view& src, pixel_format format, void* dst, std::size_t dst_stride, bool dither,
+                       std::uint32_t clear_rgb, rotation rot = rotation::r0);
 
 // The inverse, for reading dumps back: the bytes of a `format` screen (rows
 // src_stride bytes apart, no rotation) into dst's width x height pixels.

@@ -100,10 +100,36 @@ void draw_text_lines(render::painter& p, const scene& s, int h)
         render::draw_text(p, f, 4 + static_cast<int>(i % 3) * 200, static_cast<int>(i * 7) % (h - 20), s.lines[i], {0xffffff, 255});
 }
 
-void row(const char* what, double ms, double reference)
+// The two references every figure is divided by.
+struct references {
+    double cached;     // memcpy of one frame between two buffers that stay in the cache
+    double streaming;  // memcpy of frames through buffers larger than the last-level cache
+};
+
+void row(const char* what, double ms, const references& ref)
 {
-    std::printf("  %-40s %8.3f ms  %6.2fx memcpy\n", what, ms, ms / reference);
+    std::printf("  %-42s %8.3f ms  %6.2fx cached  %5.2fx memory\n", what, ms, ms / ref.cached, ms / ref.streaming);
 }
+
+// Frames copied one after another through a ring of `ring_bytes` on each
+// side, the way a present streams a frame to a framebuffer nobody has read:
+// with rings well beyond the last-level cache every copy comes from and goes
+// to memory. Each measurement copies one frame (the next of the ring).
+double streaming_copy_ms(std::size_t frame_bytes, std::size_t ring_bytes, int runs)
+{
+    const std::size_t frames = std::max<std::size_t>(2, ring_bytes / frame_bytes);
+    std::vector<std::uint8_t> src(frames * frame_bytes, 1), dst(frames * frame_bytes, 2);
+    std::size_t next = 0;
+    return median_ms(runs, [&] {
+        std::memcpy(dst.data() + next * frame_bytes, src.data() + next * frame_bytes, frame_bytes);
+        src[next * frame_bytes + frame_bytes / 2] ^= dst[next * frame_bytes + frame_bytes / 3];  // keep the copy observable
+        next = (next + 1) % frames;
+    });
+}
+
+// 128 MiB each way: the copy rate here falls from ~17 GB/s with an 8 MiB
+// ring to 5-6 GB/s from 32 MiB on (the L3 one core reaches), and stays there.
+constexpr std::size_t ring_bytes = std::size_t{128} << 20;
 
 void bench_size(int w, int h, int runs)
 {
@@ -126,37 +152,44 @@ void bench_size(int w, int h, int runs)
     const scene near = pushed(5e3), far = pushed(1e7);
     const std::size_t bytes = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4;
     std::vector<std::uint8_t> src(bytes, 1), dst(bytes, 2), out(bytes);
-    const double copy = median_ms(runs, [&] {
+    references ref{};
+    ref.cached = median_ms(runs, [&] {
         std::memcpy(dst.data(), src.data(), bytes);
         src[bytes / 2] ^= dst[bytes / 3];  // keep the copy observable
     });
-    std::printf("%dx%d: memcpy of a %zu-byte frame %.3f ms (%.1f GB/s)\n", w, h, bytes, copy, bytes / copy / 1e6);
+    ref.streaming = streaming_copy_ms(bytes, ring_bytes, runs);
+    std::printf("%dx%d: memcpy of a %zu-byte frame: cached %.3f ms (%.1f GB/s), memory %.3f ms (%.1f GB/s, %zu MiB rings)\n", w, h,
+                bytes, ref.cached, bytes / ref.cached / 1e6, ref.streaming, bytes / ref.streaming / 1e6, ring_bytes >> 20);
     for (render::pixel_format f : {render::pixel_format::xrgb8888, render::pixel_format::rgb565}) {
         const std::size_t stride = static_cast<std::size_t>(w * render::bytes_per_pixel(f));
         const bool dither = f == render::pixel_format::rgb565;
         std::printf(" %s%s\n", render::format_name(f), dither ? " (dithered)" : "");
-        row("clear + convert", median_ms(runs, [&] {
+        row("clear + convert (one pass)", median_ms(runs, [&] {
+                render::convert_and_clear(frame.view(), f, out.data(), stride, dither, 0x101828);
+            }), ref);
+        row("clear, then convert (two passes)", median_ms(runs, [&] {
                 p.clear(0x101828);
                 render::convert(frame.view(), f, out.data(), stride, dither);
-            }), copy);
-        row("convert only", median_ms(runs, [&] { render::convert(frame.view(), f, out.data(), stride, dither); }), copy);
+            }), ref);
+        row("convert only", median_ms(runs, [&] { render::convert(frame.view(), f, out.data(), stride, dither); }), ref);
         if (f != render::pixel_format::xrgb8888)
             continue;
-        row("500 AA polygons", median_ms(runs, [&] { draw_polygons(p, s); }), copy);
-        row("500 polygons, a vertex 5000 px out", median_ms(runs, [&] { draw_polygons(p, near); }), copy);
-        row("500 polygons, a vertex 10^7 px out", median_ms(runs, [&] { draw_polygons(p, far); }), copy);
-        row("2000 AA segments", median_ms(runs, [&] { draw_segments(p, s); }), copy);
-        row("100 lines of text", median_ms(runs, [&] { draw_text_lines(p, s, h); }), copy);
+        row("500 AA polygons", median_ms(runs, [&] { draw_polygons(p, s); }), ref);
+        row("500 polygons, a vertex 5000 px out", median_ms(runs, [&] { draw_polygons(p, near); }), ref);
+        row("500 polygons, a vertex 10^7 px out", median_ms(runs, [&] { draw_polygons(p, far); }), ref);
+        row("2000 AA segments", median_ms(runs, [&] { draw_segments(p, s); }), ref);
+        row("100 lines of text", median_ms(runs, [&] { draw_text_lines(p, s, h); }), ref);
         for (render::pixel_format g : {render::pixel_format::xrgb8888, render::pixel_format::rgb565}) {
-            const std::string label = std::string("whole frame (clear..convert ") + render::format_name(g) + ")";
+            const std::string label = std::string("whole frame (draw, convert+clear ") + render::format_name(g) + ")";
             const std::size_t gs = static_cast<std::size_t>(w * render::bytes_per_pixel(g));
             row(label.c_str(), median_ms(runs, [&] {
-                    p.clear(0x101828);
+                    // The canvas comes cleared from the previous frame's
+                    // convert_and_clear (the warm-up run starts it so).
                     draw_polygons(p, s);
                     draw_segments(p, s);
                     draw_text_lines(p, s, h);
-                    render::convert(frame.view(), g, out.data(), gs, g == render::pixel_format::rgb565);
-                }), copy);
+                    render::convert_and_clear(frame.view(), g, out.data(), gs, g == render::pixel_format::rgb565, 0x101828);
+                }), ref);
         }
     }
 }
@@ -173,12 +206,12 @@ int whole_frames(int frames, render::pixel_format format)
     const std::size_t stride = static_cast<std::size_t>(w * render::bytes_per_pixel(format));
     std::vector<std::uint8_t> out(stride * h);
     std::uint32_t check = 0;
+    p.clear(0x101828);
     for (int i = 0; i < frames; ++i) {
-        p.clear(0x101828);
         draw_polygons(p, s);
         draw_segments(p, s);
         draw_text_lines(p, s, h);
-        render::convert(frame.view(), format, out.data(), stride, format == render::pixel_format::rgb565);
+        render::convert_and_clear(frame.view(), format, out.data(), stride, format == render::pixel_format::rgb565, 0x101828);
         for (std::size_t k = 0; k < out.size(); k += 61)
             check = check * 31 + out[k];
     }
@@ -198,7 +231,12 @@ int main(int argc, char** argv)
     }
 
     std::printf("renderer benchmark (process CPU time, medians of 21 runs; targets: clear+convert <= 2x memcpy,\n"
-                "whole frame of 500 polygons + 2000 segments + 100 text lines <= 8x memcpy at 1280x720)\n");
+                "whole frame of 500 polygons + 2000 segments + 100 text lines <= 8x memcpy at 1280x720).\n"
+                "Each time is divided by two references measured here: 'cached', a memcpy of one frame whose\n"
+                "buffers stay in the CPU cache, and 'memory', a memcpy of frames streamed through %zu MiB rings,\n"
+                "beyond the last-level cache, as a present to a framebuffer streams. A target met against\n"
+                "'memory' only is met against the memory-speed reference, not against the cached copy.\n",
+                ring_bytes >> 20);
     bench_size(1280, 720, 21);
     bench_size(1920, 1080, 21);
     return 0;
