@@ -74,6 +74,10 @@ void rasterizer::add_edge(point a, point b)
     const std::int64_t right = std::int64_t{width_} << fixed::frac_bits;
     if (y1 <= 0 || y0 >= bottom)
         return;
+    if (y0 >= 0 && y1 <= bottom && std::min(x0, x1) >= 0 && std::max(x0, x1) <= right) {
+        add_clipped(x0 << up_shift, y0 << up_shift, x1 << up_shift, y1 << up_shift, sign);  // inside: nothing to cut
+        return;
+    }
 
     struct vertex {
         std::int64_t x, y;
@@ -165,22 +169,27 @@ void walk_edge(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y
     const std::int64_t last_row = (y1 - 1) >> grid_bits;
     std::int64_t col, last_col, boundary = 0;  // the next column boundary crossed
     stepper ycross, xcross;                    // their q include y0 and x0
+    // (A stepper is started only when its crossings exist: the divisions
+    // are the costly part of short edges.)
     if constexpr (dir == heading::right) {
         col = x0 >> grid_bits;
         last_col = (x1 - 1) >> grid_bits;
         boundary = (col + 1) << grid_bits;
-        ycross.start((boundary - x0) * dy, grid_one * dy, dx);
+        if (col != last_col)
+            ycross.start((boundary - x0) * dy, grid_one * dy, dx);
     } else if constexpr (dir == heading::left) {
         col = (x0 - 1) >> grid_bits;
         last_col = x1 >> grid_bits;
         boundary = col << grid_bits;
-        ycross.start((x0 - boundary) * dy, grid_one * dy, -dx);
+        if (col != last_col)
+            ycross.start((x0 - boundary) * dy, grid_one * dy, -dx);
     } else {
         col = last_col = x0 >> grid_bits;
     }
     ycross.q += y0;
     std::int64_t next_y = (row + 1) << grid_bits;
-    xcross.start((next_y - y0) * dx, grid_one * dx, dy);
+    if (row != last_row)
+        xcross.start((next_y - y0) * dx, grid_one * dx, dy);
     xcross.q += x0;
     std::int64_t x = x0, y = y0;
     target.first_row(static_cast<int>(row));
