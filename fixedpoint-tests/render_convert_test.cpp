@@ -201,3 +201,50 @@ TEST(RenderConvert, ConvertAndClearMatchesConvertThenClear)
         }
     }
 }
+
+// Every 8-bit value of every channel under each of the 16 thresholds of the
+// Bayer cell (and undithered), through the vectorised unrotated path and
+// the table-driven rotated one, against the defining formula
+// q = (v * max + t) / 255 with t = 16 * bayer + 8 (or 127 to round).
+TEST(RenderConvert, SixteenBitLevelsMatchTheFormulaForEveryValue)
+{
+    constexpr int bayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+    const int w = 256 * 4 + 3, h = 4;  // each value at the four x phases; an odd width
+    render::canvas c(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const auto v = static_cast<std::uint32_t>((x / 4) & 255);
+            c.row(y)[x] = 0xff000000u | v << 16 | (255 - v) << 8 | (v * 7 & 255);  // a set X byte is ignored
+        }
+    for (const bool dither : {false, true}) {
+        for (pixel_format f : {pixel_format::rgb565, pixel_format::bgr565}) {
+            std::vector<std::uint8_t> out(static_cast<std::size_t>(w * 2 * h));
+            render::convert(c.view(), f, out.data(), static_cast<std::size_t>(w * 2), dither);
+            // Rotated twice by 180 degrees through the other path must agree too.
+            std::vector<std::uint8_t> turned(out.size());
+            render::convert(c.view(), f, turned.data(), static_cast<std::size_t>(w * 2), dither, rotation::r180);
+            for (int y = 0; y < h; ++y) {
+                for (int x = 0; x < w; ++x) {
+                    const std::uint32_t px = c.row(y)[x];
+                    const int r8 = px >> 16 & 255, g8 = px >> 8 & 255, b8 = px & 255;
+                    const int t = dither ? 16 * bayer[y & 3][x & 3] + 8 : 127;
+                    const int r = (r8 * 31 + t) / 255, g = (g8 * 63 + t) / 255, b = (b8 * 31 + t) / 255;
+                    const std::uint32_t want = static_cast<std::uint32_t>(f == pixel_format::rgb565 ? r << 11 | g << 5 | b : b << 11 | g << 5 | r);
+                    ASSERT_EQ(read_pixel(out, static_cast<std::size_t>(w * 2), 2, x, y), want)
+                        << render::format_name(f) << " dither " << dither << " at " << x << "," << y;
+                    // The rotated picture's pixel (w-1-x, h-1-y) shows this one,
+                    // dithered by its own screen position.
+                    const int tx = w - 1 - x, ty = h - 1 - y;
+                    const int tt = dither ? 16 * bayer[ty & 3][tx & 3] + 8 : 127;
+                    const int rr = (r8 * 31 + tt) / 255, gg = (g8 * 63 + tt) / 255, bb = (b8 * 31 + tt) / 255;
+                    const std::uint32_t want_turned =
+                        static_cast<std::uint32_t>(f == pixel_format::rgb565 ? rr << 11 | gg << 5 | bb : bb << 11 | gg << 5 | rr);
+                    ASSERT_EQ(read_pixel(turned, static_cast<std::size_t>(w * 2), 2, tx, ty), want_turned);
+                }
+            }
+        }
+    }
+    // The division identity the vectorised path relies on, for every x it can meet and beyond.
+    for (std::uint32_t x = 0; x < 65535; ++x)
+        ASSERT_EQ(((x + 1) * 257) >> 16, x / 255) << x;
+}

@@ -98,19 +98,14 @@ constexpr int chunk = 512;
 
 // All intermediate values are below 2^16, so 16-bit lanes suffice (eight
 // pixels per 128-bit vector on x86 and on the Pi's NEON).
-// x / 255 = (x * 0x8081) >> 23 exactly for every 16-bit x: the high half
-// of a 16x16-bit product (one vector multiply-high) and a shift.
-inline std::uint16_t div255(std::uint16_t x)
-{
-    const auto high = static_cast<std::uint16_t>((std::uint32_t{x} * 0x8081u) >> 16);
-    return static_cast<std::uint16_t>(high >> 7);
-}
-
-inline std::uint16_t level(std::uint32_t channel, std::uint16_t max, std::uint16_t t)
+// floor(x / 255) = ((x + 1) * 257) >> 16 exactly for every x < 65535 (checked
+// for all of them in the tests): the +1 is folded into the threshold row,
+// leaving one multiply-low, one add and one multiply-high per channel.
+inline std::uint16_t level(std::uint32_t channel, std::uint16_t max, std::uint16_t threshold_plus_one)
 {
     const auto v = static_cast<std::uint16_t>(channel & 0xff);
-    const auto scaled = static_cast<std::uint16_t>(v * max);
-    return div255(static_cast<std::uint16_t>(scaled + t));
+    const auto x = static_cast<std::uint16_t>(v * max + threshold_plus_one);
+    return static_cast<std::uint16_t>((std::uint32_t{x} * 257u) >> 16);
 }
 
 // Four pixels per store.
@@ -124,27 +119,27 @@ void fill_row(std::uint32_t* p, int length, std::uint32_t rgb)
         p[i] = rgb;
 }
 
-// `clear`, when not null, is the colour the source row is set to once read
-// (chunk by chunk, while it is in the cache).
-template <bool red_high>
-void row_565_straight(std::uint32_t* s, int width, std::uint8_t* d, const std::uint16_t* threshold, const std::uint32_t* clear)
+// `threshold` holds each pixel's threshold plus one. With `clear` each
+// source pixel is set to rgb in the same loop that reads it.
+template <bool red_high, bool clear>
+void row_565_straight(std::uint32_t* s, int width, std::uint8_t* d, const std::uint16_t* threshold, std::uint32_t rgb)
 {
     std::uint16_t out[chunk];
     for (int x0 = 0; x0 < width; x0 += chunk) {
         const int n = std::min(chunk, width - x0);
-        const std::uint32_t* in = s + x0;
+        std::uint32_t* in = s + x0;
         for (int i = 0; i < n; ++i) {
             // The pixel's two 16-bit halves (one deinterleave for all three
             // channels): 0x00RR and 0xGGBB.
             const std::uint32_t c = in[i];
+            if constexpr (clear)
+                in[i] = rgb;
             const auto high = static_cast<std::uint16_t>(c >> 16), low = static_cast<std::uint16_t>(c);
             const std::uint16_t t = threshold[i];
             const std::uint16_t r = level(high, 31, t), g = level(low >> 8, 63, t), b = level(low, 31, t);
             out[i] = static_cast<std::uint16_t>(red_high ? (r << 11 | g << 5 | b) : (b << 11 | g << 5 | r));
         }
         std::memcpy(d + 2 * x0, out, static_cast<std::size_t>(n) * 2);
-        if (clear)
-            fill_row(s + x0, n, *clear);
     }
 }
 
@@ -193,12 +188,13 @@ void convert_rows(const image_view& src, pixel_format format, void* dst, std::si
     const int height = quarter ? src.width : src.height;
     const walk w = make_walk(src, rot);
     auto* out = static_cast<std::uint8_t*>(dst);
-    // Per-pixel thresholds of the four Bayer rows, and the rounding one.
+    // Per-pixel thresholds (plus one, see level) of the four Bayer rows, and
+    // the rounding one.
     std::uint16_t thresholds[5][chunk];
     for (int i = 0; i < chunk; ++i) {
         for (int k = 0; k < 4; ++k)
-            thresholds[k][i] = static_cast<std::uint16_t>(16 * bayer4[k][i & 3] + 8);
-        thresholds[4][i] = 127;
+            thresholds[k][i] = static_cast<std::uint16_t>(16 * bayer4[k][i & 3] + 8 + 1);
+        thresholds[4][i] = 127 + 1;
     }
     for (int y = 0; y < height; ++y) {
         std::uint32_t* s = w.origin + y * w.down;
@@ -219,10 +215,14 @@ void convert_rows(const image_view& src, pixel_format format, void* dst, std::si
         }
         case pixel_format::rgb565:
         case pixel_format::bgr565:
-            if (w.along == 1 && format == pixel_format::rgb565)
-                row_565_straight<true>(s, width, d, threshold, clear);
+            if (w.along == 1 && format == pixel_format::rgb565 && clear)
+                row_565_straight<true, true>(s, width, d, threshold, *clear);
+            else if (w.along == 1 && format == pixel_format::rgb565)
+                row_565_straight<true, false>(s, width, d, threshold, 0);
+            else if (w.along == 1 && clear)
+                row_565_straight<false, true>(s, width, d, threshold, *clear);
             else if (w.along == 1)
-                row_565_straight<false>(s, width, d, threshold, clear);
+                row_565_straight<false, false>(s, width, d, threshold, 0);
             else
                 row_565(s, w.along, width, d, format == pixel_format::rgb565, dither ? bayer4[y & 3] : nullptr);
             break;
