@@ -36,29 +36,35 @@ std::vector<std::int64_t> swept_spans(render::rasterizer& r, fill_rule rule)
     struct sink {
         std::vector<std::int64_t>& cov;
         int last_y = -1, next_x = 0;
-        void at(int y, int x, int length)
-        {
-            ASSERT_TRUE(x >= 0 && length > 0 && x + length <= width && y >= 0 && y < height);
-            ASSERT_TRUE(y > last_y || (y == last_y && x >= next_x)) << y << "," << x;
-            last_y = y;
-            next_x = x + length;
-        }
-        void run(int y, int x, int length, std::int32_t c)
-        {
-            at(y, x, length);
-            ASSERT_NE(c, 0);
-            for (int i = 0; i < length; ++i)
-                cov[static_cast<std::size_t>(y * width + x + i)] += c;
-        }
-        void pixels(int y, int x, int n, const std::int32_t* c)
-        {
-            at(y, x, n);
-            for (int i = 0; i < n; ++i)
-                cov[static_cast<std::size_t>(y * width + x + i)] += c[i];
-        }
+
+        struct line {
+            sink& s;
+            int y;
+            void at(int x, int length)
+            {
+                ASSERT_TRUE(x >= 0 && length > 0 && x + length <= width && y >= 0 && y < height);
+                ASSERT_TRUE(y > s.last_y || (y == s.last_y && x >= s.next_x)) << y << "," << x;
+                s.last_y = y;
+                s.next_x = x + length;
+            }
+            void run(int x, int length, std::int32_t c)
+            {
+                at(x, length);
+                ASSERT_NE(c, 0);
+                for (int i = 0; i < length; ++i)
+                    s.cov[static_cast<std::size_t>(y * width + x + i)] += c;
+            }
+            void pixel(int x, std::int32_t c)
+            {
+                at(x, 1);
+                s.cov[static_cast<std::size_t>(y * width + x)] += c;
+            }
+        };
+        line row(int y) { return {*this, y}; }
     };
     std::vector<std::int64_t> cov(width * height, 0);
-    r.sweep_spans(rule, sink{cov});
+    sink out{cov};
+    r.sweep_spans(rule, out);
     return cov;
 }
 

@@ -145,25 +145,26 @@ struct span_painter {
     std::uint32_t rgb;
     std::int64_t opacity;
 
-    std::uint32_t alpha(std::int32_t coverage) const
-    {
-        return static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
-    }
-    void run(int y, int x, int length, std::int32_t coverage) const
-    {
-        const std::uint32_t a = alpha(coverage);
-        std::uint32_t* p = target.row(y) + x;
-        if (length == 1 && a < 255)
-            *p = blend(*p, rgb, weight(a));  // edge pixels
-        else if (a)
-            blend_span(p, length, rgb, a);
-    }
-    void pixels(int y, int x, int n, const std::int32_t* coverage) const
-    {
-        std::uint32_t* p = target.row(y) + x;
-        for (int i = 0; i < n; ++i)
-            p[i] = blend(p[i], rgb, weight(alpha(coverage[i])));
-    }
+    struct line {
+        std::uint32_t* p;
+        std::uint32_t rgb;
+        std::int64_t opacity;
+
+        std::uint32_t alpha(std::int32_t coverage) const
+        {
+            return static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
+        }
+        void pixel(int x, std::int32_t coverage) const { p[x] = blend(p[x], rgb, weight(alpha(coverage))); }
+        void run(int x, int length, std::int32_t coverage) const
+        {
+            const std::uint32_t a = alpha(coverage);
+            if (length == 1 && a < 255)
+                p[x] = blend(p[x], rgb, weight(a));  // edge pixels
+            else if (a)
+                blend_span(p + x, length, rgb, a);
+        }
+    };
+    line row(int y) const { return {target.row(y), rgb, opacity}; }
 };
 
 }  // namespace

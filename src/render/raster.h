@@ -63,11 +63,11 @@ public:
     template <class Sink>
     void sweep(fill_rule rule, Sink&& sink);
 
-    // The same coverage, handed over a row at a time where that is cheaper:
-    // sink.pixels(y, x, n, coverage) for n pixels from x with one coverage
-    // each (zeros included), and sink.run(y, x, length, coverage) for runs
-    // of one non-zero coverage. Rows in increasing y, spans of a row in
-    // increasing x.
+    // The same coverage, handed over a row at a time: for each row with any
+    // coverage, `auto line = sink.row(y)`, then line.pixel(x, coverage) for
+    // single pixels (coverage may be 0) and line.run(x, length, coverage)
+    // for runs of one non-zero coverage, left to right. Rows in increasing y.
+    // Nothing is buffered: the painter blends while the sweep sums.
     template <class Sink>
     void sweep_spans(fill_rule rule, Sink&& sink);
 
@@ -103,8 +103,8 @@ private:
     bool build_dense();
     template <class Sink>
     void sweep_sorted(fill_rule rule, Sink& sink);
-    template <class Sink>
-    void sweep_dense_rows(fill_rule rule, Sink& sink);
+    template <fill_rule rule, class Sink>
+    void sweep_dense_rows(Sink& sink);
     template <class Sink>
     void sweep_dense(fill_rule rule, Sink& sink);
     static std::int32_t coverage(std::int64_t v, fill_rule rule);
@@ -132,7 +132,6 @@ private:
     std::vector<std::int32_t> row_first_, row_last_;
     int dense_col_ = 0;
     int dense_stride_ = 0;
-    std::vector<std::int32_t> row_coverage_;  // one row of sweep_dense_rows
 };
 
 inline std::int32_t rasterizer::coverage(std::int64_t v, fill_rule rule)
@@ -169,23 +168,23 @@ void rasterizer::sweep_spans(fill_rule rule, Sink&& sink)
     if (edges_.empty())
         return;
     if (build_dense()) {
-        sweep_dense_rows(rule, sink);
+        if (rule == fill_rule::nonzero)
+            sweep_dense_rows<fill_rule::nonzero>(sink);
+        else
+            sweep_dense_rows<fill_rule::even_odd>(sink);
         return;
     }
     build_sorted_cells();
-    auto runs = [&sink](int y, int x, int length, std::int32_t cov) { sink.run(y, x, length, cov); };
+    auto runs = [&sink](int y, int x, int length, std::int32_t cov) { sink.row(y).run(x, length, cov); };
     sweep_sorted(rule, runs);
 }
 
 // A row's prefix sums: a slot followed by zero slots starts a run of one
-// coverage (the inside of a shape), other slots give single pixels, handed
-// over in batches; from the last slot the coverage holds to the right border.
-template <class Sink>
-void rasterizer::sweep_dense_rows(fill_rule rule, Sink& sink)
+// coverage (the inside of a shape), other slots are single pixels; from the
+// last slot the coverage holds to the right border.
+template <fill_rule rule, class Sink>
+void rasterizer::sweep_dense_rows(Sink& sink)
 {
-    if (row_coverage_.size() < static_cast<std::size_t>(dense_stride_))
-        row_coverage_.resize(static_cast<std::size_t>(dense_stride_));
-    std::int32_t* cov = row_coverage_.data();
     for (int y = min_row_; y <= max_row_; ++y) {
         const auto r = static_cast<std::size_t>(y - min_row_);
         const int first = row_first_[r], last = row_last_[r];
@@ -194,8 +193,8 @@ void rasterizer::sweep_dense_rows(fill_rule rule, Sink& sink)
         row_first_[r] = INT32_MAX;
         row_last_[r] = -1;
         std::int64_t* slots = dense_.data() + r * static_cast<std::size_t>(dense_stride_);
+        auto line = sink.row(y);
         std::int64_t v = 0;
-        int batch = first, count = 0;  // single pixels from slot `batch`
         for (int x = first; x < last;) {
             v += slots[x];
             slots[x] = 0;
@@ -203,26 +202,18 @@ void rasterizer::sweep_dense_rows(fill_rule rule, Sink& sink)
             int next = x + 1;
             while (next < last && slots[next] == 0)
                 ++next;
-            if (next == x + 1) {
-                cov[count++] = c;
-            } else {
-                if (count)
-                    sink.pixels(y, dense_col_ + batch, count, cov);
-                if (c)
-                    sink.run(y, dense_col_ + x, next - x, c);
-                batch = next;
-                count = 0;
-            }
+            if (next == x + 1)
+                line.pixel(dense_col_ + x, c);
+            else if (c)
+                line.run(dense_col_ + x, next - x, c);
             x = next;
         }
-        if (count)
-            sink.pixels(y, dense_col_ + batch, count, cov);
         v += slots[last];
         slots[last] = 0;
         const int px = dense_col_ + last;
         const std::int32_t tail = coverage(v, rule);
         if (tail && px < width_)
-            sink.run(y, px, width_ - px, tail);
+            line.run(px, width_ - px, tail);
     }
 }
 
