@@ -47,13 +47,49 @@ void rasterizer::reset(int width, int height)
     edges_.clear();
 }
 
+// A contour inside the canvas (the usual case) needs no clipping: its edges
+// go straight in, the box kept in registers; anything else goes through
+// add_edge. Both give the same edges and box.
 void rasterizer::add_contour(std::span<const point> contour)
 {
     const std::size_t n = contour.size();
     if (n < 2)
         return;
-    for (std::size_t i = 0; i < n; ++i)
-        add_edge(contour[i], contour[i + 1 == n ? 0 : i + 1]);
+    const std::int32_t right = width_ << fixed::frac_bits, bottom = height_ << fixed::frac_bits;
+    bool inside = true;
+    for (const point& p : contour)
+        inside &= p.x.raw >= 0 && p.x.raw <= right && p.y.raw >= 0 && p.y.raw <= bottom;
+    if (!inside) {
+        for (std::size_t i = 0; i < n; ++i)
+            add_edge(contour[i], contour[i + 1 == n ? 0 : i + 1]);
+        return;
+    }
+    bool any = !edges_.empty();
+    std::int64_t x_lo = min_x_, x_hi = max_x_, y_lo = min_y_, y_hi = max_y_;
+    for (std::size_t i = 0; i < n; ++i) {
+        const point a = contour[i], b = contour[i + 1 == n ? 0 : i + 1];
+        if (a.y.raw == b.y.raw)
+            continue;
+        const bool down = a.y.raw < b.y.raw;
+        const point top = down ? a : b, end = down ? b : a;
+        const std::int64_t x0 = std::int64_t{top.x.raw} << up_shift, y0 = std::int64_t{top.y.raw} << up_shift;
+        const std::int64_t x1 = std::int64_t{end.x.raw} << up_shift, y1 = std::int64_t{end.y.raw} << up_shift;
+        if (!any) {
+            x_lo = x_hi = x0;
+            y_lo = y0;
+            y_hi = y1;
+            any = true;
+        }
+        x_lo = std::min({x_lo, x0, x1});
+        x_hi = std::max({x_hi, x0, x1});
+        y_lo = std::min(y_lo, y0);
+        y_hi = std::max(y_hi, y1);
+        edges_.push_back({x0, y0, x1, y1, down ? 1 : -1});
+    }
+    min_x_ = x_lo;
+    max_x_ = x_hi;
+    min_y_ = y_lo;
+    max_y_ = y_hi;
 }
 
 // Cuts the edge to the rows of the canvas and splits it where it crosses the
