@@ -63,6 +63,14 @@ public:
     template <class Sink>
     void sweep(fill_rule rule, Sink&& sink);
 
+    // The same coverage, handed over a row at a time: for each row with any
+    // coverage, `auto line = sink.row(y)`, then line.pixel(x, coverage) for
+    // single pixels (coverage may be 0) and line.run(x, length, coverage)
+    // for runs of one non-zero coverage, left to right. Rows in increasing y.
+    // Nothing is buffered: the painter blends while the sweep sums.
+    template <class Sink>
+    void sweep_spans(fill_rule rule, Sink&& sink);
+
     // Paths whose box holds at most this many pixels are accumulated in a
     // dense buffer, larger ones in sorted cells; both give identical runs
     // (the limit is settable so tests can compare the two).
@@ -95,6 +103,8 @@ private:
     bool build_dense();
     template <class Sink>
     void sweep_sorted(fill_rule rule, Sink& sink);
+    template <fill_rule rule, class Sink>
+    void sweep_dense_rows(Sink& sink);
     template <class Sink>
     void sweep_dense(fill_rule rule, Sink& sink);
     static std::int32_t coverage(std::int64_t v, fill_rule rule);
@@ -150,6 +160,61 @@ void rasterizer::sweep(fill_rule rule, Sink&& sink)
     }
     build_sorted_cells();
     sweep_sorted(rule, sink);
+}
+
+template <class Sink>
+void rasterizer::sweep_spans(fill_rule rule, Sink&& sink)
+{
+    if (edges_.empty())
+        return;
+    if (build_dense()) {
+        if (rule == fill_rule::nonzero)
+            sweep_dense_rows<fill_rule::nonzero>(sink);
+        else
+            sweep_dense_rows<fill_rule::even_odd>(sink);
+        return;
+    }
+    build_sorted_cells();
+    auto runs = [&sink](int y, int x, int length, std::int32_t cov) { sink.row(y).run(x, length, cov); };
+    sweep_sorted(rule, runs);
+}
+
+// A row's prefix sums: a slot followed by zero slots starts a run of one
+// coverage (the inside of a shape), other slots are single pixels; from the
+// last slot the coverage holds to the right border.
+template <fill_rule rule, class Sink>
+void rasterizer::sweep_dense_rows(Sink& sink)
+{
+    for (int y = min_row_; y <= max_row_; ++y) {
+        const auto r = static_cast<std::size_t>(y - min_row_);
+        const int first = row_first_[r], last = row_last_[r];
+        if (first > last)
+            continue;
+        row_first_[r] = INT32_MAX;
+        row_last_[r] = -1;
+        std::int64_t* slots = dense_.data() + r * static_cast<std::size_t>(dense_stride_);
+        auto line = sink.row(y);
+        std::int64_t v = 0;
+        for (int x = first; x < last;) {
+            v += slots[x];
+            slots[x] = 0;
+            const std::int32_t c = coverage(v, rule);
+            int next = x + 1;
+            while (next < last && slots[next] == 0)
+                ++next;
+            if (next == x + 1)
+                line.pixel(dense_col_ + x, c);
+            else if (c)
+                line.run(dense_col_ + x, next - x, c);
+            x = next;
+        }
+        v += slots[last];
+        slots[last] = 0;
+        const int px = dense_col_ + last;
+        const std::int32_t tail = coverage(v, rule);
+        if (tail && px < width_)
+            line.run(px, width_ - px, tail);
+    }
 }
 
 // Runs of equal prefix sum: a run goes on while the next slot adds nothing;
