@@ -217,7 +217,7 @@ TEST(AdsWorld, RocksAreGeneratedFromTheSeedWhateverTheOrder)
     b.tiles = tiling::tessellation();
     tiling::walker walk;
     for (int k : {0, 3, 4, 3, 4, 3, 2, 4}) walk = tiling::step(b.tiles, walk, k);
-    b.objects.clear(), b.at_tile.clear(), b.generated.clear(), b.lands.clear();
+    b.objects.clear(), b.at_tile.clear(), b.tile_info.clear();
     for (const tiling::placed_tile& p : tiling::tiles_around(b.tiles, tiling::origin_tile, ads::near_radius))
         ads::generate_tile(b, p.tile);
     auto ra = rocks_by_address(a), rb = rocks_by_address(b), rc = rocks_by_address(c);

@@ -59,7 +59,7 @@ math::vec4 point_in_tile(shell::rng& g)
 
 land land_of(const world& w, tiling::tile_id t)
 {
-    if (static_cast<std::size_t>(t) < w.lands.size() && w.generated[t]) return w.lands[t];
+    if (tile_at(w, t).generated) return tile_at(w, t).where;
     land current = land::space_roads;
     for (const std::string& root : region_roots(w.tiles.address(t))) {
         shell::rng g = generator_for(w, root, 1);
@@ -73,14 +73,11 @@ land land_of(const world& w, tiling::tile_id t)
 void generate_tile(world& w, tiling::tile_id t)
 {
     std::size_t need = static_cast<std::size_t>(t) + 1;
-    if (w.generated.size() < need) {
-        w.generated.resize(need, 0);
-        w.lands.resize(need, land::space_roads);
-    }
-    if (w.generated[t]) return;
-    w.lands[t] = land_of(w, t);
-    w.generated[t] = 1;
-    if (w.lands[t] != land::asteroid_field) return;
+    if (w.tile_info.size() < need) w.tile_info.resize(need);
+    if (w.tile_info[t].generated) return;
+    w.tile_info[t].where = land_of(w, t);
+    w.tile_info[t].generated = true;
+    if (w.tile_info[t].where != land::asteroid_field) return;
     shell::rng g = generator_for(w, w.tiles.address(t), 2);
     std::int64_t count = g.poisson(w.r.rock_density);
     for (std::int64_t i = 0; i < count; ++i) {

@@ -76,7 +76,7 @@ land_colours colours_of(land l)
 std::uint32_t rock_colour(content c)
 {
     static constexpr std::uint32_t by_content[] = {0x703800, 0xC0A080, 0xC04000, 0x408000, 0x8040A0, 0xC08010};
-    return by_content[static_cast<int>(c)];
+    return by_content[std::min(static_cast<int>(c), 5)];
 }
 
 // Where the body point y of an object with frame `a` (ship-relative) crosses the ship's slice,
@@ -132,7 +132,7 @@ void draw_objects(render::painter& p, const world& w, const screen& sc, const ma
     std::vector<render::point> poly;
     std::vector<math::shift_matrix> rock = shape(rock_vertices, w.r.rock_radius(), true);
     std::vector<math::shift_matrix> missile = shape(3, 0.03 * w.r.scale, false);
-    for (const world::near_rock& n : w.rocks_near)
+    for (const world::near_body& n : w.bodies_near)
         draw_object(p, sc, w.objects[n.index], ship_inverse * n.frame, rock, poly);
     for (std::int32_t k : w.flying) {
         const object& o = w.objects[k];

@@ -21,7 +21,7 @@ void refresh_near(world& w)
 {
     w.near = tiling::tiles_around(w.tiles, w.ship.tile, near_radius);
     w.near_index.clear();
-    w.rocks_near.clear();
+    w.bodies_near.clear();
     for (std::size_t i = 0; i < w.near.size(); ++i) {
         const tiling::placed_tile& p = w.near[i];
         w.near_index[p.tile] = static_cast<std::int32_t>(i);
@@ -30,7 +30,7 @@ void refresh_near(world& w)
         if (found == w.at_tile.end()) continue;
         for (std::int32_t r : found->second) {
             math::shift_matrix f = p.frame * w.objects[r].where.at;
-            w.rocks_near.push_back({r, f, math::isometry_inverse(math::ads_signature, math::wrapped(f))});
+            w.bodies_near.push_back({r, f, math::isometry_inverse(math::ads_signature, math::wrapped(f))});
         }
     }
 }
@@ -49,7 +49,7 @@ void ship_against_rocks(world& w, const math::shift_matrix& f, double dt)
 {
     double lo = std::fmax(0.0, w.invincible_until - w.ship_pt);
     math::mat4 mover = math::wrapped(f);
-    for (const world::near_rock& n : w.rocks_near) {
+    for (const world::near_body& n : w.bodies_near) {
         if (lo > dt) return;
         const object& rock = w.objects[n.index];
         auto u = first_contact(contact_rows(n.inverse, mover), w.r.rock_radius() + w.r.ship_radius(), lo, dt);
@@ -67,7 +67,7 @@ void missile_against_rocks(world& w, std::int32_t m, const math::shift_matrix& f
     std::int32_t hit = -1;
     double best = to, hit_time = 0;
     math::mat4 mover = math::wrapped(f);
-    for (const world::near_rock& n : w.rocks_near) {
+    for (const world::near_body& n : w.bodies_near) {
         auto s = first_contact(contact_rows(n.inverse, mover), w.r.rock_radius(), from, best);
         if (!s) continue;
         double tau = body_time(math::inverse(n.frame) * f, *s);
@@ -124,7 +124,7 @@ void check_game_over(world& w)
 void count_live_near(world& w)
 {
     w.live_near = static_cast<std::int64_t>(w.flying.size());
-    for (const world::near_rock& n : w.rocks_near) w.live_near += w.objects[n.index].life_end == forever;
+    for (const world::near_body& n : w.bodies_near) w.live_near += w.objects[n.index].life_end == forever;
 }
 
 }  // namespace
@@ -143,7 +143,13 @@ rules rules::from(const shell::settings& s)
     r.max_ammo = s.real("ads.max_ammo");
     r.max_fuel = s.real("ads.max_fuel");
     r.max_oxygen = s.real("ads.max_oxygen");
+    r.tank_hp = s.real("ads.tank_hp");
+    r.tank_ammo = s.real("ads.tank_ammo");
+    r.tank_fuel = s.real("ads.tank_fuel");
+    r.tank_oxygen = s.real("ads.tank_oxygen");
     r.tick_rate = s.integer("game.tick_rate");
+    r.gen_per_tick = s.integer("ads.gen_per_tick");
+    r.auto_rotate = s.flag("ads.auto_rotate");
     return r;
 }
 
@@ -165,12 +171,6 @@ thrust thrust_of(const input::tick_command& c)
     double m = std::hypot(sx, sy);
     if (m == 0) return {};
     return {std::atan2(sy, sx), std::fmin(m, 1.0)};
-}
-
-const math::shift_matrix* near_frame(const world& w, tiling::tile_id t)
-{
-    auto found = w.near_index.find(t);
-    return found == w.near_index.end() ? nullptr : &w.near[found->second].frame;
 }
 
 void reset(world& w, const rules& r, std::uint64_t seed)

@@ -39,7 +39,8 @@ void define_ads(settings& s)
     s.define_real("ads.missile_rapidity", 3, 0, 5, play, "AdS: rapidity of missiles (the ship's and the turrets')");
     s.define_real("ads.rock_rapidity", 1.5, 0, 5, play, "AdS: largest rock rapidity (turrets 1/10, gate resources 1/100)");
     s.define_real("ads.rock_density", 0.25, 0, 5, play, "AdS: multiplies the mean number of rocks and turrets per tile");
-    s.define_integer("ads.gen_per_frame", 3, 0, 100, play, "AdS: new tiles generated per frame");
+    s.define_integer("ads.gen_per_tick", 3, 1, 100, play, "AdS: new tiles filled per simulation tick, nearest first");
+    s.define_bool("ads.auto_rotate", false, play, "AdS: the ship's frame turns with the spacetime (M^t), so the map stops spinning");
     define_resources(s, "ads", "max", {3, 50, 12 * tau, 20 * tau}, "at the start and at most");
     define_resources(s, "ads", "tank", {1, 20, 4 * tau, 5 * tau}, "in one pickup");
 }
