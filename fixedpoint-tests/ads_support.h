@@ -24,10 +24,13 @@ inline shell::settings game_settings(std::initializer_list<std::pair<const char*
     return s;
 }
 
+// Starts a game; `open` leaves out walls and gates, for tests of the physics in open space.
 inline void start(ads::world& w, std::initializer_list<std::pair<const char*, const char*>> changes = {},
-                  std::uint64_t seed = 1)
+                  std::uint64_t seed = 1, bool open = true)
 {
-    ads::reset(w, ads::rules::from(game_settings(changes)), seed);
+    ads::rules r = ads::rules::from(game_settings(changes));
+    r.terrain = !open;
+    ads::reset(w, r, seed);
 }
 
 inline math::vec4 slice_point(double r, double angle)

@@ -81,7 +81,7 @@ TEST(AdsWorld, AFullTankBuysThePredictedRapidity)
         for (int i = 0; i < 4; ++i) ASSERT_NEAR(a[i][3], b[i][3], 1e-12);  // the same event
         EXPECT_NEAR(-g(a.column(2), b.column(2)), std::cosh(tank), 1e-9 * std::cosh(tank));
         EXPECT_EQ(thrusting.fuel, 0);
-        EXPECT_NEAR(thrusting.heading, pi / 4, 1e-15);
+        EXPECT_NEAR(thrusting.heading, pi / 4 - dt, 1e-15);  // then it turns with the map
         math::shift_matrix after_one = thrusting.ship.at;
         tiling::tile_id tile = thrusting.ship.tile;
         ads::step(thrusting, ads_test::command({action::thrust_up}));
@@ -135,6 +135,7 @@ TEST(AdsWorld, AMissileOnAComputedInterceptHitsAtThePredictedProperTime)
         math::shift_matrix rock_at = math::lift(math::left_translation(ads_test::slice_point(d, phi)));
         std::int32_t rock = ads_test::place_rock(w, rock_at);
         w.heading = phi - tau_centre;
+        double aim = w.heading;
         ads::step(w, ads_test::command({action::fire}));
         auto missile = static_cast<std::int32_t>(w.objects.size() - 1);
         for (int t = 0; t < 2000 && w.events.empty(); ++t) ads::step(w, {});
@@ -145,7 +146,7 @@ TEST(AdsWorld, AMissileOnAComputedInterceptHitsAtThePredictedProperTime)
         EXPECT_EQ(e.b, rock);
         // Entering the rock of radius R comes a little before the centre: predicted by bisection
         // on the body distance along the missile's path.
-        math::mat4 rel = math::wrapped(math::inverse(rock_at) * math::lift(ads::spin_to(w.heading) * math::boost(0, 2, 3)));
+        math::mat4 rel = math::wrapped(math::inverse(rock_at) * math::lift(ads::spin_to(aim) * math::boost(0, 2, 3)));
         double lo = 0, hi = s_centre;
         for (int i = 0; i < 80; ++i) {
             double m = (lo + hi) / 2;
@@ -220,6 +221,8 @@ TEST(AdsWorld, RocksAreGeneratedFromTheSeedWhateverTheOrder)
     b.objects.clear(), b.at_tile.clear(), b.tile_info.clear();
     for (const tiling::placed_tile& p : tiling::tiles_around(b.tiles, tiling::origin_tile, ads::near_radius))
         ads::generate_tile(b, p.tile);
+    for (ads::world* w : {&a, &c})
+        for (const tiling::placed_tile& p : w->near) ads::generate_tile(*w, p.tile);
     auto ra = rocks_by_address(a), rb = rocks_by_address(b), rc = rocks_by_address(c);
     ASSERT_GT(ra.size(), 20u);
     ASSERT_EQ(ra.size(), rb.size());

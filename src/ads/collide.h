@@ -28,3 +28,29 @@ math::mat4 contact_rows(const math::mat4& body_inverse, const math::mat4& mover)
 double body_time(const math::shift_matrix& a_inverse_f, double s);
 
 }  // namespace ads
+
+namespace ads {
+
+// Tiles as tubes. A tile is the tube that its heptagon sweeps along M^t: the events whose
+// fibre (the H^2 point they stand for) is nearer to the tile's centre than to any of the seven
+// neighbour centres. With Q_c(x) = |(C^-1 x)_{2,3}|^2 = cosh^2(d(x, c) / 2) (d the H^2 distance
+// of the fibres; C a frame of c commuting with M^t) the condition for edge i is
+//     D_i(x) = Q_{c_i}(x) - Q_O(x) = sinh(sigma) sqrt(2 cosh D - 2) / 2 >= 0,
+// sigma the signed H^2 distance from the edge's line (D the distance of adjacent centres). A
+// disk of slice radius r touches the tile when its centre has sigma >= -2r for every edge (the
+// heptagon with its edges pushed out by 2r: exact along the edges, a little generous at the
+// corners). Along F M^s O each D_i is m + a cos 2s + b sin 2s, so entering and leaving have
+// closed forms, for any speed and any length of step.
+struct tile_pass {
+    double enter, leave;  // the stretch of s inside the tube (leave is capped at the query's end)
+};
+
+// The first stretch of s in [lo, hi] during which the disk of radius `radius` about F M^s O
+// touches the tube of the tile centred at O (b = tile^-1 F, wrapped), or nothing.
+std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double lo, double hi);
+
+// The first s in [lo, hi] at which the tile time of F M^s O (a_inverse_f = tile^-1 F) reaches
+// `when`, or nothing; the tile time grows strictly along a timelike worldline.
+std::optional<double> when_tile_time(const math::shift_matrix& a_inverse_f, double when, double lo, double hi);
+
+}  // namespace ads

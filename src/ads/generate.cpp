@@ -1,40 +1,19 @@
-// Lands and rocks per tile, from the map key and the tile's address.
+// Objects per tile (rocks, turrets and their rings, gate resources), from the map key and the
+// tile's address.
 #include "ads/generate.h"
 
 #include <cmath>
 #include <numbers>
-#include <string>
 
-#include "shell/state_hash.h"
+#include "ads/generate_rolls.h"
 
 namespace ads {
 namespace {
 
 constexpr double tau = 2 * std::numbers::pi;
-constexpr std::uint64_t tile_stream = 7;
-constexpr int region_rings = 3;
-
-shell::rng generator_for(const world& w, const std::string& address, std::uint64_t purpose)
-{
-    shell::state_hash h;
-    h.add(w.map_key);
-    h.add(purpose);
-    h.add(std::string_view(address));
-    return shell::rng(h.value(), tile_stream);
-}
-
-// The addresses "o.a.b..." of the region roots on the way to a tile, outermost last.
-std::vector<std::string> region_roots(const std::string& address)
-{
-    std::vector<std::string> roots;
-    int parts = 0;
-    for (std::size_t i = 0; i <= address.size(); ++i) {
-        if (i < address.size() && address[i] != '.') continue;
-        if (parts > 0 && parts % region_rings == 0) roots.push_back(address.substr(0, i));
-        ++parts;
-    }
-    return roots;
-}
+constexpr double turret_frequency = 0.02;  // times ads.rock_density, per eligible tile
+constexpr double gate_resource_chance = 0.2;
+constexpr int ring_size = 6;
 
 // {7,3} circumradius in H^2: cosh R = cot(pi/7) cot(pi/3).
 double circumradius()
@@ -42,11 +21,11 @@ double circumradius()
     return std::acosh(1 / std::tan(std::numbers::pi / 7) / std::tan(std::numbers::pi / 3));
 }
 
-// A point of S uniform by area in the tile centred at O: uniform in the H^2 disk of the
-// circumradius (area grows as cosh r - 1), kept only inside the heptagon.
-math::vec4 point_in_tile(shell::rng& g)
+// A point of S uniform by area in the part of the tile centred at O within H^2 radius `maxr`
+// (area grows as cosh r - 1), kept only inside the heptagon.
+math::vec4 point_in_tile(shell::rng& g, double maxr)
 {
-    double big = std::cosh(circumradius()) - 1;
+    double big = std::cosh(maxr) - 1;
     for (;;) {
         double r = std::acosh(1 + g.uniform01() * big) / 2;  // slice distance: half the H^2 one
         double a = g.uniform(0, tau);
@@ -55,42 +34,113 @@ math::vec4 point_in_tile(shell::rng& g)
     }
 }
 
-}  // namespace
-
-land land_of(const world& w, tiling::tile_id t)
+// The reference's placement: position, a uniform phase and orientation, and a rapidity below
+// the maximum: left_translation(y) M^phase turn(orientation) boost(0, 2, rapidity).
+math::shift_matrix placement(shell::rng& g, double maxr, double max_rapidity)
 {
-    if (tile_at(w, t).generated) return tile_at(w, t).where;
-    land current = land::space_roads;
-    for (const std::string& root : region_roots(w.tiles.address(t))) {
-        shell::rng g = generator_for(w, root, 1);
-        int pick = static_cast<int>(g.below(3));
-        int other = pick >= static_cast<int>(current) ? pick + 1 : pick;
-        current = static_cast<land>(other);
-    }
-    return current;
+    math::vec4 y = point_in_tile(g, maxr);
+    double phase = g.uniform(0, tau), orientation = g.uniform(0, tau);
+    double rapidity = g.uniform(0, 1) * max_rapidity;
+    return math::lift(math::left_translation(y)) * math::time_shift(phase) * math::lift(tiling::turn(orientation)) *
+           math::lift(math::boost(0, 2, rapidity));
 }
+
+// The reference's expiry threshold: 20/U - 15, U uniform in (0, 1].
+double expiry_threshold(shell::rng& g) { return 20 / (1 - g.uniform01()) - 15; }
+
+// None, hull, ammo, fuel, oxygen or the land's treasure, 1/6 each.
+content draw_content(shell::rng& g, int slot)
+{
+    auto c = static_cast<int>(g.below(6));
+    if (c == 5) return slot >= 0 ? treasure_of(slot) : content::none;
+    return static_cast<content>(c);
+}
+
+object body(kind what, tiling::tile_id t, const math::shift_matrix& at, int slot, shell::rng& g)
+{
+    object o;
+    o.what = what;
+    o.where = {t, at};
+    o.slot = static_cast<std::int8_t>(slot);
+    o.expires_above = expiry_threshold(g);
+    return o;
+}
+
+void add_rocks(world& w, tiling::tile_id t)
+{
+    shell::rng g = tile_generator(w, t, roll::objects);
+    std::int64_t count = g.poisson(w.r.rock_density);
+    for (std::int64_t i = 0; i < count; ++i) {
+        math::shift_matrix at = placement(g, circumradius(), w.r.rock_rapidity);
+        content holds = static_cast<content>(g.below(6));  // none..oxygen, or platinum
+        object rock = body(kind::rock, t, at, 0, g);
+        rock.holds = holds;
+        add_object(w, rock);
+    }
+}
+
+void add_gate_resource(world& w, tiling::tile_id t)
+{
+    shell::rng g = tile_generator(w, t, roll::gate_resource);
+    if (!g.chance(gate_resource_chance)) return;
+    math::shift_matrix at = placement(g, circumradius() / 2, w.r.rock_rapidity / 100);
+    content holds = draw_content(g, 1);
+    object o = body(kind::resource, t, at, 1, g);
+    o.holds = holds;
+    if (holds != content::none) add_object(w, o);
+}
+
+bool war_zone_all_round(world& w, tiling::tile_id t)
+{
+    for (int i = 0; i < tiling::sides; ++i) {
+        tiling::tile_id a = w.tiles.neighbour(t, i);
+        if (land_of(w, a) != land::war_zone) return false;
+        for (int j = 0; j < tiling::sides; ++j)
+            if (land_of(w, w.tiles.neighbour(a, j)) != land::war_zone) return false;
+    }
+    return true;
+}
+
+// A turret and its ring: six resources on the turret's rigid body (its frame times a
+// translation commuting with M^t), so each moves with the turret, every point geodesically.
+void add_turrets(world& w, tiling::tile_id t)
+{
+    if (!war_zone_all_round(w, t)) return;
+    shell::rng g = tile_generator(w, t, roll::turrets);
+    std::int64_t count = g.poisson(turret_frequency * w.r.rock_density);
+    for (std::int64_t i = 0; i < count; ++i) {
+        math::shift_matrix at = placement(g, circumradius(), w.r.rock_rapidity / 10);
+        add_object(w, body(kind::turret, t, at, 2, g));
+        for (int k = 0; k < ring_size; ++k) {
+            double a = k * tau / ring_size, d = w.r.ring_distance();
+            math::vec4 q{{std::sinh(d) * std::cos(a), std::sinh(d) * std::sin(a), 0, std::cosh(d)}};
+            content holds = draw_content(g, 2);
+            object o = body(kind::resource, t, at * math::lift(math::left_translation(q)), 2, g);
+            o.holds = holds;
+            if (holds != content::none) add_object(w, o);
+        }
+    }
+}
+
+}  // namespace
 
 void generate_tile(world& w, tiling::tile_id t)
 {
     std::size_t need = static_cast<std::size_t>(t) + 1;
     if (w.tile_info.size() < need) w.tile_info.resize(need);
     if (w.tile_info[t].generated) return;
-    w.tile_info[t].where = land_of(w, t);
-    w.tile_info[t].generated = true;
-    if (w.tile_info[t].where != land::asteroid_field) return;
-    shell::rng g = generator_for(w, w.tiles.address(t), 2);
-    std::int64_t count = g.poisson(w.r.rock_density);
-    for (std::int64_t i = 0; i < count; ++i) {
-        math::vec4 y = point_in_tile(g);
-        double phase = g.uniform(0, tau), orientation = g.uniform(0, tau);
-        double rapidity = g.uniform(0, 1) * w.r.rock_rapidity;
-        object rock;
-        rock.what = kind::rock;
-        rock.holds = static_cast<content>(g.below(6));
-        rock.where.tile = t;
-        rock.where.at = math::lift(math::left_translation(y)) * math::time_shift(phase) *
-                        math::lift(tiling::turn(orientation)) * math::lift(math::boost(0, 2, rapidity));
-        add_object(w, rock);
+    tile_state s;
+    s.where = land_of(w, t);
+    s.kind = w.r.terrain ? wall_of(w, t) : wall::none;
+    s.generated = true;
+    w.tile_info[t] = s;
+    switch (s.where) {
+    case land::asteroid_field: add_rocks(w, t); break;
+    case land::gate_zone:
+        if (s.kind == wall::gate) add_gate_resource(w, t);
+        break;
+    case land::war_zone: add_turrets(w, t); break;
+    case land::space_roads: break;
     }
 }
 

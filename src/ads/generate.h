@@ -1,7 +1,10 @@
-// Lazy, seeded generation of the map's contents: each tile's land and its rocks.
+// Lazy, seeded generation of the map's contents: lands, walls, gates, rocks, turrets, resources.
 //
 // A tile's contents depend only on the map key (drawn once from the gameplay stream) and the
-// tile's address, never on the order in which tiles are reached.
+// tile's address, never on the order in which tiles are reached: every roll comes from a
+// generator seeded by the map key, the address of the tile that rolls and what is rolled.
+// Walls that spread (the Asteroid Field's clusters) are therefore evaluated from the tile's
+// side, by looking at every seed tile within two steps.
 #pragma once
 
 #include "ads/world.h"
@@ -11,11 +14,29 @@ namespace ads {
 // The land of a tile. Lands come in regions: the subtrees of the tile tree rooted every three
 // rings. The start region is Space Roads (as in the reference); every other region draws
 // uniformly one of the three lands that differ from its parent region's.
-land land_of(const world& w, tiling::tile_id t);
+land land_of(world& w, tiling::tile_id t);
 
-// Generates a tile's rocks the first time it is asked: Poisson(rock_density) in the Asteroid
-// Field, each placed uniformly by area inside the heptagon, with a uniform phase, orientation
-// and rapidity below the maximum, and a content drawn 1/6 each as in the reference.
+// The tile's wall kind:
+//  - Great Wall where two different lands meet, neither of them Space Roads (the roads lead to
+//    every land); it is built on one side of the border, the side of the region whose root is
+//    deeper (then the greater address);
+//  - Asteroid Field: 6% of its tiles seed a cluster (half solid, half destructible): the seed,
+//    each neighbour of the same land with probability 1/2, and each of that one's neighbours of
+//    the same land with probability 1/2; solid wins where clusters overlap;
+//  - Gate Zone: a gate on half of the tiles;
+//  - the start tile and its neighbours are always empty.
+wall wall_of(world& w, tiling::tile_id t);
+
+// Generates a tile's contents the first time it is asked (land, wall, gate, objects):
+//  - Asteroid Field: Poisson(rock_density) rocks, each placed uniformly by area inside the
+//    heptagon, with a uniform phase, orientation and rapidity below ads.rock_rapidity, holding
+//    none, hull, ammo, fuel, oxygen or platinum (1/6 each);
+//  - Gate Zone: one resource on 20% of the gates (rapidity below rock_rapidity / 100);
+//  - War Zone: Poisson(0.02 rock_density) turrets on tiles whose whole 2-neighbourhood is War
+//    Zone (the reference meant that and checked only 1 step), rapidity below rock_rapidity / 10,
+//    each with six co-moving resources at ring_distance, 60 degrees apart;
+//  - resources are drawn 1/6 each among none, hull, ammo, fuel, oxygen and the land's treasure;
+//  - every rock, turret and resource gets the expiry threshold 20/U - 15 in its land's treasure.
 void generate_tile(world& w, tiling::tile_id t);
 
 }  // namespace ads

@@ -96,7 +96,7 @@ void draw_tiles(render::painter& p, const world& w, const view_options& v, const
         math::shift_matrix rel = ship_inverse * t.frame;
         poly.clear();
         for (const math::shift_matrix& y : outline_frames()) poly.push_back(sc.at(math::present_crossing(rel * y).event.y));
-        land_colours c = colours_of(land_of(w, t.tile));
+        land_colours c = colours_of(tile_at(w, t.tile).where);
         p.fill_polygon(poly, {c.fill, 255});
         p.polyline(poly, render::fixed::from_double(1), {c.outline, 255}, true);
     }

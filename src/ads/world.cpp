@@ -1,12 +1,13 @@
-// One tick of the AdS world: thrust, firing, the ship's clock, collisions, re-anchoring.
+// One tick of the AdS world: thrust, firing, turrets, the ship's clock, collisions,
+// re-anchoring and generation.
 #include "ads/world.h"
 
 #include <cmath>
 #include <numbers>
 #include <tuple>
 
-#include "ads/collide.h"
 #include "ads/generate.h"
+#include "ads/world_parts.h"
 #include "math/crossing.h"
 #include "shell/state_hash.h"
 
@@ -15,105 +16,27 @@ namespace {
 
 constexpr int renormalise_every = 64;
 
-}  // namespace
-
-void refresh_near(world& w)
+void record_ship(world& w)
 {
-    w.near = tiling::tiles_around(w.tiles, w.ship.tile, near_radius);
-    w.near_index.clear();
-    w.bodies_near.clear();
-    for (std::size_t i = 0; i < w.near.size(); ++i) {
-        const tiling::placed_tile& p = w.near[i];
-        w.near_index[p.tile] = static_cast<std::int32_t>(i);
-        generate_tile(w, p.tile);
-        auto found = w.at_tile.find(p.tile);
-        if (found == w.at_tile.end()) continue;
-        for (std::int32_t r : found->second) {
-            math::shift_matrix f = p.frame * w.objects[r].where.at;
-            w.bodies_near.push_back({r, f, math::isometry_inverse(math::ads_signature, math::wrapped(f))});
-        }
-    }
+    if (w.game_over) return;
+    w.history.push_back({w.ship_pt, w.ship});
 }
 
-namespace {
-
-void crash_ship(world& w, double when, std::int32_t rock, double rock_time)
+bool apply_thrust(world& w, const thrust& t)
 {
-    w.events.push_back({event::type::ship_crash, -1, rock, when, rock_time});
-    w.invincible_until = when + w.r.invincibility;
-    w.hp -= 1;
-}
-
-// The ship's worldline during the tick is F M^u O, u in [0, dt] (R^u_34 and M^u move O alike).
-void ship_against_rocks(world& w, const math::shift_matrix& f, double dt)
-{
-    double lo = std::fmax(0.0, w.invincible_until - w.ship_pt);
-    math::mat4 mover = math::wrapped(f);
-    for (const world::near_body& n : w.bodies_near) {
-        if (lo > dt) return;
-        const object& rock = w.objects[n.index];
-        auto u = first_contact(contact_rows(n.inverse, mover), w.r.rock_radius() + w.r.ship_radius(), lo, dt);
-        if (!u) continue;
-        double tau = body_time(math::inverse(n.frame) * f, *u);
-        if (tau >= rock.life_end) continue;
-        crash_ship(w, w.ship_pt + *u, n.index, tau);
-        lo = std::fmax(lo, w.invincible_until - w.ship_pt);
-    }
-}
-
-// The earliest rock the missile's path F M^s O enters for s in [from, to].
-void missile_against_rocks(world& w, std::int32_t m, const math::shift_matrix& f, double from, double to)
-{
-    std::int32_t hit = -1;
-    double best = to, hit_time = 0;
-    math::mat4 mover = math::wrapped(f);
-    for (const world::near_body& n : w.bodies_near) {
-        auto s = first_contact(contact_rows(n.inverse, mover), w.r.rock_radius(), from, best);
-        if (!s) continue;
-        double tau = body_time(math::inverse(n.frame) * f, *s);
-        if (tau >= w.objects[n.index].life_end) continue;
-        hit = n.index, best = *s, hit_time = tau;
-    }
-    if (hit < 0) return;
-    w.events.push_back({event::type::missile_hit, m, hit, best, hit_time});
-    w.objects[m].life_end = best;
-    w.objects[hit].life_end = hit_time;
-}
-
-// Flies every missile up to where it crosses the ship's new present slice `f1`, testing the
-// whole stretch of its worldline flown in this tick.
-void advance_missiles(world& w, const math::shift_matrix& f1)
-{
-    std::size_t kept = 0;
-    for (std::int32_t k : w.flying) {
-        object& o = w.objects[k];
-        const math::shift_matrix* tile = near_frame(w, o.where.tile);
-        if (tile) {  // else out of the simulated neighbourhood: it waits until the ship is near
-            math::shift_matrix a = *tile * o.where.at;
-            double target = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), o.life_end);
-            if (target > o.s_at) {
-                missile_against_rocks(w, k, a, o.s_at, target);
-                o.s_at = std::fmin(target, o.life_end);
-            }
-        }
-        if (o.s_at < o.life_end) w.flying[kept++] = k;
-    }
-    w.flying.resize(kept);
-}
-
-void apply_thrust(world& w, const thrust& t)
-{
-    if (t.strength <= 0 || w.fuel <= 0 || w.game_over) return;
+    if (t.strength <= 0 || w.fuel <= 0 || w.game_over) return false;
     double dv = std::fmin(w.r.tick_time() * w.r.accel * t.strength, w.fuel);
     w.heading = t.angle;
     w.fuel -= dv;
     w.ship.at = w.ship.at * math::lift(spin_to(t.angle) * math::boost(0, 2, dv) * spin_to(-t.angle));
+    emit_exhaust(w, dv);
+    return true;
 }
 
 void check_game_over(world& w)
 {
     if (w.game_over) return;
-    if (w.hp <= 0) w.reason = "crashed into an asteroid";
+    if (w.hp <= 0) w.reason = w.last_crash.empty() ? "crashed into an asteroid" : w.last_crash;
     else if (w.oxygen <= 0) w.reason = "suffocated";
     else return;
     if (w.fuel <= 0) w.reason += " while out of fuel";
@@ -125,6 +48,13 @@ void count_live_near(world& w)
 {
     w.live_near = static_cast<std::int64_t>(w.flying.size());
     for (const world::near_body& n : w.bodies_near) w.live_near += w.objects[n.index].life_end == forever;
+}
+
+// The ship's clock for one tick: R^dt_34, or M^dt with auto-rotate (the frame then turns with
+// the spacetime, so the map stops spinning on screen).
+math::shift_matrix clock_step(const world& w, double dt)
+{
+    return w.r.auto_rotate ? math::time_shift(dt) : math::ship_clock(dt);
 }
 
 }  // namespace
@@ -150,6 +80,12 @@ rules rules::from(const shell::settings& s)
     r.tick_rate = s.integer("game.tick_rate");
     r.gen_per_tick = s.integer("ads.gen_per_tick");
     r.auto_rotate = s.flag("ads.auto_rotate");
+    r.crash_rapidity = s.real("particles.crash_rapidity");
+    r.crash_count = s.real("particles.crash_count");
+    r.crash_life = s.real("particles.crash_life");
+    r.fuel_rapidity = s.real("particles.fuel_rapidity");
+    r.fuel_count = s.real("particles.fuel_count");
+    r.fuel_life = s.real("particles.fuel_life");
     return r;
 }
 
@@ -182,6 +118,9 @@ void reset(world& w, const rules& r, std::uint64_t seed)
     w.hp = r.max_hp, w.ammo = r.max_ammo, w.fuel = r.max_fuel, w.oxygen = r.max_oxygen;
     w.invincible_until = r.invincibility;  // the reference's start-of-game invincibility
     refresh_near(w);
+    for (std::size_t i = 0; i < w.near.size() && w.near[i].steps <= 1; ++i) generate_tile(w, w.near[i].tile);
+    refresh_near(w);  // the start tile and its neighbours are there from the first tick
+    record_ship(w);
     count_live_near(w);
 }
 
@@ -189,7 +128,8 @@ std::int32_t add_object(world& w, const object& o)
 {
     auto index = static_cast<std::int32_t>(w.objects.size());
     w.objects.push_back(o);
-    if (o.what == kind::rock) w.at_tile[o.where.tile].push_back(index);
+    bool homed = o.what == kind::rock || o.what == kind::turret || o.what == kind::resource;
+    if (homed) w.at_tile[o.where.tile].push_back(index);
     shell::state_hash h;
     h.add(w.made_digest);
     h.add(static_cast<std::uint32_t>(o.what));
@@ -199,7 +139,10 @@ std::int32_t add_object(world& w, const object& o)
         for (int j = 0; j < 4; ++j) h.add(o.where.at.T[i][j]);
     h.add(o.where.at.h.half_turns);
     h.add(o.where.at.h.rest);
+    h.add(o.life_start);
     h.add(o.life_end);
+    h.add(static_cast<std::int32_t>(o.slot));
+    h.add(o.expires_above);
     w.made_digest = h.value();
     return index;
 }
@@ -212,6 +155,7 @@ void fire(world& w)
     m.what = kind::missile;
     m.where.tile = w.ship.tile;
     m.where.at = w.ship.at * math::lift(spin_to(w.heading) * math::boost(0, 2, w.r.missile_rapidity));
+    m.life_start = 0;
     m.life_end = std::numbers::pi;  // all geodesics from the firing event refocus there
     w.flying.push_back(add_object(w, m));
 }
@@ -219,22 +163,30 @@ void fire(world& w)
 void step(world& w, const input::tick_command& c)
 {
     double dt = w.r.tick_time();
-    apply_thrust(w, thrust_of(c));
+    if (apply_thrust(w, thrust_of(c))) record_ship(w);
     bool fire_pressed = c.held(input::action::fire) && !w.fire_held;
     w.fire_held = c.held(input::action::fire);
     if (fire_pressed) fire(w);
-    if (!w.game_over) ship_against_rocks(w, w.ship.at, dt);
-    math::shift_matrix f1 = w.ship.at * math::ship_clock(dt);
+    math::shift_matrix f0 = w.ship.at;
+    math::shift_matrix f1 = f0 * clock_step(w, dt);
+    if (!w.game_over) run_turrets(w, f0, f1);
+    if (!w.game_over) ship_contacts(w, f0, f1, dt);
     advance_missiles(w, f1);
     w.ship.at = f1;
+    // R^dt_34 leaves the ship's axes fixed while the map turns by -dt about it (M^t differs from
+    // R^t_34 by R^t_12); the heading turns with the map, as the reference's does. Under
+    // auto-rotate the frame turns with the map and the heading stays.
+    if (!w.r.auto_rotate) w.heading -= dt;
     ++w.ticks;
     tiling::tile_id before = w.ship.tile;
     tiling::reanchor(w.tiles, w.ship);
     if (w.ticks % renormalise_every == 0) math::renormalise(w.ship.at);
     if (w.ship.tile != before) refresh_near(w);
+    generate_some(w);
     w.ship_pt += dt;
     if (!w.game_over) w.oxygen -= dt;
     check_game_over(w);
+    prune_particles(w);
     count_live_near(w);
 }
 

@@ -44,6 +44,10 @@ struct rules {
     std::int64_t tick_rate = 120;
     std::int64_t gen_per_tick = 3;  // tiles whose contents are generated per tick, nearest first
     bool auto_rotate = false;       // the ship's frame advances by M^t instead of R^t_34
+    bool terrain = true;            // walls and gates (no setting: off only for physics tests)
+    // Cosmetic particles (the particles.* view settings; they never change the simulation).
+    double crash_rapidity = 1, crash_count = 8, crash_life = 0.5;
+    double fuel_rapidity = 1, fuel_count = 20, fuel_life = 0.15;
 
     static rules from(const shell::settings& s);
     double tick_time() const { return simspeed / static_cast<double>(tick_rate); }
@@ -171,6 +175,8 @@ struct world {
     std::vector<event> events;
     // Per tile id (grown as the tessellation grows): land, wall, gate, generated yet.
     std::vector<tile_state> tile_info;
+    // Lands already worked out (a pure function of map key and address, kept to save work).
+    std::vector<std::int8_t> land_memo;
     // The objects homed in each generated tile (rocks, turrets, resources), by index.
     std::unordered_map<tiling::tile_id, std::vector<std::int32_t>> at_tile;
 
@@ -188,7 +194,11 @@ struct world {
     };
     std::vector<near_body> bodies_near;
     // The wall and gate tiles among the generated near tiles (indices into `near`).
-    std::vector<std::int32_t> walls_near;
+    struct near_wall {
+        std::int32_t near;   // index into `near`
+        math::mat4 inverse;  // the tile frame's inverse, wrapped
+    };
+    std::vector<near_wall> walls_near;
     std::vector<std::int32_t> flying;  // missiles (the ship's and the turrets') still in flight
     std::int64_t live_near = 0;
 

@@ -1,0 +1,130 @@
+// The closed-form passage of a geodesic through a tile's tube (see collide.h).
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "ads/collide.h"
+#include "math/linear.h"
+#include "tiling/frames.h"
+
+namespace ads {
+namespace {
+
+constexpr double two_pi = 2 * std::numbers::pi;
+constexpr double slack = 1e-12;  // values this close to the boundary count as on it
+constexpr int max_rounds = 256;
+
+// m + c cos 2s + d sin 2s.
+struct wave {
+    double m = 0, c = 0, d = 0;
+    double at(double s) const { return m + c * std::cos(2 * s) + d * std::sin(2 * s); }
+    wave operator-(const wave& o) const { return {m - o.m, c - o.c, d - o.d}; }
+};
+
+// Q(s) = x2^2 + x3^2 of cos s P e3 + sin s P e2, for P = k b (rows 2 and 3 of P are enough).
+wave fibre_wave(const math::mat4& k, const math::mat4& b)
+{
+    double p[2][2];  // p[row - 2][column - 2]
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+            double sum = 0;
+            for (int l = 0; l < 4; ++l) sum += k[i + 2][l] * b[l][j + 2];
+            p[i][j] = sum;
+        }
+    double alpha = p[0][1] * p[0][1] + p[1][1] * p[1][1];  // s = 0: column 3
+    double beta = p[0][0] * p[0][0] + p[1][0] * p[1][0];   // s = pi/2: column 2
+    double gamma = p[0][1] * p[0][0] + p[1][1] * p[1][0];
+    return {(alpha + beta) / 2, (alpha - beta) / 2, gamma};
+}
+
+// The first s' >= s with w(s') >= floor (inside), or infinity.
+double next_inside(const wave& w, double floor, double s)
+{
+    if (w.at(s) >= floor - slack) return s;
+    double a = std::hypot(w.c, w.d);
+    if (w.m + a < floor) return INFINITY;
+    double phi = std::atan2(w.d, w.c);
+    double alpha = std::acos(std::fmin(1.0, (floor - w.m) / a));
+    // Inside: 2s - phi in [-alpha, alpha] (mod 2 pi); s is outside, so the next entry is the
+    // first -alpha + 2 pi n at or after 2s - phi.
+    double u = -alpha + two_pi * std::ceil((2 * s - phi + alpha) / two_pi);
+    return std::fmax(s, (u + phi) / 2);
+}
+
+// The first s' >= s with w(s') < floor (outside), or infinity.
+double next_outside(const wave& w, double floor, double s)
+{
+    if (w.at(s) < floor - slack) return s;
+    double a = std::hypot(w.c, w.d);
+    if (w.m - a >= floor - slack) return INFINITY;
+    double phi = std::atan2(w.d, w.c);
+    double alpha = std::acos(std::fmax(-1.0, (floor - w.m) / a));
+    double u = alpha + two_pi * std::ceil((2 * s - phi - alpha) / two_pi);
+    return std::fmax(s, (u + phi) / 2);
+}
+
+struct tile_geometry {
+    std::array<math::mat4, tiling::sides> to_neighbour;  // C_i^-1
+    double edge_scale;                                   // sqrt(2 cosh D - 2) / 2
+    double circumradius;                                 // slice units
+};
+
+const tile_geometry& geometry()
+{
+    static const tile_geometry g = [] {
+        tile_geometry t;
+        double d = tiling::centre_distance();
+        for (int i = 0; i < tiling::sides; ++i) {
+            math::mat4 c = tiling::turn_steps(2 * i) * tiling::slide(d / 2);
+            t.to_neighbour[i] = math::isometry_inverse(math::ads_signature, c);
+        }
+        t.edge_scale = std::sqrt(2 * std::cosh(d) - 2) / 2;
+        t.circumradius = std::acosh(1 / std::tan(std::numbers::pi / 7) / std::tan(std::numbers::pi / 3)) / 2;
+        return t;
+    }();
+    return g;
+}
+
+}  // namespace
+
+std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double lo, double hi)
+{
+    if (!(lo <= hi)) return std::nullopt;
+    const tile_geometry& g = geometry();
+    wave centre = fibre_wave(math::mat4::identity(), b);
+    double reach = std::cosh(g.circumradius + radius);
+    if (centre.m - std::hypot(centre.c, centre.d) > reach * reach) return std::nullopt;  // never near
+    std::array<wave, tiling::sides> edge;
+    for (int i = 0; i < tiling::sides; ++i) edge[i] = fibre_wave(g.to_neighbour[i], b) - centre;
+    double floor = -std::sinh(2 * radius) * g.edge_scale;
+    double s = lo;
+    for (int round = 0; round < max_rounds && s <= hi; ++round) {
+        double next = s;
+        for (const wave& e : edge) next = std::fmax(next, next_inside(e, floor, s));
+        if (next > hi) return std::nullopt;
+        if (next == s) {
+            double leave = hi;
+            for (const wave& e : edge) leave = std::fmin(leave, next_outside(e, floor, s));
+            return tile_pass{s, std::fmax(s, leave)};
+        }
+        s = next;
+    }
+    return std::nullopt;
+}
+
+std::optional<double> when_tile_time(const math::shift_matrix& a_inverse_f, double when, double lo, double hi)
+{
+    double t_lo = body_time(a_inverse_f, lo);
+    if (t_lo >= when) return lo;
+    if (body_time(a_inverse_f, hi) < when) return std::nullopt;
+    // Bisection on a strictly growing function, to the last bit of s.
+    for (int i = 0; i < 200 && lo < hi; ++i) {
+        double mid = lo + (hi - lo) / 2;
+        if (mid <= lo || mid >= hi) break;
+        if (body_time(a_inverse_f, mid) >= when) hi = mid;
+        else lo = mid;
+    }
+    return hi;
+}
+
+}  // namespace ads

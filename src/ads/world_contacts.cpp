@@ -1,0 +1,286 @@
+// Collisions between worldlines in one tick: the ship against bodies, walls, gates and enemy
+// missiles; pickups; the player's missiles against bodies and walls. Every contact is solved in
+// closed form (collide.h), at its exact proper times, whatever the speed and the tick rate.
+#include <algorithm>
+#include <cmath>
+
+#include "ads/collide.h"
+#include "ads/world_parts.h"
+#include "math/crossing.h"
+
+namespace ads {
+namespace {
+
+constexpr std::uint32_t hull_colour = 0x40C0C0;
+
+double body_radius(const world& w, kind k)
+{
+    switch (k) {
+    case kind::rock: return w.r.rock_radius();
+    case kind::turret: return w.r.turret_radius();
+    case kind::resource: return w.r.resource_radius();
+    default: return 0;
+    }
+}
+
+bool alive_at(const object& o, double tau) { return tau >= o.life_start && tau < o.life_end; }
+
+// The first contact of the disk of radius `radius` about F M^s O (s in [lo, hi]) with the wall
+// of a near tile, while the wall stands there (a gate: while closed). Returns s and the tile time.
+struct wall_contact {
+    double s, tile_time;
+};
+std::optional<wall_contact> against_wall(const world& w, const world::near_wall& nw, const math::shift_matrix& f,
+                                         double radius, double lo, double hi, bool missile)
+{
+    const tiling::placed_tile& p = w.near[nw.near];
+    const tile_state& st = tile_at(w, p.tile);
+    if (missile && !stops_missiles(st.kind)) return std::nullopt;
+    math::mat4 b = nw.inverse * math::wrapped(f);
+    math::shift_matrix rel = math::inverse(p.frame) * f;
+    for (int passes = 0; passes < 8 && lo <= hi; ++passes) {
+        auto pass = first_pass(b, radius, lo, hi);
+        if (!pass) return std::nullopt;
+        double t_enter = body_time(rel, pass->enter);
+        if (st.kind == wall::gate) {
+            double closes = st.gate.next_closed(t_enter);
+            if (auto s = when_tile_time(rel, closes, pass->enter, pass->leave))
+                return wall_contact{*s, body_time(rel, *s)};
+        } else if (wall_present(st, t_enter)) {
+            return wall_contact{pass->enter, t_enter};
+        } else if (st.kind == wall::destructible) {
+            return std::nullopt;  // destroyed before: it is gone for every later event too
+        }
+        if (pass->leave >= hi) return std::nullopt;
+        lo = std::nextafter(pass->leave, hi);
+    }
+    return std::nullopt;
+}
+
+std::string crash_reason(const world& w, const tiling::placed_tile& p)
+{
+    switch (tile_at(w, p.tile).kind) {
+    case wall::gate: return "crashed into a gate";
+    case wall::great_wall: return "hit a Great Wall";
+    default: return "crashed into a wall";
+    }
+}
+
+void crash(world& w, double u, const std::string& why, const math::shift_matrix& f0)
+{
+    w.invincible_until = w.ship_pt + u + w.r.invincibility;
+    w.hp -= 1;
+    w.last_crash = why;
+    emit_debris(w, w.ship.tile, f0 * math::time_shift(u), hull_colour, 2 * w.r.crash_count);
+}
+
+// What the ship meets first in [lo, dt]: a body, a wall or an enemy missile.
+struct ship_hit {
+    double u = forever;
+    enum { none, body, tile, missile } what = none;
+    std::int32_t index = -1;  // object, or index into walls_near
+    double other_time = 0;    // body or missile proper time, or tile time
+};
+
+// What the ship already crashed into in this tick (with no invincibility, each thing it is
+// inside costs one hull point per tick, as each frame inside did in the reference).
+struct crashed {
+    std::vector<std::int32_t> bodies, tiles;
+    static bool has(const std::vector<std::int32_t>& v, std::int32_t i) { return std::find(v.begin(), v.end(), i) != v.end(); }
+};
+
+void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4& mover, double lo, const crashed& done,
+                  ship_hit& best)
+{
+    for (const world::near_body& n : w.bodies_near) {
+        const object& o = w.objects[n.index];
+        if (o.what == kind::resource || o.life_end != forever || crashed::has(done.bodies, n.index)) continue;
+        double hi = std::fmin(best.u, w.r.tick_time());
+        auto u = first_contact(contact_rows(n.inverse, mover), body_radius(w, o.what) + w.r.ship_radius(), lo, hi);
+        if (!u) continue;
+        double tau = body_time(math::inverse(n.frame) * f0, *u);
+        if (!alive_at(o, tau)) continue;
+        best = {*u, ship_hit::body, n.index, tau};
+    }
+}
+
+void nearest_wall(const world& w, const math::shift_matrix& f0, double lo, const crashed& done, ship_hit& best)
+{
+    for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
+        if (crashed::has(done.tiles, static_cast<std::int32_t>(i))) continue;
+        double hi = std::fmin(best.u, w.r.tick_time());
+        auto c = against_wall(w, w.walls_near[i], f0, w.r.ship_radius(), lo, hi, false);
+        if (c && c->s < best.u) best = {c->s, ship_hit::tile, static_cast<std::int32_t>(i), c->tile_time};
+    }
+}
+
+// An enemy missile's stretch up to the ship's new slice against the ship's tube in this tick:
+// the disk of the ship at its proper time u lies in its present slice f0 M^u S, so the tube's
+// time at a contact is the ship's proper time u.
+void nearest_missile(const world& w, const math::shift_matrix& f0, const math::shift_matrix& f1, double lo,
+                     ship_hit& best)
+{
+    math::mat4 ship_inverse = math::wrapped(math::inverse(f0));
+    for (std::int32_t k : w.flying) {
+        const object& m = w.objects[k];
+        if (m.what != kind::turret_missile) continue;
+        const math::shift_matrix* tile = near_frame(w, m.where.tile);
+        if (!tile) continue;
+        math::shift_matrix a = *tile * m.where.at;
+        double to = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), m.life_end);
+        auto s = first_contact(contact_rows(ship_inverse, math::wrapped(a)), w.r.ship_radius() + w.r.missile_radius(),
+                               m.s_at, to);
+        if (!s) continue;
+        double u = std::clamp(body_time(math::inverse(f0) * a, *s), 0.0, w.r.tick_time());
+        if (u < lo || u >= best.u) continue;
+        best = {u, ship_hit::missile, k, *s};
+    }
+}
+
+void pickups(world& w, const math::shift_matrix& f0, const math::mat4& mover, double dt)
+{
+    for (const world::near_body& n : w.bodies_near) {
+        object& o = w.objects[n.index];
+        if (o.what != kind::resource || o.life_end != forever) continue;
+        auto u = first_contact(contact_rows(n.inverse, mover), w.r.resource_radius() + w.r.ship_radius(), 0, dt);
+        if (!u) continue;
+        double tau = body_time(math::inverse(n.frame) * f0, *u);
+        if (!alive_at(o, tau)) continue;
+        gain(w, current_content(o, w.treasure));
+        o.life_end = tau;
+        w.events.push_back({event::type::pickup, -1, n.index, w.ship_pt + *u, tau});
+    }
+}
+
+// A destroyed rock's content goes on along the rock's geodesic from the event, as a resource.
+void release(world& w, const object& rock, double tau)
+{
+    content c = current_content(rock, w.treasure);
+    if (c == content::none) return;
+    object r;
+    r.what = kind::resource;
+    r.holds = c;
+    r.where = {rock.where.tile, rock.where.at * math::time_shift(tau)};
+    r.life_start = 0;
+    r.slot = rock.slot;
+    r.expires_above = rock.expires_above;
+    std::int32_t index = add_object(w, r);
+    if (const math::shift_matrix* tile = near_frame(w, r.where.tile)) {
+        math::shift_matrix f = *tile * r.where.at;
+        w.bodies_near.push_back({index, f, math::isometry_inverse(math::ads_signature, math::wrapped(f))});
+    }
+}
+
+std::uint32_t debris_colour(const object& o) { return o.what == kind::turret ? 0xC0C060 : 0x703800; }
+
+// The earliest thing the player's missile path F M^s O (s in [from, to]) runs into.
+void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, double from, double to)
+{
+    std::int32_t hit = -1, wall_hit = -1;
+    double best = to, hit_time = 0;
+    math::mat4 mover = math::wrapped(f);
+    for (const world::near_body& n : w.bodies_near) {
+        const object& o = w.objects[n.index];
+        if (o.what == kind::resource) continue;
+        auto s = first_contact(contact_rows(n.inverse, mover), body_radius(w, o.what), from, best);
+        if (!s) continue;
+        double tau = body_time(math::inverse(n.frame) * f, *s);
+        if (!alive_at(o, tau)) continue;
+        hit = n.index, wall_hit = -1, best = *s, hit_time = tau;
+    }
+    for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
+        auto c = against_wall(w, w.walls_near[i], f, 0, from, best, true);
+        if (!c || c->s >= best) continue;
+        hit = -1, wall_hit = static_cast<std::int32_t>(i), best = c->s, hit_time = c->tile_time;
+    }
+    if (hit >= 0) {
+        object& o = w.objects[hit];
+        w.events.push_back({event::type::missile_hit, m, hit, best, hit_time});
+        w.objects[m].life_end = best;
+        o.life_end = hit_time;
+        if (o.what == kind::rock) release(w, o, hit_time);
+        emit_debris(w, o.where.tile, o.where.at * math::time_shift(hit_time), debris_colour(o), 2 * w.r.crash_count);
+    } else if (wall_hit >= 0) {
+        const tiling::placed_tile& p = w.near[w.walls_near[wall_hit].near];
+        tile_state& st = w.tile_info[p.tile];
+        w.events.push_back({event::type::wall_hit, m, p.tile, best, hit_time});
+        w.objects[m].life_end = best;
+        if (st.kind == wall::destructible) st.destroyed_at = std::fmin(st.destroyed_at, hit_time);
+        emit_debris(w, w.ship.tile, f * math::time_shift(best), 0x301800, w.r.crash_count);
+    }
+}
+
+}  // namespace
+
+void gain(world& w, content c)
+{
+    auto add = [](double& v, double tank, double max) { v = max != 0 ? std::fmin(v + tank, max) : v + tank; };
+    switch (c) {
+    case content::none: break;
+    case content::hull: add(w.hp, w.r.tank_hp, w.r.max_hp); break;
+    case content::ammo: add(w.ammo, w.r.tank_ammo, w.r.max_ammo); break;
+    case content::fuel: add(w.fuel, w.r.tank_fuel, w.r.max_fuel); break;
+    case content::oxygen: add(w.oxygen, w.r.tank_oxygen, w.r.max_oxygen); break;
+    case content::platinum: w.treasure[0] += 1; break;
+    case content::plasteel: w.treasure[1] += 1; break;
+    case content::uranium: w.treasure[2] += 1; break;
+    }
+}
+
+void ship_contacts(world& w, const math::shift_matrix& f0, const math::shift_matrix& f1, double dt)
+{
+    math::mat4 mover = math::wrapped(f0);
+    pickups(w, f0, mover, dt);
+    crashed done;
+    for (int round = 0; round < 16; ++round) {
+        double lo = std::fmax(0.0, w.invincible_until - w.ship_pt);
+        if (lo > dt) return;
+        ship_hit best;
+        nearest_body(w, f0, mover, lo, done, best);
+        nearest_wall(w, f0, lo, done, best);
+        nearest_missile(w, f0, f1, lo, best);
+        switch (best.what) {
+        case ship_hit::none: return;
+        case ship_hit::body: {
+            const object& o = w.objects[best.index];
+            w.events.push_back({event::type::ship_crash, -1, best.index, w.ship_pt + best.u, best.other_time});
+            crash(w, best.u, o.what == kind::turret ? "crashed into a turret" : "crashed into an asteroid", f0);
+            done.bodies.push_back(best.index);
+            break;
+        }
+        case ship_hit::tile: {
+            const tiling::placed_tile& p = w.near[w.walls_near[best.index].near];
+            w.events.push_back({event::type::wall_crash, -1, p.tile, w.ship_pt + best.u, best.other_time});
+            crash(w, best.u, crash_reason(w, p), f0);
+            done.tiles.push_back(best.index);
+            break;
+        }
+        case ship_hit::missile:
+            w.events.push_back({event::type::ship_hit, -1, best.index, w.ship_pt + best.u, best.other_time});
+            w.objects[best.index].life_end = best.other_time;
+            crash(w, best.u, "hit by a missile", f0);
+            break;
+        }
+    }
+}
+
+void advance_missiles(world& w, const math::shift_matrix& f1)
+{
+    std::size_t kept = 0;
+    for (std::int32_t k : w.flying) {
+        object& o = w.objects[k];
+        const math::shift_matrix* tile = near_frame(w, o.where.tile);
+        if (tile) {  // else out of the simulated neighbourhood: it waits until the ship is near
+            math::shift_matrix a = *tile * o.where.at;
+            double target = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), o.life_end);
+            if (target > o.s_at) {
+                if (o.what == kind::missile && !w.game_over) missile_flight(w, k, a, o.s_at, target);
+                o.s_at = std::fmin(target, o.life_end);
+            }
+        }
+        if (o.s_at < o.life_end) w.flying[kept++] = k;
+    }
+    w.flying.resize(kept);
+}
+
+}  // namespace ads
