@@ -18,6 +18,10 @@ constexpr int max_rounds = 256;
 struct wave {
     double m = 0, c = 0, d = 0;
     double at(double s) const { return m + c * std::cos(2 * s) + d * std::sin(2 * s); }
+    double slope(double s) const { return 2 * (d * std::cos(2 * s) - c * std::sin(2 * s)); }
+    // On the boundary (within the slack) and going out: counts as outside, so that a query
+    // starting where a pass ended does not find the same pass again.
+    bool leaving(double s, double floor) const { return std::fabs(at(s) - floor) <= slack && slope(s) < 0; }
     wave operator-(const wave& o) const { return {m - o.m, c - o.c, d - o.d}; }
 };
 
@@ -40,7 +44,7 @@ wave fibre_wave(const math::mat4& k, const math::mat4& b)
 // The first s' >= s with w(s') >= floor (inside), or infinity.
 double next_inside(const wave& w, double floor, double s)
 {
-    if (w.at(s) >= floor - slack) return s;
+    if (w.at(s) >= floor - slack && !w.leaving(s, floor)) return s;
     double a = std::hypot(w.c, w.d);
     if (w.m + a < floor) return INFINITY;
     double phi = std::atan2(w.d, w.c);
@@ -48,13 +52,14 @@ double next_inside(const wave& w, double floor, double s)
     // Inside: 2s - phi in [-alpha, alpha] (mod 2 pi); s is outside, so the next entry is the
     // first -alpha + 2 pi n at or after 2s - phi.
     double u = -alpha + two_pi * std::ceil((2 * s - phi + alpha) / two_pi);
+    if (w.leaving(s, floor) && (u + phi) / 2 <= s) u += two_pi;  // not the entry just behind
     return std::fmax(s, (u + phi) / 2);
 }
 
 // The first s' >= s with w(s') < floor (outside), or infinity.
 double next_outside(const wave& w, double floor, double s)
 {
-    if (w.at(s) < floor - slack) return s;
+    if (w.at(s) < floor - slack || w.leaving(s, floor)) return s;
     double a = std::hypot(w.c, w.d);
     if (w.m - a >= floor - slack) return INFINITY;
     double phi = std::atan2(w.d, w.c);

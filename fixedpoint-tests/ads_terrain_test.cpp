@@ -1,0 +1,290 @@
+// AdS terrain: tile tubes against an independent H^2 oracle, gates by their tile's clock,
+// destructible walls, lands and walls from the seed, the generation budget.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "ads/collide.h"
+#include "ads/generate.h"
+#include "ads_support.h"
+#include "math/crossing.h"
+
+namespace {
+
+using input::action;
+constexpr double pi = std::numbers::pi;
+
+// The oracle: the fibre of x (its point of S, then the H^2 point at twice the distance), and
+// its signed H^2 distance from each edge line of the heptagon, by plain hyperboloid geometry.
+bool inside_oracle(const math::vec4& x, double radius)
+{
+    math::vec4 y = math::canonical(x).y;
+    double r = std::acosh(std::fmax(1.0, y[3])), u = std::atan2(y[1], y[0]);
+    double p[3] = {std::sinh(2 * r) * std::cos(u), std::sinh(2 * r) * std::sin(u), std::cosh(2 * r)};
+    double d = tiling::centre_distance();
+    for (int i = 0; i < 7; ++i) {
+        double th = 2 * pi * i / 7;
+        double c[3] = {std::sinh(d) * std::cos(th), std::sinh(d) * std::sin(th), std::cosh(d)};
+        double cosh_pc = p[2] * c[2] - p[0] * c[0] - p[1] * c[1], cosh_po = p[2];
+        double norm = std::sqrt(2 * std::cosh(d) - 2);
+        double sigma = std::asinh((cosh_pc - cosh_po) / norm);
+        if (sigma < -2 * radius) return false;
+    }
+    return true;
+}
+
+math::vec4 at(const math::mat4& b, double s) { return std::cos(s) * b.column(3) + std::sin(s) * b.column(2); }
+
+std::optional<double> scanned_entry(const math::mat4& b, double radius, double lo, double hi)
+{
+    if (inside_oracle(at(b, lo), radius)) return lo;
+    const double step = 2e-4;
+    for (double s = lo; s < hi; s += step) {
+        double e = std::fmin(hi, s + step);
+        if (!inside_oracle(at(b, e), radius)) continue;
+        double a = s;
+        for (int i = 0; i < 60; ++i) {
+            double m = (a + e) / 2;
+            (inside_oracle(at(b, m), radius) ? e : a) = m;
+        }
+        return e;
+    }
+    return std::nullopt;
+}
+
+// The first tile other than the origin tile that the worldline f M^s O (f relative to the
+// origin tile) enters: the map turns under a moving thing, so this is not simply the tile in
+// the direction it was launched.
+tiling::tile_id first_tile_on_path(ads::world& w, const math::shift_matrix& f)
+{
+    for (double s = 0; s < 3; s += 1e-3) {
+        tiling::anchored a = tiling::locate(w.tiles, f * math::time_shift(s));
+        if (a.tile != tiling::origin_tile) return a.tile;
+    }
+    return tiling::origin_tile;
+}
+
+TEST(AdsTerrain, TilePassAgreesWithAnH2OracleAtAnySpeed)
+{
+    std::mt19937_64 g(3);
+    std::uniform_real_distribution<double> angle(0, 2 * pi), dist(0, 1.2), rap(0, 5);
+    int entered = 0, missed = 0;
+    for (int i = 0; i < 400; ++i) {
+        math::mat4 b = math::wrapped(math::lift(math::left_translation(ads_test::slice_point(dist(g), angle(g)))) *
+                                     math::time_shift(angle(g)) * math::lift(ads::spin_to(angle(g))) *
+                                     math::lift(math::boost(0, 2, rap(g))));
+        double radius = i % 2 ? 0.07 : 0;
+        auto fast = ads::first_pass(b, radius, 0, 1.5);
+        auto slow = scanned_entry(b, radius, 0, 1.5);
+        if (fast && !slow) {  // a pass shorter than the scan's step: check it is real
+            EXPECT_TRUE(inside_oracle(at(b, (fast->enter + fast->leave) / 2), radius + 1e-9)) << i;
+            continue;
+        }
+        ASSERT_EQ(fast.has_value(), slow.has_value()) << i;
+        if (!fast) {
+            ++missed;
+            continue;
+        }
+        ++entered;
+        EXPECT_NEAR(fast->enter, *slow, 1e-9) << i;
+        EXPECT_GE(fast->leave, fast->enter);
+        for (double m = fast->enter + 1e-6; m < fast->leave - 1e-6; m += 1e-3)
+            ASSERT_TRUE(inside_oracle(at(b, m), radius + 1e-9)) << i << " " << fast->enter << " " << m << " " << fast->leave;
+        if (fast->leave < 1.5) {
+            EXPECT_TRUE(inside_oracle(at(b, (fast->enter + fast->leave) / 2), radius + 1e-9)) << i;
+            EXPECT_FALSE(inside_oracle(at(b, fast->leave + 1e-7), radius)) << i;
+        }
+    }
+    EXPECT_GT(entered, 50);
+    EXPECT_GT(missed, 50);
+}
+
+// The ship at rest in the origin tile, made a gate that closes at tile time 0.5 (its clock is
+// the ship's: a ship at rest at the centre keeps the tile's time). It crashes exactly then,
+// whatever the tick rate, and again when its invincibility has ended and the gate is closed.
+TEST(AdsTerrain, AGateClosesExactlyWhenItsClockSays)
+{
+    for (const char* rate : {"30", "120", "1000"}) {
+        ads::world w;
+        ads_test::start(w, {{"ads.invincibility", "0.25"}, {"game.tick_rate", rate}, {"ads.max_hp", "100"}});
+        w.invincible_until = 0;
+        w.tile_info[tiling::origin_tile].kind = ads::wall::gate;
+        w.tile_info[tiling::origin_tile].gate.phase = 0.5;
+        ads::refresh_near(w);
+        while (w.ship_pt < 5.0) ads::step(w, {});
+        ASSERT_GE(w.events.size(), 5u) << rate;
+        // closed in [0.5, 1.5) and [4.5, 5.5): crashes at 0.5, 0.75, 1.0, 1.25, then 4.5
+        const double expected[] = {0.5, 0.75, 1.0, 1.25, 4.5};
+        for (int i = 0; i < 5; ++i) {
+            EXPECT_EQ(w.events[i].what, ads::event::type::wall_crash);
+            EXPECT_NEAR(w.events[i].time_a, expected[i], 1e-9) << rate << " " << i;
+            EXPECT_NEAR(w.events[i].time_b, expected[i], 1e-9) << rate << " " << i;
+            EXPECT_TRUE(w.tile_info[0].gate.closed_at(w.events[i].time_b + 1e-12));
+        }
+        EXPECT_EQ(w.last_crash, "crashed into a gate");
+    }
+}
+
+// A ship coasting at rapidity 2 through a gate tile next to the start: it crashes on entering
+// when the gate is closed then, at the closing time when it closes during the passage, and not
+// at all when the gate stays open while it is inside. The entry comes from the H^2 oracle.
+TEST(AdsTerrain, AShipCrossingAGateCrashesOnlyWhileItIsClosed)
+{
+    int entering = 0, closing = 0, through = 0;
+    for (int k = 0; k < 24; ++k) {
+        double phase = k * 4.0 / 24;
+        ads::world w;
+        ads_test::start(w, {{"ads.invincibility", "0"}, {"game.creature_scale", "0.5"}, {"ads.max_hp", "100"},
+                            {"ads.accel", "30"}, {"ads.simspeed", "2tau"}, {"ads.max_fuel", "2"}, {"game.tick_rate", "30"}});
+        // The first tick spends the tank: the ship's worldline is then F M^u O from the start.
+        math::shift_matrix f = math::lift(math::boost(0, 2, 2));
+        double start_pt = 0;
+        tiling::tile_id gate = first_tile_on_path(w, f);
+        ASSERT_NE(gate, tiling::origin_tile);
+        w.tile_info[gate].kind = ads::wall::gate;
+        w.tile_info[gate].gate.phase = phase;
+        ads::refresh_near(w);
+        ads::step(w, ads_test::command({action::thrust_right}));
+        math::shift_matrix rel = math::inverse(tiling::frame_from_origin(w.tiles, gate)) * f;
+        math::mat4 b = math::wrapped(rel);
+        auto enter = scanned_entry(b, w.r.ship_radius(), 0, 2);
+        ASSERT_TRUE(enter);
+        double leave = *enter;
+        while (inside_oracle(at(b, leave), w.r.ship_radius()) && leave < 3) leave += 1e-4;
+        while (w.ship_pt < start_pt + 2.5 && w.events.empty()) ads::step(w, {});
+        double t_in = ads::body_time(rel, *enter), t_out = ads::body_time(rel, leave);
+        const ads::gate_clock& clock = w.tile_info[gate].gate;
+        if (clock.closed_at(t_in)) {
+            ASSERT_FALSE(w.events.empty()) << k;
+            EXPECT_NEAR(w.events[0].time_a - start_pt, *enter, 1e-9) << k;
+            ++entering;
+        } else if (clock.next_closed(t_in) < t_out - 1e-3) {
+            ASSERT_FALSE(w.events.empty()) << k;
+            EXPECT_NEAR(w.events[0].time_b, clock.next_closed(t_in), 1e-9) << k;
+            ++closing;
+        } else if (clock.next_closed(t_in) > t_out + 1e-3) {
+            EXPECT_TRUE(w.events.empty()) << k;
+            ++through;
+        }
+    }
+    EXPECT_GT(entering, 0);
+    EXPECT_GT(closing, 0);
+    EXPECT_GT(through, 0);
+}
+
+// A missile stops in a destructible wall and destroys it from that event on (in the tile's
+// time): a second missile fired later along the same line passes, and so does the ship. A solid
+// wall stops every missile.
+TEST(AdsTerrain, DestructibleWallsAreDestroyedFromTheHitOn)
+{
+    for (ads::wall kind : {ads::wall::destructible, ads::wall::solid}) {
+        ads::world w;
+        ads_test::start(w, {{"ads.invincibility", "0"}});
+        math::shift_matrix launch = math::lift(ads::spin_to(0.3) * math::boost(0, 2, 3));
+        tiling::tile_id target = first_tile_on_path(w, launch);
+        w.tile_info[target].kind = kind;
+        ads::refresh_near(w);
+        w.heading = 0.3;
+        ads::step(w, ads_test::command({action::fire}));
+        for (int t = 0; t < 200; ++t) ads::step(w, {});
+        ASSERT_EQ(w.events.size(), 1u);
+        const ads::event& e = w.events[0];
+        EXPECT_EQ(e.what, ads::event::type::wall_hit);
+        EXPECT_EQ(e.b, target);
+        // the stop is where the missile's path enters the tile (the oracle, radius 0)
+        math::mat4 b = math::wrapped(math::inverse(tiling::frame_from_origin(w.tiles, target)) * launch);
+        auto entry = scanned_entry(b, 0, 0, 1);
+        ASSERT_TRUE(entry);
+        EXPECT_NEAR(e.time_a, *entry, 1e-9);
+        EXPECT_EQ(w.objects[0].life_end, e.time_a);
+        if (kind == ads::wall::destructible) {
+            EXPECT_EQ(w.tile_info[target].destroyed_at, e.time_b);
+            EXPECT_FALSE(ads::wall_stands(w, target, e.time_b));
+            EXPECT_TRUE(ads::wall_stands(w, target, e.time_b - 1e-9));
+        }
+        // the ship is at the origin again at proper time pi: a second missile there, the same way
+        while (w.ship_pt < pi - 1e-9) ads::step(w, {});
+        ASSERT_EQ(w.ship.tile, tiling::origin_tile);
+        w.ship.at = math::time_shift(w.ship_pt);  // the same event, turned back to the map's axes
+        w.heading = 0.3;
+        ads::step(w, ads_test::command({action::fire}));
+        for (int t = 0; t < 200; ++t) ads::step(w, {});
+        EXPECT_EQ(w.events.size(), kind == ads::wall::destructible ? 1u : 2u);
+    }
+}
+
+// Lands and walls as a player meets them: around the start, Space Roads and no wall; Great
+// Walls on every border of two other lands (one tile thick, on one side); wall clusters only in
+// the Asteroid Field; gates on about half of the Gate Zone.
+TEST(AdsTerrain, LandsAndWallsFollowTheReference)
+{
+    ads::world w;
+    ads_test::start(w, {}, 9, false);
+    auto tiles = tiling::tiles_around(w.tiles, tiling::origin_tile, 7);
+    int gate_zone = 0, gates = 0, field = 0, field_walls = 0, great = 0, other_walls = 0;
+    for (const tiling::placed_tile& p : tiles) {
+        ads::generate_tile(w, p.tile);
+        const ads::tile_state& s = ads::tile_at(w, p.tile);
+        if (p.steps <= 1) {
+            EXPECT_EQ(s.kind, ads::wall::none);
+        }
+        if (p.steps <= 2) {
+            EXPECT_EQ(s.where, ads::land::space_roads);
+        }
+        if (s.where == ads::land::gate_zone && s.kind != ads::wall::great_wall) ++gate_zone, gates += s.kind == ads::wall::gate;
+        if (s.where == ads::land::asteroid_field && s.kind != ads::wall::great_wall)
+            ++field, field_walls += s.kind == ads::wall::solid || s.kind == ads::wall::destructible;
+        if (s.kind == ads::wall::great_wall) ++great;
+        if ((s.kind == ads::wall::solid || s.kind == ads::wall::destructible) && s.where != ads::land::asteroid_field)
+            ++other_walls;
+    }
+    for (const tiling::placed_tile& p : tiles) {
+        if (p.steps >= 7) continue;
+        const ads::tile_state& s = ads::tile_at(w, p.tile);
+        for (int e = 0; e < 7; ++e) {
+            const ads::tile_state& n = ads::tile_at(w, w.tiles.neighbour(p.tile, e));
+            bool border = s.where != n.where && s.where != ads::land::space_roads && n.where != ads::land::space_roads;
+            if (border) {
+                EXPECT_TRUE(s.kind == ads::wall::great_wall || n.kind == ads::wall::great_wall);
+            }
+        }
+    }
+    EXPECT_GT(gate_zone, 30);
+    EXPECT_NEAR(static_cast<double>(gates) / gate_zone, 0.5, 0.15);
+    EXPECT_GT(field, 30);
+    EXPECT_GT(field_walls, 0);
+    EXPECT_GT(great, 0);
+    EXPECT_EQ(other_walls, 0);
+}
+
+// A fast ship: each tick fills at most ads.gen_per_tick tiles, and never one farther than a
+// near tile left empty.
+TEST(AdsTerrain, GenerationIsBudgetedNearestFirst)
+{
+    ads::world w;
+    ads_test::start(w, {{"ads.gen_per_tick", "2"}, {"ads.accel", "30"}}, 4, false);
+    int most = 0;
+    for (int t = 0; t < 600; ++t) {
+        std::size_t before = 0;
+        for (const ads::tile_state& s : w.tile_info) before += s.generated;
+        ads::step(w, ads_test::command({action::thrust_up}));
+        std::size_t after = 0;
+        for (const ads::tile_state& s : w.tile_info) after += s.generated;
+        most = std::max(most, static_cast<int>(after - before));
+        ASSERT_LE(after - before, 2u) << t;
+        int nearest_empty = 99, farthest_full = 0;
+        for (const tiling::placed_tile& p : w.near) {
+            if (ads::tile_at(w, p.tile).generated) farthest_full = std::max(farthest_full, p.steps);
+            else nearest_empty = std::min(nearest_empty, p.steps);
+        }
+        if (nearest_empty < 99 && t > 0) {
+            EXPECT_LE(nearest_empty, farthest_full + 1) << t;
+        }
+    }
+    EXPECT_EQ(most, 2);
+    EXPECT_GT(w.tiles.distance(w.ship.tile), 3);
+}
+
+}  // namespace
