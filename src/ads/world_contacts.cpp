@@ -130,7 +130,7 @@ void nearest_missile(const world& w, const math::shift_matrix& f0, const math::s
         double to = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), m.life_end);
         auto s = first_contact(contact_rows(ship_inverse, math::wrapped(a)), w.r.ship_radius() + w.r.missile_radius(),
                                m.s_at, to);
-        if (!s) continue;
+        if (!s || *s >= m.life_end) continue;
         double u = std::clamp(body_time(math::inverse(f0) * a, *s), 0.0, w.r.tick_time());
         if (u < lo || u >= best.u) continue;
         best = {u, ship_hit::missile, k, *s};
