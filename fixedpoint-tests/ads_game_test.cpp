@@ -2,6 +2,7 @@
 // simulation, and frames that show the map.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <set>
 #include <vector>
@@ -86,6 +87,38 @@ TEST(AdsGame, TheSameCollisionsWhateverTheDrawRateAndView)
         EXPECT_EQ(drawn.hashes, never.hashes) << every;
         expect_same_events(drawn, never);
     }
+}
+
+// Ten minutes of play at 60 ticks per second (36000 ticks) from a seed and a script that
+// thrusts, turns and fires: the same hashes all along, twice; the game really went places.
+TEST(AdsGame, ATenMinuteHeadlessGameIsBitIdenticalTwice)
+{
+    auto once = [](std::vector<std::uint64_t>& hashes) {
+        ads::game g;
+        g.reset(ads_test::game_settings({{"game.tick_rate", "60"}}), 2026);
+        for (int t = 0; t < 36000; ++t) {
+            input::tick_command c;
+            int phase = (t / 90) % 8;
+            if (phase < 2) c.buttons |= input::bit(phase == 0 ? action::thrust_up : action::thrust_left);
+            if (phase == 4) c.stick_x = 20000, c.stick_y = -12000;
+            if (t % 40 < 2) c.buttons |= input::bit(action::fire);
+            g.step(c);
+            if (t % 600 == 0) hashes.push_back(g.state_hash());
+        }
+        hashes.push_back(g.state_hash());
+        const ads::world& w = g.state();
+        std::printf("10 minutes: %zu events, %lld tiles filled, %zu objects, ship at tile distance %d, %s\n",
+                    w.events.size(), static_cast<long long>(w.tiles_filled), w.objects.size(),
+                    w.tiles.distance(w.ship.tile), w.game_over ? w.reason.c_str() : "still playing");
+        return std::pair{w.events.size(), w.tiles_filled};
+    };
+    std::vector<std::uint64_t> a, b;
+    auto ra = once(a);
+    auto rb = once(b);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(ra, rb);
+    EXPECT_GT(ra.first, 5u);
+    EXPECT_GT(ra.second, 200);
 }
 
 TEST(AdsGame, TraceRecordReportsTheShip)

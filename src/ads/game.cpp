@@ -49,6 +49,7 @@ std::uint64_t game::state_hash() const
     h.add(w.fire_held);
     h.add(w.game_over);
     h.add(std::string_view(w.reason));
+    h.add(std::string_view(w.last_crash));
     h.add(static_cast<std::uint64_t>(w.objects.size()));
     h.add(w.made_digest);
     for (const event& e : w.events) {
@@ -71,8 +72,23 @@ void game::trace(shell::trace_record& r) const
     r.objects = w.live_near;
     r.game_over = w.game_over;
     r.reason = w.reason;
-    r.extra = {{"hits", 0}, {"crashes", 0}};
-    for (const event& e : w.events) r.extra[e.what == event::type::missile_hit ? 0 : 1].second += 1;
+    // hits: rocks and turrets destroyed; crashes: hull points lost; collected: pickups;
+    // walls_hit: missiles stopped by walls; tiles: tiles filled so far.
+    double hits = 0, turrets_hit = 0, crashes = 0, collected = 0, walls_hit = 0, tiles = 0;
+    for (const event& e : w.events) switch (e.what) {
+        case event::type::missile_hit:
+            hits += 1;
+            turrets_hit += w.objects[e.b].what == kind::turret;
+            break;
+        case event::type::ship_crash:
+        case event::type::ship_hit:
+        case event::type::wall_crash: crashes += 1; break;
+        case event::type::pickup: collected += 1; break;
+        case event::type::wall_hit: walls_hit += 1; break;
+        }
+    tiles = static_cast<double>(w.tiles_filled);
+    r.extra = {{"hits", hits},           {"turrets_hit", turrets_hit}, {"crashes", crashes},
+               {"collected", collected}, {"walls_hit", walls_hit},     {"tiles", tiles}};
 }
 
 void game::draw(render::painter& p) const { draw_world(p, world_, view_); }

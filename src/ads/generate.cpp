@@ -134,6 +134,7 @@ void generate_tile(world& w, tiling::tile_id t)
     s.kind = w.r.terrain ? wall_of(w, t) : wall::none;
     s.generated = true;
     w.tile_info[t] = s;
+    ++w.tiles_filled;
     switch (s.where) {
     case land::asteroid_field: add_rocks(w, t); break;
     case land::gate_zone:

@@ -175,6 +175,7 @@ struct world {
     std::vector<event> events;
     // Per tile id (grown as the tessellation grows): land, wall, gate, generated yet.
     std::vector<tile_state> tile_info;
+    std::int64_t tiles_filled = 0;  // tiles generated so far
     // Lands already worked out (a pure function of map key and address, kept to save work).
     std::vector<std::int8_t> land_memo;
     // The objects homed in each generated tile (rocks, turrets, resources), by index.
