@@ -46,7 +46,8 @@ struct tile_pass {
 };
 
 // The first stretch of s in [lo, hi] during which the disk of radius `radius` about F M^s O
-// touches the tube of the tile centred at O (b = tile^-1 F, wrapped), or nothing.
+// touches the tube of the tile centred at O (b = tile^-1 F, wrapped; only its columns 2 and 3
+// are read), or nothing.
 std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double lo, double hi);
 
 // The first s in [lo, hi] at which the tile time of F M^s O (a_inverse_f = tile^-1 F) reaches

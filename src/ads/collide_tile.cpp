@@ -97,7 +97,8 @@ std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double l
     if (!(lo <= hi)) return std::nullopt;
     const tile_geometry& g = geometry();
     wave centre = fibre_wave(math::mat4::identity(), b);
-    double reach = std::cosh(g.circumradius + radius);
+    static thread_local double last_radius = -1, reach = 0;  // the same radius call after call
+    if (radius != last_radius) last_radius = radius, reach = std::cosh(g.circumradius + radius);
     if (centre.m - std::hypot(centre.c, centre.d) > reach * reach) return std::nullopt;  // never near
     std::array<wave, tiling::sides> edge;
     for (int i = 0; i < tiling::sides; ++i) edge[i] = fibre_wave(g.to_neighbour[i], b) - centre;

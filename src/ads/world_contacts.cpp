@@ -31,21 +31,29 @@ struct wall_contact {
     double s, tile_time;
 };
 std::optional<wall_contact> against_wall(const world& w, const world::near_wall& nw, const math::shift_matrix& f,
-                                         double radius, double lo, double hi, bool missile)
+                                         const math::mat4& mover, double radius, double lo, double hi, bool missile)
 {
     const tiling::placed_tile& p = w.near[nw.near];
     const tile_state& st = tile_at(w, p.tile);
     if (missile && !stops_missiles(st.kind)) return std::nullopt;
-    math::mat4 b = nw.inverse * math::wrapped(f);
-    math::shift_matrix rel = math::inverse(p.frame) * f;
+    // Only columns 2 and 3 of tile^-1 F enter the passage (collide.h): 32 products, not 64.
+    math::mat4 b{};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 2; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) b[i][j] += nw.inverse[i][k] * mover[k][j];
+    std::optional<math::shift_matrix> rel_once;
+    auto rel = [&]() -> const math::shift_matrix& {
+        if (!rel_once) rel_once = math::inverse(p.frame) * f;
+        return *rel_once;
+    };
     for (int passes = 0; passes < 8 && lo <= hi; ++passes) {
         auto pass = first_pass(b, radius, lo, hi);
         if (!pass) return std::nullopt;
-        double t_enter = body_time(rel, pass->enter);
+        double t_enter = body_time(rel(), pass->enter);
         if (st.kind == wall::gate) {
             double closes = st.gate.next_closed(t_enter);
-            if (auto s = when_tile_time(rel, closes, pass->enter, pass->leave))
-                return wall_contact{*s, body_time(rel, *s)};
+            if (auto s = when_tile_time(rel(), closes, pass->enter, pass->leave))
+                return wall_contact{*s, body_time(rel(), *s)};
         } else if (wall_present(st, t_enter)) {
             return wall_contact{pass->enter, t_enter};
         } else if (st.kind == wall::destructible) {
@@ -104,12 +112,13 @@ void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4
     }
 }
 
-void nearest_wall(const world& w, const math::shift_matrix& f0, double lo, const crashed& done, ship_hit& best)
+void nearest_wall(const world& w, const math::shift_matrix& f0, const math::mat4& mover, double lo, const crashed& done,
+                  ship_hit& best)
 {
     for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
         if (crashed::has(done.tiles, static_cast<std::int32_t>(i))) continue;
         double hi = std::fmin(best.u, w.r.tick_time());
-        auto c = against_wall(w, w.walls_near[i], f0, w.r.ship_radius(), lo, hi, false);
+        auto c = against_wall(w, w.walls_near[i], f0, mover, w.r.ship_radius(), lo, hi, false);
         if (c && c->s < best.u) best = {c->s, ship_hit::tile, static_cast<std::int32_t>(i), c->tile_time};
     }
 }
@@ -189,7 +198,7 @@ void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, doubl
         hit = n.index, wall_hit = -1, best = *s, hit_time = tau;
     }
     for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
-        auto c = against_wall(w, w.walls_near[i], f, 0, from, best, true);
+        auto c = against_wall(w, w.walls_near[i], f, mover, 0, from, best, true);
         if (!c || c->s >= best) continue;
         hit = -1, wall_hit = static_cast<std::int32_t>(i), best = c->s, hit_time = c->tile_time;
     }
@@ -237,7 +246,7 @@ void ship_contacts(world& w, const math::shift_matrix& f0, const math::shift_mat
         if (lo > dt) return;
         ship_hit best;
         nearest_body(w, f0, mover, lo, done, best);
-        nearest_wall(w, f0, lo, done, best);
+        nearest_wall(w, f0, mover, lo, done, best);
         nearest_missile(w, f0, f1, lo, best);
         switch (best.what) {
         case ship_hit::none: return;
