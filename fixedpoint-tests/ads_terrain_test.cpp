@@ -259,6 +259,31 @@ TEST(AdsTerrain, LandsAndWallsFollowTheReference)
     EXPECT_EQ(other_walls, 0);
 }
 
+// Rocks carve their tunnels: no rock's body ever enters a solid or destructible wall tile.
+TEST(AdsTerrain, NoRockEverMeetsAWall)
+{
+    int rocks = 0, walls = 0;
+    for (std::uint64_t seed : {9u, 10u, 11u}) {
+        ads::world w;
+        ads_test::start(w, {}, seed, false);
+        auto tiles = tiling::tiles_around(w.tiles, tiling::origin_tile, 6);
+        for (const tiling::placed_tile& p : tiles) ads::generate_tile(w, p.tile);
+        for (const tiling::placed_tile& p : tiles) {
+            ads::wall k = ads::tile_at(w, p.tile).kind;
+            if (k != ads::wall::solid && k != ads::wall::destructible) continue;
+            ++walls;
+            for (const ads::object& o : w.objects) {
+                if (o.what != ads::kind::rock || w.tiles.distance(o.where.tile) > 5) continue;
+                math::shift_matrix rel = math::inverse(p.frame) * tiling::frame_from_origin(w.tiles, o.where.tile) * o.where.at;
+                EXPECT_FALSE(ads::first_pass(math::wrapped(rel), w.r.rock_radius(), 0, pi)) << seed;
+                ++rocks;
+            }
+        }
+    }
+    EXPECT_GT(walls, 10);
+    EXPECT_GT(rocks, 200);  // (wall, rock) pairs tested
+}
+
 // A fast ship: each tick fills at most ads.gen_per_tick tiles, and never one farther than a
 // near tile left empty.
 TEST(AdsTerrain, GenerationIsBudgetedNearestFirst)

@@ -66,8 +66,11 @@ object body(kind what, tiling::tile_id t, const math::shift_matrix& at, int slot
     return o;
 }
 
-void add_rocks(world& w, tiling::tile_id t)
+}  // namespace
+
+std::vector<object> rocks_of(const world& w, tiling::tile_id t)
 {
+    std::vector<object> rocks;
     shell::rng g = tile_generator(w, t, roll::objects);
     std::int64_t count = g.poisson(w.r.rock_density);
     for (std::int64_t i = 0; i < count; ++i) {
@@ -75,8 +78,16 @@ void add_rocks(world& w, tiling::tile_id t)
         content holds = static_cast<content>(g.below(6));  // none..oxygen, or platinum
         object rock = body(kind::rock, t, at, 0, g);
         rock.holds = holds;
-        add_object(w, rock);
+        rocks.push_back(rock);
     }
+    return rocks;
+}
+
+namespace {
+
+void add_rocks(world& w, tiling::tile_id t)
+{
+    for (const object& rock : rocks_of(w, t)) add_object(w, rock);
 }
 
 void add_gate_resource(world& w, tiling::tile_id t)

@@ -22,7 +22,10 @@ land land_of(world& w, tiling::tile_id t);
 //    deeper (then the greater address);
 //  - Asteroid Field: 6% of its tiles seed a cluster (half solid, half destructible): the seed,
 //    each neighbour of the same land with probability 1/2, and each of that one's neighbours of
-//    the same land with probability 1/2; solid wins where clusters overlap;
+//    the same land with probability 1/2; solid wins where clusters overlap; a cluster tile that
+//    the body of any rock passes through (rocks of Asteroid Field tiles within 4 steps, over a
+//    whole period of their geodesics) is left clear: rocks carve their tunnels, as in the
+//    reference, so no rock ever meets a wall;
 //  - Gate Zone: a gate on half of the tiles;
 //  - the start tile and its neighbours are always empty.
 wall wall_of(world& w, tiling::tile_id t);
@@ -38,5 +41,8 @@ wall wall_of(world& w, tiling::tile_id t);
 //  - resources are drawn 1/6 each among none, hull, ammo, fuel, oxygen and the land's treasure;
 //  - every rock, turret and resource gets the expiry threshold 20/U - 15 in its land's treasure.
 void generate_tile(world& w, tiling::tile_id t);
+
+// The rocks an Asteroid Field tile makes (whatever its land: the caller checks), from its address.
+std::vector<object> rocks_of(const world& w, tiling::tile_id t);
 
 }  // namespace ads

@@ -1,7 +1,9 @@
 // Lands, Great Walls, wall clusters and gates, from the map key and the tile addresses.
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include "ads/collide.h"
 #include "ads/generate.h"
 #include "ads/generate_rolls.h"
 
@@ -111,6 +113,22 @@ wall cluster_wall(world& w, tiling::tile_id t)
 
 bool near_start(world& w, tiling::tile_id t) { return w.tiles.distance(t) <= 1; }
 
+// Whether the body of a rock made within `sweep_steps` of t ever passes through t's tube. A
+// rock's geodesic comes back to the same fibres after pi (M^pi = -Id), so [0, pi] covers it; a
+// rock (rapidity <= 1.5, slice distance <= 1.5, H^2 <= 3) stays within 4 steps of home.
+bool swept_by_rock(world& w, tiling::tile_id t)
+{
+    constexpr int sweep_steps = 4;
+    for (const tiling::placed_tile& p : tiling::tiles_around(w.tiles, t, sweep_steps)) {
+        if (land_of(w, p.tile) != land::asteroid_field) continue;
+        for (const object& rock : rocks_of(w, p.tile)) {
+            math::mat4 b = math::wrapped(p.frame * rock.where.at);
+            if (first_pass(b, w.r.rock_radius(), 0, std::numbers::pi)) return true;
+        }
+    }
+    return false;
+}
+
 }  // namespace
 
 land land_of(world& w, tiling::tile_id t)
@@ -134,9 +152,10 @@ wall wall_of(world& w, tiling::tile_id t)
     if (near_start(w, t)) return wall::none;
     if (is_great_wall(w, t)) return wall::great_wall;
     switch (land_of(w, t)) {
-    case land::asteroid_field:  // a tile where rocks are made is kept clear for them
-        if (tile_generator(w, t, roll::objects).poisson(w.r.rock_density) > 0) return wall::none;
-        return cluster_wall(w, t);
+    case land::asteroid_field: {
+        wall k = cluster_wall(w, t);
+        return k != wall::none && swept_by_rock(w, t) ? wall::none : k;
+    }
     case land::gate_zone: return tile_generator(w, t, roll::gate).chance(gate_chance) ? wall::gate : wall::none;
     default: return wall::none;
     }
