@@ -117,6 +117,13 @@ TEST(AdsTurret, FiresAtMostOncePerUnitOfItsProperTime)
     std::size_t missiles = 0;
     for (const ads::object& o : w.objects) missiles += o.what == ads::kind::turret_missile;
     EXPECT_EQ(missiles, shots.size());
+    // Ship and turret at rest: every shot leaves in the same direction of the turret's body
+    // frame, and the barrel (aim, tracked every tick) points that way too.
+    const ads::object& last_missile = w.objects.back();
+    math::mat4 v = math::wrapped(math::inverse(turret.where.at * math::time_shift(shots.back())) * last_missile.where.at);
+    double fired = std::atan2(v[1][2], v[0][2]);
+    EXPECT_NEAR(std::remainder(w.objects[t_index].aim - fired, 2 * pi), 0, 1e-9);
+    EXPECT_GT(std::hypot(v[0][2], v[1][2]), 1);  // a fast missile: sinh 3
 }
 
 }  // namespace

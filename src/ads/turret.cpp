@@ -32,6 +32,16 @@ void shoot(world& w, std::int32_t turret, const math::shift_matrix& eye_home, do
 
 }  // namespace
 
+// The direction the turret would fire in now (at its time c on the ship's present slice), for
+// drawing its barrel; it changes nothing in the game.
+void track(world& w, const world::near_body& b, double c)
+{
+    math::shift_matrix eye = b.frame * math::time_shift(c);
+    auto seen = latest_seen(w, eye);
+    if (!seen) return;
+    if (auto aim = solve_intercept(eye, seen->frame, w.r.missile_rapidity)) w.objects[b.index].aim = aim->direction;
+}
+
 std::optional<sighting> latest_seen(const world& w, const math::shift_matrix& eye)
 {
     math::shift_point e = origin_of(eye);
@@ -103,6 +113,7 @@ void run_turrets(world& w, const math::shift_matrix& f0, const math::shift_matri
             shoot(w, b.index, w.objects[b.index].where.at * math::time_shift(k), aim->direction, k);
             ++shots;
         }
+        track(w, b, c1);
     }
 }
 

@@ -34,6 +34,10 @@ struct intercept {
     double target_time;   // the target's proper time after `target` at the hit
 };
 
+// Updates the turret's `aim` to the direction it would fire in at its proper time c (drawing
+// only: the aim is never read by the simulation).
+void track(world& w, const world::near_body& turret, double c);
+
 // A missile of the given rapidity from the event `from` O meeting the geodesic target M^u O.
 std::optional<intercept> solve_intercept(const math::shift_matrix& from, const math::shift_matrix& target,
                                          double rapidity);

@@ -110,8 +110,9 @@ struct object {
     // resource is empty (the reference's threshold 20/U - 15; slot -1: never).
     std::int8_t slot = -1;
     double expires_above = forever;
-    // Turrets: the last of their own proper times at which they fired, and the last aim
-    // (direction in the turret's frame, for drawing).
+    // Turrets: the last of their own proper times at which they fired, and the direction they
+    // would fire in at the ship's present (in the turret's body frame, updated every tick while
+    // near; for drawing only, never read by the simulation).
     double last_shot = -forever;
     double aim = 0;
 };
