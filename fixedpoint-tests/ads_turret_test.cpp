@@ -44,6 +44,46 @@ TEST(AdsTurret, TheInterceptMeetsTheTargetAtThePredictedProperTimes)
     EXPECT_GT(solved, 200);
 }
 
+// With a long, thrust-made history (a record per thrust tick), the sighting is the state on
+// the past light cone, as a plain backward scan of the records finds it.
+TEST(AdsTurret, SightingsFromALongHistory)
+{
+    ads::world w;
+    ads_test::start(w, {{"ads.rock_density", "0"}, {"ads.accel", "1"}});
+    for (int t = 0; t < 900; ++t) {
+        double a = 0.02 * t;
+        ads::step(w, ads_test::command({}, t % 2 ? std::cos(a) : 0, t % 2 ? std::sin(a) : 0));
+    }
+    ASSERT_GT(w.history.size(), 400u);
+    int checked = 0;
+    for (double k : {-1.0, 0.5, 1.5, 2.5, 3.5, 4.5}) {
+        math::shift_matrix eye = math::lift(math::left_translation(ads_test::slice_point(0.4, 0.3))) * math::time_shift(k);
+        eye = *ads::near_frame(w, tiling::origin_tile) * eye;
+        auto seen = ads::latest_seen(w, eye);
+        // the oracle: the last record in the eye's past, scanning from the end
+        math::shift_point e = math::apply(eye, math::shift_point{});
+        int last = -1;
+        for (std::size_t i = w.history.size(); i-- > 0;) {
+            const math::shift_matrix* tile = ads::near_frame(w, w.history[i].state.tile);
+            if (!tile) continue;
+            if (math::relation(e, math::apply(*tile * w.history[i].state.at, math::shift_point{})) == math::causal::past) {
+                last = static_cast<int>(i);
+                break;
+            }
+        }
+        ASSERT_EQ(seen.has_value(), last >= 0) << k;
+        if (!seen) continue;
+        ++checked;
+        EXPECT_GE(seen->pt, w.history[last].pt);
+        if (last + 1 < static_cast<int>(w.history.size())) {
+            EXPECT_LE(seen->pt, w.history[last + 1].pt + 1e-12);
+        }
+        math::shift_point p = math::apply(math::inverse(eye), math::apply(seen->frame, math::shift_point{}));
+        EXPECT_NEAR(math::wrapped(p)[3], 1, 1e-9) << k;
+    }
+    EXPECT_GE(checked, 4);
+}
+
 // A turret at slice distance 0.9 from a ship that coasts (at rest, or after one push): the
 // ship's state it sees is on its past light cone, and its first missile hits the ship at the
 // predicted proper time (a little before: the contact is at the sum of the radii).

@@ -44,19 +44,33 @@ void track(world& w, const world::near_body& b, double c)
 
 std::optional<sighting> latest_seen(const world& w, const math::shift_matrix& eye)
 {
+    // Records come in the order of the ship's proper time, so those in the eye's causal past
+    // come first: binary search for the last of them. A record whose tile is no longer near
+    // counts as past (it is old and far); if the search ends on one, the turret sees nothing.
     math::shift_point e = origin_of(eye);
-    for (std::size_t i = w.history.size(); i-- > 0;) {
-        const ship_record& rec = w.history[i];
-        const math::shift_matrix* tile = near_frame(w, rec.state.tile);
-        if (!tile) continue;  // recorded where the simulation no longer looks
-        math::shift_matrix frame = *tile * rec.state.at;
-        if (math::relation(e, origin_of(frame)) != math::causal::past) continue;
-        auto c = math::cone_crossing(math::inverse(eye) * frame, math::cone::past);
-        if (!c) return std::nullopt;
-        double t = c->t.value();
-        return sighting{rec.pt + t, frame * math::time_shift(t)};
+    auto frame_of = [&](std::size_t i) -> std::optional<math::shift_matrix> {
+        const math::shift_matrix* tile = near_frame(w, w.history[i].state.tile);
+        if (!tile) return std::nullopt;
+        return *tile * w.history[i].state.at;
+    };
+    auto seen_before = [&](std::size_t i) {
+        auto f = frame_of(i);
+        return !f || math::relation(e, origin_of(*f)) == math::causal::past;
+    };
+    std::size_t lo = 0, hi = w.history.size();  // seen_before holds below lo, fails from hi on
+    if (hi == 0 || !seen_before(0)) return std::nullopt;
+    lo = 1;
+    while (lo < hi) {
+        std::size_t mid = lo + (hi - lo) / 2;
+        if (seen_before(mid)) lo = mid + 1;
+        else hi = mid;
     }
-    return std::nullopt;
+    auto frame = frame_of(lo - 1);
+    if (!frame) return std::nullopt;
+    auto c = math::cone_crossing(math::inverse(eye) * *frame, math::cone::past);
+    if (!c) return std::nullopt;
+    double t = c->t.value();
+    return sighting{w.history[lo - 1].pt + t, *frame * math::time_shift(t)};
 }
 
 std::optional<intercept> solve_intercept(const math::shift_matrix& from, const math::shift_matrix& target,

@@ -2,8 +2,8 @@
 // the state they see, and fire on the exact intercept.
 //
 // Sighting. The ship's recorded worldline (world::history: a state after each change, coasting
-// in between) is searched backwards for the last state in the causal past of the turret's
-// event E; the ship's geodesic from there crosses E's past light cone exactly once, in closed
+// in between) is searched (binary search: the records are in causal order) for the last state
+// in the causal past of the turret's event E; the ship's geodesic from there crosses E's past light cone exactly once, in closed
 // form (math::cone_crossing). That event and the ship's frame there are what the turret sees.
 //
 // Intercept. In E's frame a missile of rapidity v in direction alpha is at
