@@ -293,10 +293,10 @@ TEST(AdsTerrain, GenerationIsBudgetedNearestFirst)
     int most = 0;
     for (int t = 0; t < 600; ++t) {
         std::size_t before = 0;
-        for (const ads::tile_state& s : w.tile_info) before += s.generated;
+        for (const auto& [id, s] : w.tile_info) before += s.generated;
         ads::step(w, ads_test::command({action::thrust_up}));
         std::size_t after = 0;
-        for (const ads::tile_state& s : w.tile_info) after += s.generated;
+        for (const auto& [id, s] : w.tile_info) after += s.generated;
         most = std::max(most, static_cast<int>(after - before));
         ASSERT_LE(after - before, 2u) << t;
         int nearest_empty = 99, farthest_full = 0;

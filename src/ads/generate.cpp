@@ -137,9 +137,7 @@ void add_turrets(world& w, tiling::tile_id t)
 
 void generate_tile(world& w, tiling::tile_id t)
 {
-    std::size_t need = static_cast<std::size_t>(t) + 1;
-    if (w.tile_info.size() < need) w.tile_info.resize(need);
-    if (w.tile_info[t].generated) return;
+    if (tile_at(w, t).generated) return;
     tile_state s;
     s.where = land_of(w, t);
     s.kind = w.r.terrain ? wall_of(w, t) : wall::none;

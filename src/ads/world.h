@@ -174,8 +174,9 @@ struct world {
     // state hash, which therefore costs the same after an hour as after a minute.
     std::uint64_t made_digest = 0;
     std::vector<event> events;
-    // Per tile id (grown as the tessellation grows): land, wall, gate, generated yet.
-    std::vector<tile_state> tile_info;
+    // Per filled tile: land, wall, gate (a map: a fast ship grows the tessellation far beyond
+    // the tiles it fills). Read it through tile_at().
+    std::unordered_map<tiling::tile_id, tile_state> tile_info;
     std::int64_t tiles_filled = 0;  // tiles generated so far
     // Lands already worked out (a pure function of map key and address, kept to save work).
     std::vector<std::int8_t> land_memo;
@@ -184,7 +185,7 @@ struct world {
 
     // The tiles near the ship with their frames relative to the ship's tile, nearest first
     // (tile frames relative to each other never change). Not every near tile is generated yet:
-    // look at tile_info[tile].generated.
+    // look at tile_at(w, tile).generated.
     std::vector<tiling::placed_tile> near;
     std::unordered_map<tiling::tile_id, std::int32_t> near_index;
     // The objects homed in generated near tiles, with their frames relative to the ship's tile

@@ -35,7 +35,6 @@ void refresh_near(world& w)
     w.near_index.clear();
     w.bodies_near.clear();
     w.walls_near.clear();
-    if (w.tile_info.size() < w.tiles.size()) w.tile_info.resize(w.tiles.size());
     for (std::size_t i = 0; i < w.near.size(); ++i) {
         w.near_index[w.near[i].tile] = static_cast<std::int32_t>(i);
         add_tile_contents(w, static_cast<std::int32_t>(i));
@@ -50,8 +49,7 @@ void generate_some(world& w)
         if (tile_at(w, t).generated) continue;
         generate_tile(w, t);
         --budget;
-        // New bodies are listed with the tile's frame; the tessellation may have grown.
-        if (w.tile_info.size() < w.tiles.size()) w.tile_info.resize(w.tiles.size());
+        // The new tile's bodies and walls join the near lists with the tile's frame.
         add_tile_contents(w, static_cast<std::int32_t>(i));
     }
 }

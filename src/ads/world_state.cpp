@@ -67,8 +67,8 @@ content current_content(const object& o, const double treasure[3])
 const tile_state& tile_at(const world& w, tiling::tile_id t)
 {
     static const tile_state unknown;
-    if (t < 0 || static_cast<std::size_t>(t) >= w.tile_info.size()) return unknown;
-    return w.tile_info[t];
+    auto found = w.tile_info.find(t);
+    return found == w.tile_info.end() ? unknown : found->second;
 }
 
 double tile_time(const math::shift_matrix& tile_frame, const math::shift_point& event)
