@@ -1,6 +1,7 @@
 // The AdS game's shell interface: settings in, hashed state and trace records out.
 #include "ads/game.h"
 
+#include "ads/spacetime_view.h"
 #include "shell/state_hash.h"
 
 namespace ads {
@@ -22,6 +23,7 @@ void game::reset(const shell::settings& s, std::uint64_t seed)
     view_.draw_per_frame = s.integer("view.draw_per_frame");
     view_.draw_per_frame_equal = s.integer("view.draw_per_frame_equal");
     view_.model = projection::poincare;
+    added_.reset(s);
     last_buttons_ = 0;
 }
 
@@ -29,7 +31,9 @@ void game::step(const input::tick_command& command)
 {
     std::uint32_t pressed = command.buttons & ~last_buttons_;
     last_buttons_ = command.buttons;
-    if (pressed & input::bit(input::action::projection))
+    if (pressed & input::bit(input::action::view)) added_.next();
+    if ((pressed & input::bit(input::action::projection)) && added_.shown()) added_.toggle_projection();
+    else if (pressed & input::bit(input::action::projection))
         view_.model = view_.model == projection::poincare ? projection::klein : projection::poincare;
     ads::step(world_, command);
 }
@@ -75,7 +79,11 @@ void game::trace(shell::trace_record& r) const
     for (const event& e : w.events) r.extra[e.what == event::type::missile_hit ? 0 : 1].second += 1;
 }
 
-void game::draw(render::painter& p) const { draw_world(p, world_, view_); }
+void game::draw(render::painter& p) const
+{
+    if (added_.shown()) return draw_spacetime(p, world_, added_.opts, added_.shown() == 2);
+    draw_world(p, world_, view_);
+}
 
 std::unique_ptr<shell::game> make_game() { return std::make_unique<game>(); }
 

@@ -7,6 +7,7 @@
 #include "ads/world.h"
 #include "shell/drawable.h"
 #include "shell/game.h"
+#include "spacetime/views.h"
 
 namespace ads {
 
@@ -23,10 +24,12 @@ public:
     const ads::world& state() const { return world_; }
     ads::world& state() { return world_; }
     view_options& view() { return view_; }
+    spacetime::added_views& added() { return added_; }
 
 private:
     ads::world world_;
     view_options view_;
+    spacetime::added_views added_{2};  // the spacetime and dual spacetime views, after the slice
     std::uint32_t last_buttons_ = 0;  // for the view keys, which are not part of the simulation
 };
 

@@ -1,0 +1,180 @@
+// The AdS spacetime and dual spacetime views (see spacetime_view.h).
+#include "ads/spacetime_view.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "ads/generate.h"
+#include "ads/view.h"
+#include "math/crossing.h"
+
+namespace ads {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr int rock_vertices = 12;
+constexpr int floor_tiles = 60;    // tiles of the present slice drawn as the floor
+constexpr double stack_reach = 3;  // objects farther than this (slice distance) are not stacked
+
+math::vec4 at_distance(double r, double angle)
+{
+    return {{std::sinh(r) * std::cos(angle), std::sinh(r) * std::sin(angle), 0, std::cosh(r)}};
+}
+
+// The frames (commuting with M^t) taking O to the vertices of a body, as in the slice view.
+std::vector<math::shift_matrix> body(kind what, double scale)
+{
+    std::vector<math::shift_matrix> out;
+    bool rock = what == kind::rock;
+    int n = rock ? rock_vertices : 3;
+    double radius = rock ? 0.11 * scale : 0.03 * scale;
+    for (int k = 0; k < n; ++k) {
+        double bump = rock ? 1 - 0.15 * (k % 2) : (k == 0 ? 1.5 : 0.8);
+        out.push_back(math::lift(math::left_translation(at_distance(radius * bump, 2 * pi * k / n))));
+    }
+    return out;
+}
+
+// D X D with D the swap of (x0, x1) and (x2, x3), as a wrapped isometry lifted at angle 0.
+math::shift_matrix dual_of(const math::shift_matrix& x)
+{
+    math::mat4 a = math::wrapped(x), r;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) r[i][j] = a[i ^ 2][j ^ 2];
+    return math::lift(r);
+}
+
+std::optional<math::tangent> log_of(const math::shift_matrix& frame, double s, bool dual)
+{
+    math::shift_point e = math::worldline_event(frame, math::shift::of(s));
+    if (dual) e = math::canonical(math::wrapped(e));
+    return math::ads_log(e);
+}
+
+// The frame of an object relative to the ship (nothing when its tile is not near).
+std::optional<math::shift_matrix> ship_relative(const world& w, const object& o, const math::shift_matrix& ship_inverse)
+{
+    const math::shift_matrix* tile = near_frame(w, o.where.tile);
+    if (!tile) return std::nullopt;
+    return ship_inverse * *tile * o.where.at;
+}
+
+std::uint32_t colour_of(const object& o)
+{
+    static constexpr std::uint32_t by_content[] = {0xB06020, 0xE0C0A0, 0xFF6020, 0x60C000, 0xB060E0, 0xFFC020};
+    return o.what == kind::missile ? 0xFF4040u : by_content[static_cast<int>(o.holds)];
+}
+
+void draw_stack(spacetime::scene& s, const std::vector<stack_copy>& stack, std::uint32_t rgb)
+{
+    std::vector<spacetime::vec3> outline;
+    for (const stack_copy& c : stack) {
+        outline.clear();
+        for (const auto& v : c.vertices)
+            if (v) outline.push_back(spacetime::point_of(*v));
+        if (outline.size() < 3 || !c.centre) continue;
+        bool present = std::fabs(c.centre->t) < 1e-9;
+        double width = spacetime::width_at(present ? 2.5 : 1.5, c.centre->t);
+        s.polyline(outline, {rgb, static_cast<std::uint8_t>(present ? 255 : 170)}, width, true);
+    }
+}
+
+// The present slice's tiles (corners and edge midpoints) at t = 0: the floor of the picture.
+void draw_floor(spacetime::scene& s, const world& w, const math::shift_matrix& ship_inverse)
+{
+    std::vector<math::shift_matrix> outline;
+    const auto& corners = tile_corners();
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        const math::vec4 &a = corners[i], &b = corners[(i + 1) % corners.size()];
+        math::vec4 mid = a + b;
+        double n = std::sqrt(-math::inner(math::ads_signature, mid, mid));
+        outline.push_back(math::lift(math::left_translation(a)));
+        outline.push_back(math::lift(math::left_translation((1 / n) * mid)));
+    }
+    std::vector<spacetime::vec3> poly;
+    std::size_t count = std::min<std::size_t>(floor_tiles, w.near.size());
+    for (std::size_t i = 0; i < count; ++i) {
+        math::shift_matrix rel = ship_inverse * w.near[i].frame;
+        poly.clear();
+        for (const math::shift_matrix& v : outline)
+            if (auto t = math::ads_log(math::present_crossing(rel * v).event)) poly.push_back(spacetime::point_of(*t));
+        if (poly.size() == outline.size()) s.polyline(poly, {0x6070A0, 150}, 1, true);
+    }
+}
+
+// The ship at the origin: its hull in the present (t = 0) and its time axis.
+void draw_ship(spacetime::scene& s, const world& w)
+{
+    double r = w.r.ship_radius();
+    std::vector<spacetime::vec3> hull;
+    for (auto [f, da] : {std::pair{1.0, 0.0}, {0.8, 2.5}, {0.3, pi}, {0.8, -2.5}})
+        hull.push_back({f * r * std::cos(w.heading + da), f * r * std::sin(w.heading + da), 0});
+    s.face(hull, {0xE0E0FF, 255}, {0xE0E0FF, 255}, 1);
+    spacetime::vec3 axis[] = {{0, 0, -pi}, {0, 0, pi}};
+    s.polyline(axis, {0xE0E0FF, 120}, 1);
+}
+
+}  // namespace
+
+std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const spacetime::options& o, bool dual)
+{
+    std::vector<stack_copy> out;
+    const object& obj = w.objects[static_cast<std::size_t>(index)];
+    auto rel = ship_relative(w, obj, math::inverse(w.ship.at));
+    if (!rel) return out;
+    math::shift_matrix frame = dual ? dual_of(*rel) : *rel;
+    std::vector<math::shift_matrix> vertices;
+    for (const math::shift_matrix& v : body(obj.what, w.r.scale)) vertices.push_back(dual ? dual_of(*rel * v) : frame * v);
+    double s0 = math::present_crossing(frame).t.value();
+    double born = obj.what == kind::missile ? 0 : -forever;
+    for (int k = -o.copies; k <= o.copies; ++k) {
+        double s = s0 + k * o.step;
+        if (s < born || s >= obj.life_end) continue;
+        stack_copy c;
+        c.proper_time = s;
+        c.centre = log_of(frame, s, dual);
+        for (const math::shift_matrix& v : vertices) c.vertices.push_back(log_of(v, s, dual));
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+// The static worldline through the ship's event x = F O is M^t x = cos t x + sin t J x, with J
+// the derivative of M^t at 0: (J x)_i = x_j, (J x)_j = -x_i for the pairs (i, j) = (0, 1),
+// (2, 3). Its velocity there is J x, and F^-1 J x is that velocity in the ship's frame (a
+// unit timelike vector tangent at O, so its x3 is 0).
+math::tangent map_rest_direction(const world& w)
+{
+    math::mat4 f = math::wrapped(w.ship.at), finv = math::isometry_inverse(math::ads_signature, f);
+    math::vec4 x = f.column(3);
+    math::vec4 jx{{x[1], -x[0], x[3], -x[2]}};
+    math::vec4 u = finv * jx;
+    return {u[0], u[1], u[2]};
+}
+
+void draw_spacetime(render::painter& p, const world& w, const spacetime::options& o, bool dual)
+{
+    const render::image_view& t = p.target();
+    p.clear(0x000000);
+    spacetime::camera cam = spacetime::make_camera(o.camera, t.width, t.height);
+    spacetime::scene s(cam, o.camera == spacetime::eye::ship ? 4.0 : 9.0);
+    math::shift_matrix ship_inverse = math::inverse(w.ship.at);
+    if (!dual) draw_floor(s, w, ship_inverse);
+    spacetime::draw_light_cone(s);
+    if (!dual) spacetime::draw_velocity_grid(s, map_rest_direction(w), 1.0, {0x40C080, 110});
+    for (const world::near_rock& n : w.rocks_near) {
+        math::shift_matrix rel = ship_inverse * n.frame;
+        if (math::present_crossing(rel).event.y[3] > std::cosh(stack_reach)) continue;
+        draw_stack(s, object_stack(w, n.index, o, dual), colour_of(w.objects[n.index]));
+    }
+    for (std::int32_t k : w.flying) draw_stack(s, object_stack(w, k, o, dual), 0xFF4040);
+    draw_ship(s, w);
+    s.flush(p);
+    if (o.camera == spacetime::eye::ship) spacetime::draw_eye_overlay(p, cam);
+    spacetime::draw_caption(p, dual ? "dual spacetime (left and right actions exchanged)"
+                                    : o.camera == spacetime::eye::ship ? "spacetime: the ship's future, by geodesic direction"
+                                                                       : "spacetime: time up, the ship at the centre");
+}
+
+}  // namespace ads
