@@ -15,7 +15,8 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr int rock_vertices = 12;
 constexpr int floor_tiles = 60;    // tiles of the present slice drawn as the floor
-constexpr double stack_reach = 3;  // objects farther than this (slice distance) are not stacked
+constexpr double stack_reach = 2;  // objects farther than this (slice distance) are not stacked
+constexpr double max_outline_radius = 0.5;  // in log coordinates; bodies are 0.11 across
 
 math::vec4 at_distance(double r, double angle)
 {
@@ -66,17 +67,31 @@ std::uint32_t colour_of(const object& o)
     return o.what == kind::missile ? 0xFF4040u : by_content[static_cast<int>(o.holds)];
 }
 
+// Whether a copy's outline is worth drawing: every vertex reached by a geodesic, and the outline
+// not torn apart. Near the events no geodesic reaches (spacelike, beyond the refocusing
+// antipode -O) the log map is singular and a small body's vertices scatter over the picture.
+bool drawable(const stack_copy& c, std::vector<spacetime::vec3>& outline)
+{
+    outline.clear();
+    if (!c.centre) return false;
+    for (const auto& v : c.vertices) {
+        if (!v) return false;
+        outline.push_back(spacetime::point_of(*v));
+    }
+    spacetime::vec3 centre = spacetime::point_of(*c.centre);
+    for (const spacetime::vec3& v : outline)
+        if (spacetime::dot(v - centre, v - centre) > max_outline_radius * max_outline_radius) return false;
+    return true;
+}
+
 void draw_stack(spacetime::scene& s, const std::vector<stack_copy>& stack, std::uint32_t rgb)
 {
     std::vector<spacetime::vec3> outline;
     for (const stack_copy& c : stack) {
-        outline.clear();
-        for (const auto& v : c.vertices)
-            if (v) outline.push_back(spacetime::point_of(*v));
-        if (outline.size() < 3 || !c.centre) continue;
+        if (!drawable(c, outline)) continue;
         bool present = std::fabs(c.centre->t) < 1e-9;
-        double width = spacetime::width_at(present ? 2.5 : 1.5, c.centre->t);
-        s.polyline(outline, {rgb, static_cast<std::uint8_t>(present ? 255 : 170)}, width, true);
+        double width = spacetime::width_at(present ? 2.5 : 1.2, c.centre->t);
+        s.polyline(outline, {rgb, static_cast<std::uint8_t>(present ? 255 : 130)}, width, true);
     }
 }
 

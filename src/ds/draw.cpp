@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "ds/dual_view.h"
 #include "ds/game.h"
 #include "ds/view.h"
 #include "render/font.h"
@@ -45,6 +46,8 @@ void draw_hud(render::painter& p, const world& w, const params& prm)
 
 void game::draw(render::painter& p) const
 {
+    if (added_.shown() == 1) return draw_spacetime(p, world_, params_, added_.opts);
+    if (added_.shown() == 2) return draw_dual(p, world_, params_, {added_.klein_ball, ghost_rgba_});
     const world& w = world_;
     const render::image_view& target = p.target();
     screen s{target.width / 2.0, target.height / 2.0, 0.95 * std::fmin(target.width, target.height) / 2};

@@ -52,9 +52,19 @@ void game::reset(const shell::settings& s, std::uint64_t seed)
 {
     params_ = params_from(s);
     world_ = new_world(params_, seed);
+    added_.reset(s);
+    view_buttons_ = 0;
+    if (s.find("view.ghost_color")) ghost_rgba_ = static_cast<std::uint32_t>(s.integer("view.ghost_color"));
 }
 
-void game::step(const input::tick_command& command) { ds::step(world_, params_, controls_from(command)); }
+void game::step(const input::tick_command& command)
+{
+    std::uint32_t pressed = command.buttons & ~view_buttons_;
+    view_buttons_ = command.buttons;
+    if (pressed & input::bit(input::action::view)) added_.next();
+    if ((pressed & input::bit(input::action::projection)) && added_.shown()) added_.toggle_projection();
+    ds::step(world_, params_, controls_from(command));
+}
 
 std::uint64_t game::state_hash() const
 {

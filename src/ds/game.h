@@ -7,6 +7,7 @@
 #include "ds/world.h"
 #include "shell/drawable.h"
 #include "shell/game.h"
+#include "spacetime/views.h"
 
 namespace ds {
 
@@ -25,10 +26,14 @@ public:
     const world& state() const { return world_; }
     world& state() { return world_; }
     const ds::params& parameters() const { return params_; }
+    spacetime::added_views& added() { return added_; }
 
 private:
     ds::params params_;
     world world_;
+    spacetime::added_views added_{2};  // the spacetime and H^3 dual views, after the slice
+    std::uint32_t view_buttons_ = 0;   // last tick's buttons, for the view keys (not simulated)
+    std::uint32_t ghost_rgba_ = 0x800080FF;
 };
 
 // The game; the object is also a shell::drawable (dynamic_cast to reach it).

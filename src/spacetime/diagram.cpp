@@ -28,8 +28,12 @@ camera make_camera(eye which, int w, int h)
 {
     double side = std::min(w, h);
     if (which == eye::ship) {
+        // Events close to the ship's present are seen far outside the light circle (at infinity
+        // for t = 0); the near plane keeps the picture to directions within about 8 times the
+        // circle's radius.
         camera c;
         c.focal = 0.45 * side, c.cx = w / 2.0, c.cy = h / 2.0;
+        c.near = 0.05;
         return c;
     }
     double elevation = 0.4, distance = 7.5;
