@@ -86,6 +86,7 @@ view application::current_view() const
 {
     if (in_service_) return view::service;
     if (demo_) return view::demo;
+    if (tour_) return view::tour;
     if (flow_.current() == shell::screen::playing && game_) return view::playing;
     return view::menu;
 }
@@ -118,6 +119,13 @@ void application::tick(const input::tick_command& c, std::string_view hold_notic
             quit_ = true;
         } else if (!demo_->attract || kiosk_->screen() == shell::kiosk_screen::attract) {
             demo_tick();
+        }
+    } else if (tour_) {
+        tour_->tick(keys);
+        if (tour_->done()) {
+            tour_.reset();
+            if (kiosk_ && kiosk_->screen() == shell::kiosk_screen::attract) kiosk_event(kiosk_->demo_finished());
+            else flow_.tour_closed();
         }
     } else if (kiosk_ && kiosk_->screen() == shell::kiosk_screen::attract) {
         // a high-score page of the attract mode: input only ends it (kiosk_tick)
@@ -226,6 +234,7 @@ void application::handle(shell::flow_event e)
     case shell::flow_event::open_settings: settings_menu_ = std::make_unique<shell::settings_menu>(settings_); break;
     case shell::flow_event::enter_name: picker_ = std::make_unique<shell::name_picker>(); break;
     case shell::flow_event::quit: quit_ = true; break;
+    case shell::flow_event::start_tour: tour_ = std::make_unique<app::tour>(settings_, factory_, tick_rate_, false); break;
     }
 }
 

@@ -26,6 +26,7 @@
 #include "shell/settings.h"
 #include "shell/settings_menu.h"
 #include "shell/startup.h"
+#include "app/tour.h"
 
 namespace app {
 
@@ -40,7 +41,7 @@ struct app_options {
 };
 
 // What the application is showing, for drawing and for tests.
-enum class view { menu, playing, demo, service };
+enum class view { menu, playing, demo, service, tour };
 
 // The items of the kiosk's service screen.
 std::vector<std::string> service_menu_items();
@@ -118,6 +119,7 @@ private:
     shell::score_entry last_entry_;  // the finished game, for game over and the table
 
     std::unique_ptr<demo_state> demo_;  // attract demo or --replay playback
+    std::unique_ptr<app::tour> tour_;   // the guided tour (from the title, or in the attract mode)
     std::size_t service_cursor_ = 0;
     bool in_service_ = false;
     std::string notice_;             // a short message over the screen

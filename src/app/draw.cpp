@@ -280,6 +280,7 @@ void application::draw(render::painter& p) const
                palette::accent);
         break;
     case view::playing: draw_game(l, *game_); break;
+    case view::tour: tour_->draw(p); break;
     case view::menu:
         if (attract) {
             std::string id = kiosk_->item() == shell::attract_item::scores_ads ? "ads" : "ds";
@@ -327,6 +328,7 @@ void application::draw(render::painter& p) const
         case shell::screen::playing:
             if (game_) draw_game(l, *game_);
             break;
+        case shell::screen::tour: break;  // drawn by the tour while it runs (view::tour)
         case shell::screen::pause_menu:
             if (game_) draw_game(l, *game_);
             pause_screen(l, flow_);

@@ -23,6 +23,7 @@ void application::kiosk_event(shell::kiosk_event e)
     case shell::kiosk_event::none: break;
     case shell::kiosk_event::show_title:
         demo_.reset();
+        tour_.reset();
         flow_ = shell::flow(true);
         break;
     case shell::kiosk_event::start_attract:
@@ -47,7 +48,12 @@ void application::kiosk_event(shell::kiosk_event e)
 void application::start_attract_item()
 {
     demo_.reset();
+    tour_.reset();
     shell::attract_item item = kiosk_->item();
+    if (item == shell::attract_item::tour) {
+        tour_ = std::make_unique<app::tour>(settings_, factory_, tick_rate_, true);
+        return;
+    }
     if (item == shell::attract_item::scores_ads || item == shell::attract_item::scores_ds) return;
     std::string id = item == shell::attract_item::demo_ads ? "ads" : "ds";
     std::string path = options_.data_dir + "/" + id + "-last.rhr";

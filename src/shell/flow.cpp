@@ -12,8 +12,8 @@ std::vector<std::string> menu_of(screen s, bool kiosk)
 {
     switch (s) {
     case screen::title:
-        if (kiosk) return {play, "High scores", "Help", "Credits"};
-        return {play, "High scores", "Settings", "Help", "Credits", "Quit"};
+        if (kiosk) return {play, "High scores", "Help", "Credits", "Guided tour"};
+        return {play, "High scores", "Settings", "Help", "Credits", "Guided tour", "Quit"};
     case screen::choose_game: return {ads_item, ds_item};
     case screen::pause_menu:
         if (kiosk) return {"Resume", "Help", "End this game"};
@@ -50,6 +50,11 @@ void flow::settings_closed()
     if (screen_ == screen::settings) show(return_to_);
 }
 
+void flow::tour_closed()
+{
+    if (screen_ == screen::tour) show(screen::title);
+}
+
 void flow::name_entered()
 {
     if (screen_ == screen::name_entry) show(screen::scores);
@@ -65,6 +70,7 @@ flow_event flow::choose(std::string item)
     }
     if (item == "High scores") return show(screen::scores), flow_event::none;
     if (item == "Credits") return show(screen::credits), flow_event::none;
+    if (item == "Guided tour") return show(screen::tour), flow_event::start_tour;
     if (item == "Help" || item == "Settings") {
         return_to_ = screen_;
         help_page_ = 0;

@@ -15,7 +15,7 @@
 
 namespace shell {
 
-enum class screen { title, choose_game, help, credits, scores, settings, playing, pause_menu, game_over, name_entry };
+enum class screen { title, choose_game, help, credits, scores, settings, playing, pause_menu, game_over, name_entry, tour };
 
 enum class flow_event {
     none,
@@ -25,6 +25,7 @@ enum class flow_event {
     open_settings,  // show the settings menu (settings_menu.h); call settings_closed() after
     enter_name,     // show the name picker (name_picker.h); call name_entered() after
     quit,           // leave the program
+    start_tour,     // show the guided tour; call tour_closed() after
 };
 
 class flow {
@@ -39,6 +40,7 @@ public:
     void game_over(bool qualifies);
     void settings_closed();
     void name_entered();
+    void tour_closed();
 
     screen current() const { return screen_; }
     const std::vector<std::string>& items() const { return items_; }

@@ -104,6 +104,7 @@ void define_shell(settings& s)
     s.define_real("kiosk.idle_timeout", 90, 10, 3600, view, "kiosk: seconds without input before a game returns to the title");
     s.define_real("kiosk.scores_page", 10, 2, 120, view, "kiosk: seconds each high-score page shows in the attract mode");
     s.define_bool("kiosk.credits", false, view, "kiosk: a coin is needed to start a game");
+    s.define_bool("kiosk.attract_tour", true, view, "kiosk: the guided tour is part of the attract mode");
 }
 
 // The menu increments the reference gives; the others are automatic.

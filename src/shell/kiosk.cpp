@@ -28,6 +28,8 @@ kiosk_config kiosk_config_from(const settings& s, int tick_rate)
     c.demo_limit = 120 * static_cast<std::int64_t>(tick_rate);
     c.service_hold = 3 * static_cast<std::int64_t>(tick_rate);
     c.credits_required = s.find("kiosk.credits") && s.flag("kiosk.credits");
+    c.tour = s.find("kiosk.attract_tour") && s.flag("kiosk.attract_tour");
+    c.tour_limit = 240 * static_cast<std::int64_t>(tick_rate);
     return c;
 }
 
@@ -38,7 +40,7 @@ bool kiosk::active(const input::tick_command& c)
 
 kiosk_event kiosk::next_item()
 {
-    item_ = static_cast<attract_item>((static_cast<int>(item_) + 1) % 4);
+    item_ = static_cast<attract_item>((static_cast<int>(item_) + 1) % (config_.tour ? 5 : 4));
     item_ticks_ = 0;
     return kiosk_event::next_attract;
 }
@@ -76,7 +78,8 @@ kiosk_event kiosk::tick(const input::tick_command& c)
         ++item_ticks_;
         if (item_ == attract_item::scores_ads || item_ == attract_item::scores_ds)
             return item_ticks_ >= config_.scores_page ? next_item() : kiosk_event::none;
-        return item_ticks_ >= config_.demo_limit ? next_item() : kiosk_event::none;
+        return item_ticks_ >= (item_ == attract_item::tour ? config_.tour_limit : config_.demo_limit) ? next_item()
+                                                                                                 : kiosk_event::none;
     case kiosk_screen::playing:
         if (idle_ < config_.idle_timeout) return kiosk_event::none;
         screen_ = kiosk_screen::title;
@@ -107,7 +110,8 @@ void kiosk::game_finished()
 
 kiosk_event kiosk::demo_finished()
 {
-    if (screen_ != kiosk_screen::attract || (item_ != attract_item::demo_ads && item_ != attract_item::demo_ds))
+    if (screen_ != kiosk_screen::attract ||
+        (item_ != attract_item::demo_ads && item_ != attract_item::demo_ds && item_ != attract_item::tour))
         return kiosk_event::none;
     return next_item();
 }

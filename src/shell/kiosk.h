@@ -17,7 +17,7 @@
 namespace shell {
 
 enum class kiosk_screen { title, attract, playing, service };
-enum class attract_item { demo_ads, scores_ads, demo_ds, scores_ds };
+enum class attract_item { demo_ads, scores_ads, demo_ds, scores_ds, tour };
 
 // What the shell must do after a tick.
 enum class kiosk_event {
@@ -36,6 +36,8 @@ struct kiosk_config {
     std::int64_t demo_limit = 120 * 120;    // longest a demo plays
     std::int64_t service_hold = 3 * 120;    // ticks start and back must be held
     bool credits_required = false;
+    bool tour = false;                      // the guided tour follows the dS scores (kiosk.attract_tour)
+    std::int64_t tour_limit = 240 * 120;    // longest the tour plays
 };
 
 // The kiosk.* settings turned into ticks at `tick_rate`.

@@ -1,0 +1,110 @@
+// The guided tour's pages, turning and drawing (see tour.h; the pages are in tour_pages.cpp).
+#include "app/tour.h"
+
+#include <algorithm>
+#include <string>
+
+#include "ads/game.h"
+#include "app/layout.h"
+#include "ds/game.h"
+#include "shell/drawable.h"
+
+namespace app {
+
+namespace {
+
+// Shows the page's view: the added views are selected directly, so a page does not depend on
+// how many views of its own a game cycles through first.
+void select_view(shell::game& g, const tour_page& page)
+{
+    if (auto* a = dynamic_cast<ads::game*>(&g)) {
+        a->added().show(page.added_view);
+        a->added().opts.camera = page.alternate ? spacetime::eye::outside : spacetime::eye::ship;
+        if (page.added_view == 0 && page.alternate) a->view().model = ads::projection::klein;
+    } else if (auto* d = dynamic_cast<ds::game*>(&g)) {
+        d->added().show(page.added_view);
+        d->added().opts.camera = page.alternate ? spacetime::eye::outside : spacetime::eye::ship;
+        d->added().klein_ball = page.alternate;
+    }
+}
+
+}  // namespace
+
+tour::tour(const shell::settings& s, shell::game_factory factory, int tick_rate, bool attract)
+    : settings_(s), factory_(std::move(factory)), tick_rate_(std::max(1, tick_rate)), attract_(attract)
+{
+    open(0);
+}
+
+void tour::open(std::size_t page)
+{
+    const auto& pages = tour_pages();
+    page_ = std::min(page, pages.size() - 1);
+    const tour_page& p = pages[page_];
+    scene_ = factory_(p.game);
+    scene_ticks_ = 0;
+    if (!scene_) return;
+    shell::settings local = settings_;
+    for (auto [key, value] : p.settings) local.set(key, value);
+    scene_->reset(local, p.seed);
+    select_view(*scene_, p);
+    for (int i = 0; i < p.warm_up_ticks; ++i) run_tick();
+}
+
+void tour::run_tick()
+{
+    if (!scene_) return;
+    if (scene_->over() || scene_ticks_ >= static_cast<std::int64_t>(scene_seconds) * tick_rate_) {
+        std::int64_t keep = page_ticks_;
+        open(page_);
+        page_ticks_ = keep;
+        return;
+    }
+    scene_->step(tour_command(tour_pages()[page_].script, scene_ticks_, tick_rate_));
+    ++scene_ticks_;
+}
+
+void tour::tick(const std::vector<shell::menu_key>& keys)
+{
+    const std::size_t count = tour_pages().size();
+    for (shell::menu_key k : keys) {
+        if (k == shell::menu_key::back) {
+            done_ = true;
+            return;
+        }
+        if ((k == shell::menu_key::right || k == shell::menu_key::ok) && page_ + 1 < count) open(page_ + 1), page_ticks_ = 0;
+        else if (k == shell::menu_key::left && page_ > 0) open(page_ - 1), page_ticks_ = 0;
+        else if (k == shell::menu_key::ok) done_ = true;  // ok on the last page leaves
+        if (done_) return;
+    }
+    ++page_ticks_;
+    if (attract_ && page_ticks_ >= static_cast<std::int64_t>(attract_seconds) * tick_rate_) {
+        if (page_ + 1 >= count) {
+            done_ = true;
+            return;
+        }
+        open(page_ + 1);
+        page_ticks_ = 0;
+    }
+    run_tick();
+}
+
+void tour::draw(render::painter& p) const
+{
+    if (auto* d = dynamic_cast<const shell::drawable*>(scene_.get())) d->draw(p);
+    layout l(p);
+    const tour_page& page = tour_pages()[page_];
+    int columns = l.columns(0);
+    std::vector<std::string> lines = layout::wrap(page.caption, columns);
+    int rows = static_cast<int>(lines.size()) + 2;
+    int top = l.height() - rows * l.line_height() - l.margin();
+    p.fill_rect(0, top - l.margin() / 2, l.width(), l.height() - top + l.margin() / 2, {0x000000, 235});
+    l.text(l.margin(), top, page.title, palette::accent);
+    int y = top + l.line_height();
+    for (const std::string& line : lines) l.text(l.margin(), y, line, palette::text), y += l.line_height();
+    std::string hint = "page " + std::to_string(page_ + 1) + "/" + std::to_string(tour_pages().size()) +
+                       (attract_ ? "  - press any button" : "  left/right turn pages, back leaves");
+    l.text(l.margin(), y, layout::fit(hint, columns), palette::dim);
+}
+
+}  // namespace app
