@@ -3,7 +3,9 @@
 // title and from the kiosk's attract mode, and a golden frame of one page.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <memory>
+#include <string>
 
 #include "app/application.h"
 #include "app/games.h"
@@ -49,6 +51,11 @@ TEST(TourPages, EveryPageIsALiveSceneWithACaption)
         for (int i = 0; i < 20; ++i) t.tick({});
         EXPECT_NE(t.scene()->state_hash(), before) << page << ": the scene does not move";
         t.draw(p);
+        // RH_TOUR_FRAMES=DIR writes each page's frame as DIR/tour-NN.png, to look at them.
+        if (const char* dir = std::getenv("RH_TOUR_FRAMES")) {
+            std::string error, name = std::string(dir) + "/tour-" + (page < 9 ? "0" : "") + std::to_string(page + 1) + ".png";
+            EXPECT_TRUE(platform::write_png(name, c.view(), error)) << error;
+        }
         EXPECT_GT(lit(c, 0, 150), 480 * 3) << page << ": the scene is (nearly) empty";
         EXPECT_GT(lit(c, 250, 360), 500) << page << ": no caption";
         t.tick({menu_key::right});

@@ -73,7 +73,7 @@ std::uint32_t colour_of(const object& o)
 bool drawable(const stack_copy& c, std::vector<spacetime::vec3>& outline)
 {
     outline.clear();
-    if (!c.centre) return false;
+    if (!c.centre || !spacetime::within_reach(*c.centre)) return false;
     for (const auto& v : c.vertices) {
         if (!v) return false;
         outline.push_back(spacetime::point_of(*v));

@@ -91,20 +91,27 @@ void tour::tick(const std::vector<shell::menu_key>& keys)
 
 void tour::draw(render::painter& p) const
 {
-    if (auto* d = dynamic_cast<const shell::drawable*>(scene_.get())) d->draw(p);
+    // The caption takes the bottom rows in a smaller type than the menus; the scene is drawn
+    // into the rows above it, at their size, so nothing of it hides under the caption.
     layout l(p);
     const tour_page& page = tour_pages()[page_];
-    int columns = l.columns(0);
+    int scale = std::max(1, l.scale() - 1), line = l.line_height() * scale / l.scale();
+    int columns = l.columns(scale);
     std::vector<std::string> lines = layout::wrap(page.caption, columns);
     int rows = static_cast<int>(lines.size()) + 2;
-    int top = l.height() - rows * l.line_height() - l.margin();
-    p.fill_rect(0, top - l.margin() / 2, l.width(), l.height() - top + l.margin() / 2, {0x000000, 235});
-    l.text(l.margin(), top, page.title, palette::accent);
-    int y = top + l.line_height();
-    for (const std::string& line : lines) l.text(l.margin(), y, line, palette::text), y += l.line_height();
+    int top = std::max(l.height() / 2, l.height() - rows * line - l.margin());
+    render::image_view above = p.target();
+    above.height = top;
+    render::painter scene_painter(above);
+    if (auto* d = dynamic_cast<const shell::drawable*>(scene_.get())) d->draw(scene_painter);
+    p.fill_rect(0, top, l.width(), l.height() - top, {0x000000, 255});
+    int y = top + l.margin() / 2;
+    l.text(l.margin(), y, page.title, palette::accent, scale);
+    y += line;
+    for (const std::string& text : lines) l.text(l.margin(), y, text, palette::text, scale), y += line;
     std::string hint = "page " + std::to_string(page_ + 1) + "/" + std::to_string(tour_pages().size()) +
                        (attract_ ? "  - press any button" : "  left/right turn pages, back leaves");
-    l.text(l.margin(), y, layout::fit(hint, columns), palette::dim);
+    l.text(l.margin(), y, layout::fit(hint, columns), palette::dim, scale);
 }
 
 }  // namespace app

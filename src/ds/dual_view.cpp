@@ -29,7 +29,7 @@ void draw_stack(spacetime::scene& s, const std::vector<stack_copy>& stack, std::
 {
     std::vector<spacetime::vec3> outline;
     for (const stack_copy& c : stack) {
-        if (!c.centre) continue;
+        if (!c.centre || !spacetime::within_reach(*c.centre)) continue;
         outline.clear();
         spacetime::vec3 centre = spacetime::point_of(*c.centre);
         for (const auto& v : c.vertices)
@@ -141,15 +141,18 @@ std::vector<stack_copy> object_stack(const math::mat4& a, double radius, int ver
     std::vector<stack_copy> out;
     auto cross = math::ds_slice_crossing(a);
     if (!cross) return out;
+    // The body's points in its own frame, R_13(vx) R_23(vy) O, once for all copies.
+    std::vector<math::vec4> body;
+    for (int v = 0; v < vertices; ++v) {
+        double ang = 2 * pi * v / vertices;
+        body.push_back(body_point(math::mat4::identity(), radius * std::cos(ang), radius * std::sin(ang)).column(2));
+    }
     for (int k = -o.copies; k <= o.copies; ++k) {
         stack_copy c;
         c.proper_time = cross->t + k * o.step;
         math::mat4 at = a * math::ds_time(c.proper_time);
         c.centre = math::ds_log(at.column(2));
-        for (int v = 0; v < vertices; ++v) {
-            double ang = 2 * pi * v / vertices;
-            c.vertices.push_back(math::ds_log(body_point(at, radius * std::cos(ang), radius * std::sin(ang)).column(2)));
-        }
+        for (const math::vec4& v : body) c.vertices.push_back(math::ds_log(at * v));
         out.push_back(std::move(c));
     }
     return out;

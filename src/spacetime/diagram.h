@@ -35,6 +35,11 @@ inline vec3 point_of(const math::tangent& v) { return {v.x, v.y, v.t}; }
 // (the unit circle at 0.45 of the smaller side), or from outside, time pointing up.
 camera make_camera(eye which, int w, int h);
 
+// Copies of an outline whose centre is farther than this from the ship (Euclidean norm of the log
+// vector) are not drawn: the picture spans the light cone drawn to |t| = 3.
+inline constexpr double picture_reach = 3.2;
+inline bool within_reach(const math::tangent& v) { return v.x * v.x + v.y * v.y + v.t * v.t <= picture_reach * picture_reach; }
+
 // Stroke width for a point at time t: thinner away from the present, as in the reference.
 inline double width_at(double base, double t) { return base / (1 + (t < 0 ? -t : t)); }
 
