@@ -197,11 +197,11 @@ void draw_dual(render::painter& p, const world& w, const params& prm, const dual
     math::mat4 view = dual_view(w);
     const spacetime::honeycomb& h = spacetime::honeycomb::around_origin();
     // Edges farther from the camera than this are left out: in perspective they are a few pixels
-    // long, and in the Klein ball they crowd the rim.
-    double reach = std::cosh(o.klein_ball ? 2.0 : 3.2);
+    // long; in the Klein ball only whole edges near the centre are kept, which would crowd the rim.
+    double reach = std::cosh(o.klein_ball ? 2.4 : 3.2);
     for (const auto& e : h.edges) {
         math::vec4 a = view * e[0], z = view * e[1];
-        if (a[3] > reach && z[3] > reach) continue;
+        if (o.klein_ball ? (a[3] > reach || z[3] > reach) : (a[3] > reach && z[3] > reach)) continue;
         spacetime::vec3 line[] = {klein(a), klein(z)};
         s.polyline(line, {0xFFFFFF, 150}, 1);
     }
@@ -215,6 +215,11 @@ void draw_dual(render::painter& p, const world& w, const params& prm, const dual
         }
         std::uint8_t alpha = b.rgb == star_yellow ? 255 : 64;
         s.face(outline, {b.rgb, alpha}, {b.rgb, 255}, 1);
+    }
+    if (o.klein_ball) {  // the ship at the centre of the ball, looking along +x2
+        spacetime::vec3 ahead[] = {{0, 0, 0}, {0, 0, 0.25}};
+        s.polyline(ahead, {0x40E0FF, 255}, 2);
+        s.dot({0, 0, 0}, 3, {0x40E0FF, 255});
     }
     s.flush(p);
     if (o.klein_ball) {
