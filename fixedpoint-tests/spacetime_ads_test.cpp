@@ -25,6 +25,14 @@ void fixed_scene(ads::world& w)
                                 math::time_shift(phase) * math::lift(ads::spin_to(a + 1.2) * math::boost(0, 2, rapidity));
         ads_test::place_rock(w, at);
     }
+    // A solid wall and a gate on two neighbours of the ship's tile.
+    ads::refresh_near(w);
+    for (auto [k, kind] : {std::pair{std::size_t{1}, ads::wall::solid}, {std::size_t{3}, ads::wall::gate}}) {
+        ads::tile_state& t = w.tile_info[static_cast<std::size_t>(w.near[k].tile)];
+        t.generated = true;
+        t.kind = kind;
+    }
+    ads::refresh_near(w);
     w.heading = 0.7;
     ads::fire(w);
     input::tick_command none;
@@ -44,7 +52,10 @@ TEST(SpacetimeAds, StackCentresAreTheLogMapOfTheirEvents)
     o.copies = 10, o.step = 0.1;
     math::shift_matrix ship_inverse = math::inverse(w.ship.at);
     int checked = 0, unreachable = 0;
-    for (const ads::world::near_rock& n : w.rocks_near) {
+    int rocks = 0;
+    for (const ads::world::near_body& n : w.bodies_near) {
+        if (w.objects[n.index].what != ads::kind::rock || w.objects[n.index].life_end < 1e9) continue;
+        ++rocks;
         auto stack = ads::object_stack(w, n.index, o, false);
         ASSERT_EQ(stack.size(), 21u);
         math::shift_matrix rel = ship_inverse * n.frame;
@@ -75,7 +86,7 @@ TEST(SpacetimeAds, StackCentresAreTheLogMapOfTheirEvents)
         // The middle copy is the present: on the slice, t = 0.
         EXPECT_NEAR(stack[10].centre->t, 0, 1e-9);
     }
-    EXPECT_EQ(checked + unreachable, static_cast<int>(w.rocks_near.size()) * 21);
+    EXPECT_EQ(checked + unreachable, rocks * 21);
     EXPECT_GT(checked, 80);
 }
 
@@ -88,7 +99,7 @@ TEST(SpacetimeAds, ShipEyeIsTheCentralProjectionOfTheLog)
     spacetime::options o;
     auto cam = spacetime::make_camera(spacetime::eye::ship, 640, 480);
     int inside = 0, seen = 0;
-    for (const ads::world::near_rock& n : w.rocks_near)
+    for (const ads::world::near_body& n : w.bodies_near)
         for (const ads::stack_copy& c : ads::object_stack(w, n.index, o, false)) {
             auto s = cam.project(spacetime::point_of(*c.centre));
             if (c.centre->t <= cam.near) {
@@ -121,6 +132,25 @@ TEST(SpacetimeAds, ThrustMovesTheRestFrameAsAKleinIsometry)
     EXPECT_NEAR(u.x / u.t, -std::tanh(0.8), 1e-12);
     EXPECT_NEAR(u.y / u.t, 0, 1e-12);
     EXPECT_NEAR(u.t * u.t - u.x * u.x - u.y * u.y, 1, 1e-12);
+}
+
+// The wall tiles are drawn as blocks: the frame differs from one without walls.
+TEST(SpacetimeAds, WallsAreDrawnAsBlocks)
+{
+    ads::world w;
+    fixed_scene(w);
+    ASSERT_GE(w.walls_near.size(), 2u);
+    spacetime::options o;
+    o.camera = spacetime::eye::outside;
+    render::canvas with(320, 240), without(320, 240);
+    render::painter p(with.view()), q(without.view());
+    ads::draw_spacetime(p, w, o, false);
+    w.walls_near.clear();
+    ads::draw_spacetime(q, w, o, false);
+    int differ = 0;
+    for (int y = 0; y < 240; ++y)
+        for (int x = 0; x < 320; ++x) differ += with.row(y)[x] != without.row(y)[x];
+    EXPECT_GT(differ, 500);
 }
 
 TEST(SpacetimeAds, GoldenFrames)

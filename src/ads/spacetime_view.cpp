@@ -24,14 +24,17 @@ math::vec4 at_distance(double r, double angle)
 }
 
 // The frames (commuting with M^t) taking O to the vertices of a body, as in the slice view.
-std::vector<math::shift_matrix> body(kind what, double scale)
+std::vector<math::shift_matrix> body(kind what, const rules& r)
 {
     std::vector<math::shift_matrix> out;
-    bool rock = what == kind::rock;
-    int n = rock ? rock_vertices : 3;
-    double radius = rock ? 0.11 * scale : 0.03 * scale;
+    bool missile = what == kind::missile || what == kind::turret_missile;
+    int n = missile ? 3 : what == kind::turret ? 8 : what == kind::resource ? 6 : rock_vertices;
+    double radius = missile ? 0.03 * r.scale
+                    : what == kind::turret ? r.turret_radius()
+                    : what == kind::resource ? r.resource_radius() * 0.6
+                                             : r.rock_radius();
     for (int k = 0; k < n; ++k) {
-        double bump = rock ? 1 - 0.15 * (k % 2) : (k == 0 ? 1.5 : 0.8);
+        double bump = what == kind::rock ? 1 - 0.15 * (k % 2) : missile ? (k == 0 ? 1.5 : 0.8) : 1;
         out.push_back(math::lift(math::left_translation(at_distance(radius * bump, 2 * pi * k / n))));
     }
     return out;
@@ -61,10 +64,31 @@ std::optional<math::shift_matrix> ship_relative(const world& w, const object& o,
     return ship_inverse * *tile * o.where.at;
 }
 
-std::uint32_t colour_of(const object& o)
+std::uint32_t colour_of(const world& w, const object& o)
 {
-    static constexpr std::uint32_t by_content[] = {0xB06020, 0xE0C0A0, 0xFF6020, 0x60C000, 0xB060E0, 0xFFC020};
-    return o.what == kind::missile ? 0xFF4040u : by_content[static_cast<int>(o.holds)];
+    static constexpr std::uint32_t by_content[] = {0xB06020, 0xE0C0A0, 0xFF6020, 0x60C000,
+                                                   0xB060E0, 0xE0E0F0, 0x80C0FF, 0x60FF60};
+    switch (o.what) {
+    case kind::missile: return 0xFF4040;
+    case kind::turret_missile: return 0xFF9020;
+    case kind::turret: return 0xC0C0C0;
+    case kind::rock:
+    case kind::resource: break;
+    }
+    return by_content[std::min(static_cast<int>(current_content(o, w.treasure)), 7)];
+}
+
+// The reference's block colours: solid walls, destructible walls, gates (and Great Walls).
+std::uint32_t block_colour(wall k)
+{
+    switch (k) {
+    case wall::destructible: return 0x301800;
+    case wall::gate: return 0x080828;
+    case wall::great_wall: return 0x505058;
+    case wall::solid:
+    case wall::none: break;
+    }
+    return 0x603000;
 }
 
 // Whether a copy's outline is worth drawing: every vertex reached by a geodesic, and the outline
@@ -118,6 +142,52 @@ void draw_floor(spacetime::scene& s, const world& w, const math::shift_matrix& s
     }
 }
 
+// Walls and gates as solid blocks: a tile's wall stands on the tile's whole tube along M^t, for
+// the tile times at which it stands (a gate while closed, a destructible wall until its hit).
+// Each block is the tile's heptagon at tile times t0 + k dt (t0 at the ship's present): side
+// faces between consecutive times, caps where a standing stretch begins and ends, and the
+// corners' worldlines as its edges.
+void draw_walls(spacetime::scene& s, const world& w, const math::shift_matrix& ship_inverse)
+{
+    constexpr int steps = 8;
+    constexpr double dt = 0.2;
+    std::vector<math::shift_matrix> corners;
+    for (const math::vec4& c : tile_corners()) corners.push_back(math::lift(math::left_translation(c)));
+    const std::size_t n = corners.size();
+    std::vector<std::vector<spacetime::vec3>> rings(2 * steps + 1);
+    std::vector<char> standing(2 * steps + 1);
+    std::vector<spacetime::vec3> quad(4), edge;
+    for (const world::near_wall& nw : w.walls_near) {
+        const tiling::placed_tile& t = w.near[static_cast<std::size_t>(nw.near)];
+        math::shift_matrix rel = ship_inverse * t.frame;
+        math::crossing now = math::present_crossing(rel);
+        if (now.event.y[3] > std::cosh(stack_reach)) continue;
+        const tile_state& state = tile_at(w, t.tile);
+        render::colour fill{block_colour(state.kind), 220}, line{0xC08040, 200};
+        double t0 = now.t.value();
+        for (int k = 0; k <= 2 * steps; ++k) {
+            double time = t0 + (k - steps) * dt;
+            rings[k].clear();
+            for (const math::shift_matrix& c : corners)
+                if (auto v = math::ads_log(math::worldline_event(rel * c, math::shift::of(time))))
+                    if (spacetime::within_reach(*v)) rings[k].push_back(spacetime::point_of(*v));
+            standing[k] = rings[k].size() == n && wall_stands(w, t.tile, time);
+        }
+        for (int k = 0; k <= 2 * steps; ++k) {
+            if (!standing[k]) continue;
+            bool first = k == 0 || !standing[k - 1], last = k == 2 * steps || !standing[k + 1];
+            if (first || last) s.face(rings[k], fill, line, 1);
+            if (last) continue;
+            for (std::size_t i = 0; i < n; ++i) {
+                quad = {rings[k][i], rings[k][(i + 1) % n], rings[k + 1][(i + 1) % n], rings[k + 1][i]};
+                s.face(quad, fill, {0, 0}, 0);
+                spacetime::vec3 side[] = {rings[k][i], rings[k + 1][i]};
+                s.polyline(side, line, 1);
+            }
+        }
+    }
+}
+
 // The ship at the origin: its hull in the present (t = 0) and its time axis.
 void draw_ship(spacetime::scene& s, const world& w)
 {
@@ -140,12 +210,11 @@ std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const s
     if (!rel) return out;
     math::shift_matrix frame = dual ? dual_of(*rel) : *rel;
     std::vector<math::shift_matrix> vertices;
-    for (const math::shift_matrix& v : body(obj.what, w.r.scale)) vertices.push_back(dual ? dual_of(*rel * v) : frame * v);
+    for (const math::shift_matrix& v : body(obj.what, w.r)) vertices.push_back(dual ? dual_of(*rel * v) : frame * v);
     double s0 = math::present_crossing(frame).t.value();
-    double born = obj.what == kind::missile ? 0 : -forever;
     for (int k = -o.copies; k <= o.copies; ++k) {
         double s = s0 + k * o.step;
-        if (s < born || s >= obj.life_end) continue;
+        if (s < obj.life_start || s >= obj.life_end) continue;
         stack_copy c;
         c.proper_time = s;
         c.centre = log_of(frame, s, dual);
@@ -178,12 +247,13 @@ void draw_spacetime(render::painter& p, const world& w, const spacetime::options
     if (!dual) draw_floor(s, w, ship_inverse);
     spacetime::draw_light_cone(s);
     if (!dual) spacetime::draw_velocity_grid(s, map_rest_direction(w), 1.0, {0x40C080, 110});
-    for (const world::near_rock& n : w.rocks_near) {
+    if (!dual) draw_walls(s, w, ship_inverse);
+    for (const world::near_body& n : w.bodies_near) {
         math::shift_matrix rel = ship_inverse * n.frame;
         if (math::present_crossing(rel).event.y[3] > std::cosh(stack_reach)) continue;
-        draw_stack(s, object_stack(w, n.index, o, dual), colour_of(w.objects[n.index]));
+        draw_stack(s, object_stack(w, n.index, o, dual), colour_of(w, w.objects[n.index]));
     }
-    for (std::int32_t k : w.flying) draw_stack(s, object_stack(w, k, o, dual), 0xFF4040);
+    for (std::int32_t k : w.flying) draw_stack(s, object_stack(w, k, o, dual), colour_of(w, w.objects[k]));
     draw_ship(s, w);
     s.flush(p);
     if (o.camera == spacetime::eye::ship) spacetime::draw_eye_overlay(p, cam);
