@@ -67,7 +67,7 @@ TEST(SpacetimeDs, DualViewIsTheShipsViewUpToHoneycombSymmetry)
     const ds::world& w = g.state();
     ASSERT_LT(w.ship.tb, 8);
     math::mat4 full = math::isometry_inverse(math::ds_signature, w.ship.T) * math::ds_time(-w.ship.tb);
-    math::mat4 reduced = ds::dual_view(w);
+    math::mat4 reduced = ds::dual_view(w.ship);
     math::mat4 symmetry = math::isometry_inverse(math::ds_signature, full) * reduced;
     math::vec4 camera = math::isometry_inverse(math::ds_signature, reduced).column(3);
     for (int i = 0; i < 3; ++i) EXPECT_LE(std::fabs(camera[i]), h.b * camera[3] + 1e-12);
@@ -125,13 +125,13 @@ TEST(SpacetimeDs, GoldenFrames)
     render::canvas c(640, 480);
     render::painter p(c.view());
     spacetime::options o;
-    ds::draw_spacetime(p, g.state(), g.parameters(), o);
+    ds::draw_spacetime(p, g.state(), g.parameters(), o, g.state().ship);
     spacetime_test::compare_with_golden(c, "spacetime_ds_eye");
     o.camera = spacetime::eye::outside;
-    ds::draw_spacetime(p, g.state(), g.parameters(), o);
+    ds::draw_spacetime(p, g.state(), g.parameters(), o, g.state().ship);
     spacetime_test::compare_with_golden(c, "spacetime_ds_outside");
-    ds::draw_dual(p, g.state(), g.parameters(), {false, 0x800080FF});
+    ds::draw_dual(p, g.state(), g.parameters(), {false, 0x800080FF}, g.state().ship);
     spacetime_test::compare_with_golden(c, "spacetime_ds_dual");
-    ds::draw_dual(p, g.state(), g.parameters(), {true, 0x800080FF});
+    ds::draw_dual(p, g.state(), g.parameters(), {true, 0x800080FF}, g.state().ship);
     spacetime_test::compare_with_golden(c, "spacetime_ds_dual_ball");
 }

@@ -27,30 +27,33 @@ std::uint64_t frame_hash(const shell::game& g)
     return h;
 }
 
+// Presses the view key until the first added view shows (after the game's own views), then
+// through the added views back to the game's own first view. The projection key is pressed only
+// while an added view shows (in a game's own views it may start the paused camera, which is
+// simulated state).
 void cycle_views(std::unique_ptr<shell::game> g, std::unique_ptr<shell::game> twin, spacetime::added_views& added)
 {
     shell::settings s;
     shell::define_game_settings(s);
     g->reset(s, 4);
     twin->reset(s, 4);
-    std::vector<std::uint64_t> frames;
-    for (int k = 0; k < 3; ++k) {
-        for (int i = 0; i < 20; ++i) g->step(with({input::action::thrust_up})), twin->step(with({input::action::thrust_up}));
-        EXPECT_EQ(added.shown(), k);
-        frames.push_back(frame_hash(*g));
-        std::uint64_t before = frames.back();
-        g->step(with({input::action::projection}));  // a camera switch in the added views
-        twin->step({});
-        if (k > 0) {
-            EXPECT_NE(frame_hash(*g), before) << k;
-        }
-        g->step(with({input::action::view}));
-        twin->step({});
-    }
+    auto both = [&](input::tick_command c, input::tick_command t) { g->step(c), twin->step(t); };
+    for (int i = 0; i < 20; ++i) both(with({input::action::thrust_up}), with({input::action::thrust_up}));
+    std::uint64_t own = frame_hash(*g);
+    int presses = 0;
+    while (added.shown() == 0 && presses < 10) both(with({input::action::view}), {}), both({}, {}), ++presses;
+    ASSERT_EQ(added.shown(), 1) << "after " << presses << " presses";
+    std::uint64_t spacetime_frame = frame_hash(*g);
+    both(with({input::action::projection}), {}), both({}, {});
+    EXPECT_NE(frame_hash(*g), spacetime_frame);  // the other camera
+    both(with({input::action::view}), {}), both({}, {});
+    EXPECT_EQ(added.shown(), 2);
+    std::uint64_t dual_frame = frame_hash(*g);
+    EXPECT_NE(dual_frame, spacetime_frame);
+    both(with({input::action::view}), {}), both({}, {});
     EXPECT_EQ(added.shown(), 0);
-    EXPECT_NE(frames[0], frames[1]);
-    EXPECT_NE(frames[1], frames[2]);
-    EXPECT_NE(frames[0], frames[2]);
+    EXPECT_NE(frame_hash(*g), dual_frame);
+    EXPECT_NE(own, spacetime_frame);
     EXPECT_EQ(g->state_hash(), twin->state_hash());  // view keys are not part of the simulation
 }
 

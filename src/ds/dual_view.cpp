@@ -46,9 +46,9 @@ void draw_stack(spacetime::scene& s, const std::vector<stack_copy>& stack, std::
 // The star's velocity where its worldline crosses the ship's slice, read in the ship's axes:
 // the rest frame the velocity grid is centred on (exact at the ship's position; the star is a
 // short distance away, and the grid is only a guide to the eye).
-math::tangent star_rest_direction(const world& w)
+math::tangent star_rest_direction(const math::ds_frame& viewer)
 {
-    math::mat4 star = relative_to_ship(w, math::mat4::identity(), w.ship.tb);
+    math::mat4 star = math::ds_relative(viewer, {math::mat4::identity(), viewer.tb});
     auto c = math::ds_slice_crossing(star);
     if (!c) return {0, 0, 1};
     math::vec4 v = (star * math::ds_time(c->t)).column(3);
@@ -88,15 +88,15 @@ struct body {
     std::uint32_t rgb;
 };
 
-std::vector<body> bodies(const world& w, const params& prm)
+std::vector<body> bodies(const world& w, const params& prm, const math::ds_frame& viewer)
 {
     std::vector<body> out;
     for (const object& o : w.objects) {
-        if (!in_window(o, w.ship.tb)) continue;
+        if (!in_window(o, viewer.tb)) continue;
         double r = (o.kind == object_kind::pickup ? prm.pickup_radius : prm.bullet_radius) * prm.scale;
-        out.push_back({relative_to_ship(w, o.T, o.tb), r, colour_of(o)});
+        out.push_back({math::ds_relative(viewer, {o.T, o.tb}), r, colour_of(o)});
     }
-    out.push_back({relative_to_ship(w, math::mat4::identity(), w.ship.tb), prm.star_radius * prm.scale, star_yellow});
+    out.push_back({math::ds_relative(viewer, {math::mat4::identity(), viewer.tb}), prm.star_radius * prm.scale, star_yellow});
     return out;
 }
 
@@ -158,15 +158,16 @@ std::vector<stack_copy> object_stack(const math::mat4& a, double radius, int ver
     return out;
 }
 
-void draw_spacetime(render::painter& p, const world& w, const params& prm, const spacetime::options& o)
+void draw_spacetime(render::painter& p, const world& w, const params& prm, const spacetime::options& o,
+                    const math::ds_frame& viewer)
 {
     const render::image_view& t = p.target();
     p.clear(0x000000);
     spacetime::camera cam = spacetime::make_camera(o.camera, t.width, t.height);
     spacetime::scene s(cam, o.camera == spacetime::eye::ship ? 4.0 : 9.0);
     spacetime::draw_light_cone(s);
-    spacetime::draw_velocity_grid(s, star_rest_direction(w), 1.0, {0xC0A020, 110});
-    for (const body& b : bodies(w, prm)) draw_stack(s, object_stack(b.frame, b.radius, 12, o), b.rgb);
+    spacetime::draw_velocity_grid(s, star_rest_direction(viewer), 1.0, {0xC0A020, 110});
+    for (const body& b : bodies(w, prm, viewer)) draw_stack(s, object_stack(b.frame, b.radius, 12, o), b.rgb);
     draw_ship(s, w, prm.scale);
     s.flush(p);
     if (o.camera == spacetime::eye::ship) spacetime::draw_eye_overlay(p, cam);
@@ -174,27 +175,27 @@ void draw_spacetime(render::painter& p, const world& w, const params& prm, const
                                                                 : "spacetime: time up, the ship at the centre");
 }
 
-math::mat4 dual_view(const world& w)
+math::mat4 dual_view(const math::ds_frame& viewer)
 {
     const spacetime::honeycomb& h = spacetime::honeycomb::around_origin();
     // L^{-tb} = L^{-r} L^{-2 d n} with d the distance from the centre of C0 to a face: L^{2d} is
     // the product of the reflections in x2 = 0 and x2 = b x3, a symmetry of the honeycomb.
     double period = 2 * std::atanh(h.b);
-    double r = std::fmod(w.ship.tb, period);
-    math::mat4 view = math::isometry_inverse(math::ds_signature, w.ship.T) * math::ds_time(-r);
+    double r = std::fmod(viewer.tb, period);
+    math::mat4 view = math::isometry_inverse(math::ds_signature, viewer.T) * math::ds_time(-r);
     h.reduce(view);
     return view;
 }
 
-void draw_dual(render::painter& p, const world& w, const params& prm, const dual_options& o)
+void draw_dual(render::painter& p, const world& w, const params& prm, const dual_options& o, const math::ds_frame& viewer)
 {
     const render::image_view& t = p.target();
     p.clear(0x000000);
     spacetime::camera cam = dual_camera(o.klein_ball, t.width, t.height);
-    const std::vector<body> all = bodies(w, prm);
+    const std::vector<body> all = bodies(w, prm, viewer);
     draw_ghosts(p, cam, all, o.klein_ball, o.ghost_rgba);
     spacetime::scene s(cam, o.klein_ball ? 4.0 : 0.8);
-    math::mat4 view = dual_view(w);
+    math::mat4 view = dual_view(viewer);
     const spacetime::honeycomb& h = spacetime::honeycomb::around_origin();
     // Edges farther from the camera than this are left out: in perspective they are a few pixels
     // long; in the Klein ball only whole edges near the centre are kept, which would crowd the rim.

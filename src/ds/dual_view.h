@@ -35,15 +35,17 @@ struct stack_copy {
 // frame A (relative_to_ship), s0 where it crosses the ship's slice; `radius` the body's size.
 std::vector<stack_copy> object_stack(const math::mat4& a, double radius, int vertices, const spacetime::options& o);
 
-void draw_spacetime(render::painter& p, const world& w, const params& prm, const spacetime::options& o);
+// `viewer` is whoever looks: the ship, or the paused camera (math::ds_frame as the ship's).
+void draw_spacetime(render::painter& p, const world& w, const params& prm, const spacetime::options& o,
+                    const math::ds_frame& viewer);
 
 // The ship's view isometry of H^3 with the honeycomb's symmetries taken out (camera inside C0).
-math::mat4 dual_view(const world& w);
+math::mat4 dual_view(const math::ds_frame& viewer);
 
 struct dual_options {
     bool klein_ball = false;
     std::uint32_t ghost_rgba = 0x800080FF;  // view.ghost_color
 };
-void draw_dual(render::painter& p, const world& w, const params& prm, const dual_options& o);
+void draw_dual(render::painter& p, const world& w, const params& prm, const dual_options& o, const math::ds_frame& viewer);
 
 }  // namespace ds

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ds/collide.h"
+#include "ds/missiles.h"
 #include "ds/waves.h"
 
 namespace ds {
@@ -75,7 +76,7 @@ void crash(world& w, const params& p, double at, const char* what)
 
 void collect(world& w, const params& p, object& o)
 {
-    o.collected = true;
+    o.gone = true;
     auto fill = [](double& have, double tank, double most) { have = std::min(most, have + tank); };
     switch (o.what) {
     case resource::hull: fill(w.hp, p.tank_hp, p.max_hp); break;
@@ -85,21 +86,35 @@ void collect(world& w, const params& p, object& o)
     }
 }
 
+// Rows 2 and 3, columns 2 and 3 of S L^d T (S the ship's inverse), the other entries 0: all
+// that closeness() reads. L^d mixes only rows 2 and 3 of T, so this costs 24 products.
+mat4 clock_block(const mat4& S, double d, const mat4& T)
+{
+    double e = std::exp(d), ch = 0.5 * (e + 1 / e), sh = 0.5 * (e - 1 / e);
+    mat4 a{};
+    for (int j = 2; j < 4; ++j) {
+        double c2 = ch * T[2][j] + sh * T[3][j], c3 = sh * T[2][j] + ch * T[3][j];
+        for (int i = 2; i < 4; ++i) a[i][j] = S[i][0] * T[0][j] + S[i][1] * T[1][j] + S[i][2] * c2 + S[i][3] * c3;
+    }
+    return a;
+}
+
 // Ship against bullets, pickups and the star over the coming tick of proper time dt.
 void collide(world& w, const params& p, double dt)
 {
     double bullet_reach = (p.ship_radius + p.bullet_radius) * p.scale;
     double pickup_reach = (p.ship_radius + p.pickup_radius) * p.scale;
+    mat4 to_ship = math::isometry_inverse(math::ds_signature, w.ship.T);
     for (object& o : w.objects) {
-        if (!in_window(o, w.ship.tb)) continue;
-        mat4 a = relative_to_ship(w, o.T, o.tb);
+        if (o.kind == object_kind::missile || !in_window(o, w.ship.tb)) continue;
+        mat4 a = clock_block(to_ship, o.tb - w.ship.tb, o.T);
         bool pickup = o.kind == object_kind::pickup;
         if (auto at = contact(a, dt, pickup ? pickup_reach : bullet_reach)) {
             if (pickup) collect(w, p, o);
             else crash(w, p, *at, "crashed into a star");
         }
     }
-    std::erase_if(w.objects, [](const object& o) { return o.collected; });
+    std::erase_if(w.objects, [](const object& o) { return o.gone; });
     mat4 star = relative_to_ship(w, mat4::identity(), w.ship.tb);
     if (auto at = contact(star, dt, (p.ship_radius + p.star_radius) * p.scale)) crash(w, p, *at, "crashed into the home star");
 }
@@ -110,6 +125,7 @@ void reanchor(world& w, double dt)
     auto c = math::ds_slice_crossing(math::isometry_inverse(math::ds_signature, w.ship.T));
     // Within reach: the star is on the ship's side of the slice (closer than its horizon).
     w.star_visible = c && c->event[2] > 0;
+    w.star_rate = c ? c->t / dt : 0;
     if (c) {
         w.ship.T = math::ds_time(-c->t) * w.ship.T;
         w.ship.tb += c->t;
@@ -133,6 +149,9 @@ void step(world& w, const params& p, const controls& c)
     if (over(w)) return;
     double dt = p.tick_time();
     thrust(w, p, c, dt);
+    fire(w, p, c);
+    w.history.push_back({w.ship, w.ship_time, w.heading});
+    if (w.history.size() > history_kept) w.history.pop_front();
     collide(w, p, dt);
     w.ship.T = w.ship.T * math::ds_time(dt);
     math::ds_renormalise(w.ship.T);
@@ -141,6 +160,7 @@ void step(world& w, const params& p, const controls& c)
     w.oxygen -= dt;
     w.invincible = std::max(0.0, w.invincible - dt);
     reanchor(w, dt);
+    fly_missiles(w, p);
     forget_past(w);
     if (p.waves && w.star_visible)
         schedule(default_patterns(), w.ship.tb + p.future_shown, p.scale, w.random, w.wave_cursor, w.objects);

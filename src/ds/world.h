@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -36,11 +37,13 @@ struct params {
     double ship_radius = 0.05;        // (x scale)
     double star_radius = 0.1;         // (x scale)
     double pickup_radius = 0.06;      // (x scale)
+    double missile_rapidity = 3;      // ds.missile_rapidity
+    double missile_radius = 0.04;     // drawn size (x scale); it hits as a point
 
     double tick_time() const { return simspeed / static_cast<double>(tick_rate); }
 };
 
-enum class object_kind : std::uint8_t { bullet, pickup };
+enum class object_kind : std::uint8_t { bullet, pickup, missile };
 enum class resource : std::uint8_t { hull, ammo, fuel, oxygen };
 
 // An object of a wave: frame T relative to the main star at star time tb; it is evaluated
@@ -52,14 +55,25 @@ struct object {
     object_kind kind = object_kind::bullet;
     std::uint8_t pattern = 0;  // index into the wave table (waves.h)
     resource what = resource::hull;  // for pickups
-    bool collected = false;
+    bool gone = false;               // collected, shot down, or a missile that hit
+    double progress = 0;             // missiles: own proper time up to which hits were checked
 };
 
 // What the player asks for in one tick: a thrust direction in the ship's frame (length <= 1;
 // x right = ship x0, y up = ship x1).
 struct controls {
     double thrust_x = 0, thrust_y = 0;
+    bool fire = false;  // held; a missile leaves on each press
 };
+
+// The ship at the start of one tick (after its thrust): it then coasts on T L^s O for s in
+// [0, dt]. Kept for the ghosts of the paused camera.
+struct ship_state {
+    math::ds_frame frame;
+    double ship_time = 0;
+    double heading = 0;
+};
+inline constexpr std::size_t history_kept = 24000;  // ticks (200 s at 120 ticks per second)
 
 struct world {
     math::ds_frame ship;          // ship frame; ship.tb is the star time its slice crosses
@@ -70,13 +84,19 @@ struct world {
     double heading = 0;           // direction of the last thrust (radians, for drawing)
     bool star_visible = true;     // the star crosses the present slice within the ship's reach
     double lost_for = 0;          // ship proper time since the star was last within reach
+    double star_rate = 1;         // star time seen per unit of ship proper time, last tick
     double wave_cursor = 2;       // star time up to which waves are scheduled
     double pickup_cursor = 1;     // star time up to which pickups are scheduled
     std::int64_t ticks = 0;
     std::int64_t crashes = 0;
+    std::int64_t shots = 0;       // missiles fired
+    std::int64_t hits = 0;        // bullets shot down
+    bool fire_held = false;       // fire was held the tick before (one missile per press)
     double last_crash_time = -1;  // ship proper time of the last crash's contact
+    double last_hit_time = -1;    // missile proper time of the last missile's hit
     std::string reason;           // why the game ended, "" while playing
     std::vector<object> objects;
+    std::deque<ship_state> history;  // the last history_kept ticks (a function of the above)
     shell::rng random{0, shell::gameplay_stream};
 };
 
