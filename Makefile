@@ -248,3 +248,14 @@ $(GUEST_BIN)/guest-usbpad: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidr
 $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+
+# --- adsview ---
+# tools/ads-bench: whole AdS frames after 2 minutes of play, timed and counted by callgrind.
+ads_bench_src := $(wildcard tools/ads-bench/*.cpp)
+.PHONY: ads-bench
+bench: ads-bench
+ads-bench: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/relhell-ads-bench
+	@$(BUILD)/relhell-ads-bench
+$(BUILD)/relhell-ads-bench: $(call obj,$(ads_bench_src)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)

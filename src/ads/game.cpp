@@ -19,9 +19,9 @@ void add_matrix(shell::state_hash& h, const math::shift_matrix& a)
 void game::reset(const shell::settings& s, std::uint64_t seed)
 {
     ads::reset(world_, rules::from(s), seed);
-    view_.draw_per_frame = s.integer("view.draw_per_frame");
-    view_.draw_per_frame_equal = s.integer("view.draw_per_frame_equal");
     view_.model = projection::poincare;
+    view_.mode = view_mode::present;
+    read_view_settings(view_, s);
     last_buttons_ = 0;
 }
 
@@ -31,6 +31,7 @@ void game::step(const input::tick_command& command)
     last_buttons_ = command.buttons;
     if (pressed & input::bit(input::action::projection))
         view_.model = view_.model == projection::poincare ? projection::klein : projection::poincare;
+    if (pressed & input::bit(input::action::view)) view_.mode = next_mode(view_.mode);
     ads::step(world_, command);
 }
 

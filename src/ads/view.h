@@ -1,14 +1,21 @@
-// Drawing the AdS world: the ship's present slice in the Poincare or the Klein disk, and the HUD.
+// Drawing the AdS world as an observer sees it: its present slice, or what reaches it on its
+// past light cone, or its future light cone, in the Poincare or the Klein disk; and the HUD.
 //
-// Every tile corner and every object vertex is a worldline (tile points stay put: they move by
+// Every tile point and every object vertex is a worldline (tile points stay put: they move by
 // M^t; object vertices move rigidly with their body); what is drawn is where each worldline
-// crosses the ship's present slice, so simultaneity is the ship's own.
+// crosses the observer's slice or cone (view_cross.h), so simultaneity is the observer's own.
+// The observer is explicit: the ship, a paused camera, another object in a replay all use the
+// same code (draw_view). Drawing never changes the simulation.
 #pragma once
 
+#include <span>
+#include <string>
 #include <vector>
 
+#include "ads/view_cross.h"
 #include "ads/world.h"
 #include "render/painter.h"
+#include "shell/settings.h"
 
 namespace ads {
 
@@ -16,24 +23,76 @@ enum class projection : std::uint8_t { poincare, klein };
 
 struct view_options {
     projection model = projection::poincare;
+    view_mode mode = view_mode::present;
+    bool proper_times = false;            // view.proper_times: labels on tiles, objects, the ship
+    double time_unit = 2 * 3.141592653589793;  // view.ads_time_unit: a label shows t / unit
+    double label_scale = 0.5;             // view.label_scale: label size, 1 = the HUD's text
     std::int64_t draw_per_frame = 200, draw_per_frame_equal = 200;
+    // ads.tank_*: how much one pickup gives (hull, ammo, fuel, oxygen), for the HUD's ticks.
+    double tank[4] = {1, 20, 4 * 2 * 3.141592653589793, 5 * 2 * 3.141592653589793};
 };
 
-// Where the static point y (in S, relative to the tile frame `tile`) is on the ship's slice:
-// the point of S in the ship's frame.
-math::vec4 tile_point_on_slice(const math::shift_matrix& ship_inverse, const math::shift_matrix& tile,
+// The view.* and ads.tank_* settings a view reads (the budgets, labels, time unit).
+void read_view_settings(view_options& v, const shell::settings& s);
+// present -> past cone -> future cone -> present (the `view` key).
+view_mode next_mode(view_mode m);
+
+// Who looks: a frame at its present event, relative to the frame of a tile (one of the tiles
+// simulated around the ship, world::near), and its clock there (for its label).
+struct observer {
+    tiling::tile_id tile = tiling::origin_tile;
+    math::shift_matrix frame;
+    double proper_time = 0;
+};
+
+// The ship's own view.
+observer ship_observer(const world& w);
+
+// A past state of the ship: where it was (its frame at proper time `pt`, relative to `tile`),
+// and for how long it kept that state. Ghosts are drawn from these.
+struct ship_state {
+    tiling::tile_id tile = tiling::origin_tile;
+    math::shift_matrix frame;
+    double pt = 0, duration = 0, heading = 0;
+};
+
+// What a view shows besides the world.
+struct view_marks {
+    bool ship_at_centre = true;   // the observer is the ship: drawn at the centre, as it is
+    bool light_cone = false;      // the light cone of the ship's present event, on this slice
+    std::span<const ship_state> ghosts;  // the ship's past, where its worldline meets this slice
+    bool hud = true;
+    std::string status;  // a line the HUD shows (e.g. what the camera is doing)
+};
+
+// What a frame drew (after culling).
+struct view_stats {
+    std::size_t tiles = 0, objects = 0;
+};
+
+// The whole frame from the ship (the game's draw).
+void draw_world(render::painter& p, const world& w, const view_options& v);
+// The whole frame from any observer.
+view_stats draw_view(render::painter& p, const world& w, const view_options& v, const observer& eye,
+               const view_marks& marks);
+
+// Where the static point y (in S, relative to the tile frame `tile`) is on the present slice
+// of the observer whose inverse frame is `eye_inverse` (both relative to one tile).
+math::vec4 tile_point_on_slice(const math::shift_matrix& eye_inverse, const math::shift_matrix& tile,
                                const math::vec4& y);
 
 // The disk coordinates (unit disk) of a point y of S.
 std::pair<double, double> disk_point(const math::vec4& y, projection model);
+std::pair<double, double> disk_point(const slice_ray& r, projection model);
 
 // The corners of a tile's heptagon in its own frame (points of S).
 const std::vector<math::vec4>& tile_corners();
 
-// How many tiles a frame draws under the budgets (nearest first, ties at the last distance
-// up to the extra budget).
+// The tiles a frame from `eye` draws, as indices into world::near, nearest first: the
+// draw_per_frame nearest, then ties at the last distance (within 1e-4) up to
+// draw_per_frame_equal more.
+std::vector<std::size_t> tiles_in_view(const world& w, const view_options& v, const observer& eye);
+// How many tiles the ship's present view draws.
 std::size_t tiles_to_draw(const world& w, const view_options& v);
-
-void draw_world(render::painter& p, const world& w, const view_options& v);
 
 }  // namespace ads

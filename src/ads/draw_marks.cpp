@@ -1,0 +1,119 @@
+// The ship, its ghosts (its recorded past, where it meets the viewed slice), the light cone of
+// its present event, and the proper-time labels.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "ads/draw_scene.h"
+#include "ads/hud.h"
+#include "math/crossing.h"
+#include "render/font.h"
+
+namespace ads {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr int light_rays = 120;
+
+math::vec4 at_distance(double r, double angle)
+{
+    return {{std::sinh(r) * std::cos(angle), std::sinh(r) * std::sin(angle), 0, std::cosh(r)}};
+}
+
+std::vector<math::vec4> hull_of(double r, double heading)
+{
+    return {at_distance(r, heading), at_distance(r * 0.8, heading + 2.5), at_distance(r * 0.3, heading + pi),
+            at_distance(r * 0.8, heading - 2.5)};
+}
+
+// The ship's hull with frame f (relative to the ship's tile) where it meets the view.
+void draw_hull(scene& s, const math::shift_matrix& f, double heading, std::uint32_t rgb)
+{
+    body_lines lines = lines_seen(s, f);
+    s.points.clear();
+    for (const math::vec4& q : hull_of(s.w.r.ship_radius(), heading)) s.points.push_back(s.screen.at(cross(lines, q, s.v.mode)));
+    s.p.fill_polygon(s.points, {rgb, 255});
+}
+
+void draw_ship_at_centre(scene& s)
+{
+    const world& w = s.w;
+    if (w.game_over) return;
+    bool blink = w.ship_pt < w.invincible_until && std::fmod(w.ship_pt * 8, 2.0) < 1;
+    draw_hull(s, w.ship.at, w.heading, blink ? 0x40C0C0u : 0xE0E0FFu);
+    if (s.v.proper_times) draw_label(s, s.screen.cx, s.screen.cy + 0.06 * s.screen.radius, w.ship_pt, 0xE0E0FF);
+}
+
+// The frame of a recorded state relative to the ship's tile, if its tile is simulated.
+const math::shift_matrix* state_tile(const scene& s, const ship_state& g) { return near_frame(s.w, g.tile); }
+
+// Proper time from the state's start to where its worldline meets the view (timelike, so it
+// meets it once): positive while the state began before the viewed slice or cone.
+double time_to_view(const scene& s, const ship_state& g)
+{
+    const math::shift_matrix* t = state_tile(s, g);
+    return t ? body_time(s, *t * g.frame) : forever;
+}
+
+// The ship's worldline is made of the recorded states one after the other; the viewed slice
+// meets it in the last state that began before it (a binary search on the sign), when that
+// state lasted long enough to reach it.
+void draw_ghosts(scene& s, std::span<const ship_state> ghosts)
+{
+    if (ghosts.empty()) return;
+    std::size_t lo = 0, hi = ghosts.size();
+    while (hi - lo > 1) {
+        std::size_t mid = (lo + hi) / 2;
+        (time_to_view(s, ghosts[mid]) >= 0 ? lo : hi) = mid;
+    }
+    const ship_state& g = ghosts[lo];
+    double t = time_to_view(s, g);
+    if (!(t >= 0 && t <= g.duration)) return;
+    math::shift_matrix f = *state_tile(s, g) * g.frame * math::ship_clock(t);
+    draw_hull(s, f, g.heading, 0x808080);
+    if (s.v.proper_times) {
+        auto [x, y] = s.screen.xy(cross(lines_seen(s, f), math::ads_origin, s.v.mode));
+        draw_label(s, x, y + 0.06 * s.screen.radius, g.pt + t, 0xA0A0A0);
+    }
+}
+
+// Light rays from the ship's present event in every direction, where they meet the viewed
+// present slice: the circle light from the ship has reached (or, for an event in the slice's
+// future, the light that will reach it). Filled dark when the event is in the slice's past.
+void draw_light_cone(scene& s)
+{
+    math::shift_matrix ship = s.eye_inverse * s.w.ship.at;
+    s.points.clear();
+    for (int k = 0; k < light_rays; ++k) {
+        math::shift_matrix ray = ship * math::lift(spin_to(2 * pi * k / light_rays));
+        auto c = math::light_crossing(ray);
+        if (!c) return;  // the slice does not meet the whole cone (a cone view)
+        s.points.push_back(s.screen.at({c->event.y[0], c->event.y[1], c->event.y[3]}));
+    }
+    bool past = math::relation(math::worldline_event(ship, {})) == math::causal::past;
+    s.p.fill_polygon(s.points, past ? render::colour{0x200000, 128} : render::colour{0xFFE0E0, 48});
+    s.p.polyline(s.points, render::fixed::from_double(1.5), {0xFF2020, 255}, true);
+}
+
+}  // namespace
+
+void draw_label(scene& s, double x, double y, double value, std::uint32_t rgb)
+{
+    char text[32];
+    double unit = s.v.time_unit > 0 ? s.v.time_unit : 1;
+    std::snprintf(text, sizeof text, "%.2f", value / unit);
+    int scale = std::max(1, static_cast<int>(std::lround(2 * s.v.label_scale * hud_scale(s.p.target()))));
+    auto [tw, th] = render::text_extent(render::builtin_font(), text, scale);
+    render::draw_text(s.p, render::builtin_font(), static_cast<int>(x) - tw / 2, static_cast<int>(y) - th / 2, text,
+                      {rgb, 255}, scale);
+}
+
+void draw_marks(scene& s, const view_marks& marks)
+{
+    if (marks.light_cone && s.v.mode == view_mode::present) draw_light_cone(s);
+    draw_ghosts(s, marks.ghosts);
+    if (marks.ship_at_centre) draw_ship_at_centre(s);
+}
+
+}  // namespace ads

@@ -1,0 +1,65 @@
+// What the drawing passes of one AdS frame share: the observer, the screen, the slice.
+#pragma once
+
+#include <vector>
+
+#include "ads/view.h"
+#include "render/painter.h"
+
+namespace ads {
+
+// The unit disk on the screen, and the slice rays of the view projected into it.
+struct screen_map {
+    double cx = 0, cy = 0, radius = 1;
+    projection model = projection::poincare;
+    int width = 0, height = 0;
+
+    render::point at(const slice_ray& r) const;
+    std::pair<double, double> xy(const slice_ray& r) const;
+    // Whether a disc of `reach` pixels about (x, y) can touch the screen.
+    bool visible(double x, double y, double reach) const;
+};
+
+screen_map screen_of(const render::image_view& t, projection model);
+
+struct scene {
+    render::painter& p;
+    const world& w;
+    const view_options& v;
+    screen_map screen;
+    // The observer's inverse frame relative to the ship's tile (world::near's reference): in
+    // the cover, and wrapped as a matrix of R^4.
+    math::shift_matrix eye_inverse;
+    math::mat4 eye_wrapped;
+    std::vector<render::point> points;  // scratch
+    std::vector<std::size_t> tiles;     // world::near indices drawn this frame
+    view_stats drawn;
+};
+
+// The worldlines of a body with frame `f` (relative to the ship's tile), seen by the observer.
+body_lines lines_seen(const scene& s, const math::shift_matrix& f);
+// The proper time of the body with frame f (relative to the ship's tile) where its centre
+// meets the observer's slice or cone.
+double body_time(const scene& s, const math::shift_matrix& f);
+
+// Pixels of the on-screen radius of a disc of slice radius r centred at the slice ray c
+// (an upper bound for the Poincare and Klein disks, generous for the cone views).
+double screen_reach(const screen_map& m, const slice_ray& c, double r);
+
+void draw_tiles(scene& s);
+void draw_objects(scene& s);
+void draw_marks(scene& s, const view_marks& marks);
+
+// A path of several contours (nonzero) swept by sorted cells, for thin shapes over large boxes
+// (outlines, rings), whose dense accumulation would cost their whole box.
+void fill_sparse(render::painter& p, const std::vector<render::point>& points, const std::vector<std::size_t>& ends,
+                 render::colour c);
+// The rasterizer's own dense limit (raster.h), restored after a sparse fill.
+inline constexpr std::size_t rasterizer_dense_default = std::size_t{1} << 19;
+// A ring of width `width` pixels about a circle, as a sparse path.
+void stroke_ring(render::painter& p, double cx, double cy, double radius, double width, render::colour c);
+
+// Text centred at (x, y), scaled for labels.
+void draw_label(scene& s, double x, double y, double value, std::uint32_t rgb);
+
+}  // namespace ads

@@ -1,0 +1,20 @@
+// The AdS HUD: resource bars with ticks, the treasures, and messages, scaled to the screen.
+#pragma once
+
+#include <string>
+
+#include "ads/view.h"
+#include "render/painter.h"
+
+namespace ads {
+
+// The text scale of the HUD for a target: 1 up to 640x480, then one more per 360 rows (and
+// per 480 columns): 2 at 1280x720, 3 at 1920x1080, 6 at 3840x2160.
+int hud_scale(const render::image_view& t);
+
+// Bars for hull, ammo, fuel and oxygen: ticks at every unit on the top half (1 for hull and
+// ammo, tau for fuel and oxygen, when there are at most 76 of them) and at every tank's worth,
+// counted from the full end, on the bottom half; then the three treasures and the messages.
+void draw_hud(render::painter& p, const world& w, const view_options& v, const std::string& status = {});
+
+}  // namespace ads
