@@ -51,8 +51,9 @@ void draw_body(scene& s, const object& o, const math::shift_matrix& f, const loo
     if (now >= o.life_end || (o.what == kind::missile && now < 0)) return;
     s.points.clear();
     for (const math::vec4& q : *k.outline) s.points.push_back(s.screen.at(cross(lines, q, s.v.mode)));
+    s.p.fill_polygon(s.points, {k.edge, 255});
+    inset(s.points, x, y);
     s.p.fill_polygon(s.points, {k.fill, 255});
-    s.p.polyline(s.points, render::fixed::from_double(1), {k.edge, 255}, true);
     ++s.drawn.objects;
     if (s.v.proper_times) draw_label(s, x, y, now, 0xFFFFFF);
 }

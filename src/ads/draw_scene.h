@@ -42,6 +42,8 @@ body_lines lines_seen(const scene& s, const math::shift_matrix& f);
 // meets the observer's slice or cone.
 double body_time(const scene& s, const math::shift_matrix& f);
 
+// About how many pixels the radius of a disc of slice radius r centred at c is on the screen.
+double screen_size(const screen_map& m, const slice_ray& c, double r);
 // Pixels of the on-screen radius of a disc of slice radius r centred at the slice ray c
 // (an upper bound for the Poincare and Klein disks, generous for the cone views).
 double screen_reach(const screen_map& m, const slice_ray& c, double r);
@@ -49,6 +51,12 @@ double screen_reach(const screen_map& m, const slice_ray& c, double r);
 void draw_tiles(scene& s);
 void draw_objects(scene& s);
 void draw_marks(scene& s, const view_marks& marks);
+
+// Moves every point half a pixel towards (cx, cy): filling the polygon in an outline colour,
+// then the moved one in the fill colour, outlines it for far less than a stroke (whose thin
+// ring costs as much to sweep as the fill, with four times the edges). Two neighbouring
+// tiles so leave one 1-pixel line on their shared edge.
+void inset(std::vector<render::point>& poly, double cx, double cy);
 
 // A path of several contours (nonzero) swept by sorted cells, for thin shapes over large boxes
 // (outlines, rings), whose dense accumulation would cost their whole box.

@@ -14,11 +14,9 @@ namespace ads {
 namespace {
 
 constexpr int edge_steps = 4;            // points per edge of a tile drawn large
-constexpr double small_tile_px = 12;     // below this reach a tile is drawn by its 7 corners
-constexpr double medium_tile_px = 40;    // below this by 14 points
+constexpr double small_tile_px = 8;      // below this size a tile is drawn by its 7 corners
+constexpr double medium_tile_px = 30;    // below this by 14 points
 constexpr double tile_radius = 0.3104;   // slice circumradius of a tile (half the H^2 one), a bound
-constexpr double outline_px = 1;
-
 // The outline of a tile in its own frame: the corners and, between them, points of the
 // edges. An edge is an H^2 geodesic between the corners (the tiles are the Voronoi cells of
 // their centres in H^2); a point of S stands for the H^2 point in the same direction at twice
@@ -62,12 +60,12 @@ land_colours colours_of(land l)
     return {0x101030, 0x8080C0};
 }
 
-// The outline comes from two fills: the tile in its outline colour, then the tile moved in by
-// half a pixel towards its centre on the screen in its fill colour. Two neighbours leave one
-// 1-pixel line on their shared edge. This costs far less than stroking: a 1-pixel stroke is a
-// thin ring whose box costs as much to sweep as the fill, with four times the edges.
+}  // namespace
+
+// See draw_scene.h.
 void inset(std::vector<render::point>& poly, double cx, double cy)
 {
+    constexpr double outline_px = 1;
     for (render::point& q : poly) {
         double x = q.x.to_double(), y = q.y.to_double();
         double dx = cx - x, dy = cy - y, d = std::hypot(dx, dy);
@@ -75,8 +73,6 @@ void inset(std::vector<render::point>& poly, double cx, double cy)
         q = render::pt(x + f * dx, y + f * dy);
     }
 }
-
-}  // namespace
 
 void fill_sparse(render::painter& p, const std::vector<render::point>& points, const std::vector<std::size_t>& ends,
                  render::colour c)
@@ -118,7 +114,8 @@ void draw_tiles(scene& s)
         if (!s.screen.visible(x, y, reach)) continue;
         s.points.clear();
         // Fewer points where the edges are nearly straight on the screen.
-        int step = reach < small_tile_px ? edge_steps : reach < medium_tile_px ? edge_steps / 2 : 1;
+        double size = screen_size(s.screen, centre, tile_radius);
+        int step = size < small_tile_px ? edge_steps : size < medium_tile_px ? edge_steps / 2 : 1;
         for (std::size_t k = 0; k < outline.size(); k += step) s.points.push_back(s.screen.at(cross(lines, outline[k], s.v.mode)));
         land l = land_of(s.w, t.tile);
         s.p.fill_polygon(s.points, {colours_of(l).outline, 255});
@@ -131,7 +128,7 @@ void draw_tiles(scene& s)
         const tiling::placed_tile& t = s.w.near[i];
         slice_ray centre = cross(lines_seen(s, t.frame), math::ads_origin, s.v.mode);
         auto [x, y] = s.screen.xy(centre);
-        if (screen_reach(s.screen, centre, tile_radius) < 24 || !s.screen.visible(x, y, 0)) continue;
+        if (screen_size(s.screen, centre, tile_radius) < 20 || !s.screen.visible(x, y, 0)) continue;
         draw_label(s, x, y, body_time(s, t.frame), 0xFF4040);
     }
 }

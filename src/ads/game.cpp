@@ -23,16 +23,43 @@ void game::reset(const shell::settings& s, std::uint64_t seed)
     view_.mode = view_mode::present;
     read_view_settings(view_, s);
     last_buttons_ = 0;
+    double tick_rate = static_cast<double>(s.integer("game.tick_rate"));
+    camera_rules_ = {world_.r.tick_time(), world_.r.accel, s.real("view.pause_speed"), 1 / tick_rate, view_.time_unit};
+    camera_.stop();
+    watching_ = -1;
+    history_.clear();
 }
 
 void game::step(const input::tick_command& command)
+{
+    view_keys(command);
+    ads::step(world_, command);
+    record_history();
+}
+
+// Every history_every ticks: the state just reached, lasting until the next record.
+void game::record_history()
+{
+    if (world_.game_over || world_.ticks % history_every != 0) return;
+    history_.push_back({world_.ship.tile, world_.ship.at, world_.ship_pt, history_every * world_.r.tick_time(),
+                        world_.heading});
+}
+
+void game::camera_tick(const input::tick_command& command)
+{
+    if (!camera_.active()) camera_.start(world_);
+    view_keys(command);
+    camera_.tick(command, camera_rules_);
+}
+
+// The projection and view keys, on their presses; they never reach the simulation.
+void game::view_keys(const input::tick_command& command)
 {
     std::uint32_t pressed = command.buttons & ~last_buttons_;
     last_buttons_ = command.buttons;
     if (pressed & input::bit(input::action::projection))
         view_.model = view_.model == projection::poincare ? projection::klein : projection::poincare;
     if (pressed & input::bit(input::action::view)) view_.mode = next_mode(view_.mode);
-    ads::step(world_, command);
 }
 
 std::uint64_t game::state_hash() const
@@ -76,7 +103,20 @@ void game::trace(shell::trace_record& r) const
     for (const event& e : w.events) r.extra[e.what == event::type::missile_hit ? 0 : 1].second += 1;
 }
 
-void game::draw(render::painter& p) const { draw_world(p, world_, view_); }
+void game::draw(render::painter& p) const
+{
+    if (camera_.active()) {
+        view_marks marks{false, true, history_, true, camera_.status(camera_rules_)};
+        draw_view(p, world_, view_, camera_.eye(), marks);
+        return;
+    }
+    if (watching_ >= 0)
+        if (std::optional<observer> eye = object_observer(world_, watching_)) {
+            draw_view(p, world_, view_, *eye, {false, false, {}, true, "watching object " + std::to_string(watching_)});
+            return;
+        }
+    draw_world(p, world_, view_);
+}
 
 std::unique_ptr<shell::game> make_game() { return std::make_unique<game>(); }
 

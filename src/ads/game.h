@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "ads/camera.h"
 #include "ads/view.h"
 #include "ads/world.h"
 #include "shell/drawable.h"
@@ -19,15 +20,32 @@ public:
     void trace(shell::trace_record& r) const override;
     bool over() const override { return world_.game_over; }
     void draw(render::painter& p) const override;
+    void camera_tick(const input::tick_command& command) override;
+    void camera_end() override { camera_.stop(); }
+    void watch(std::int64_t subject) override { watching_ = static_cast<std::int32_t>(subject); }
 
     const ads::world& state() const { return world_; }
     ads::world& state() { return world_; }
     view_options& view() { return view_; }
+    const view_options& view() const { return view_; }
+    const ads::camera& free_camera() const { return camera_; }
+    // The ship's recorded past (every few ticks), for the ghosts.
+    const std::vector<ship_state>& history() const { return history_; }
 
 private:
+    static constexpr int history_every = 4;  // ticks between recorded ship states
+    void record_history();
+    void view_keys(const input::tick_command& command);
+
     ads::world world_;
     view_options view_;
     std::uint32_t last_buttons_ = 0;  // for the view keys, which are not part of the simulation
+    // View-side state, outside the simulation and its hash: the paused camera, the object
+    // watched from (-1: the ship), the ship's past for the ghosts.
+    ads::camera camera_;
+    camera_rules camera_rules_;
+    std::int32_t watching_ = -1;
+    std::vector<ship_state> history_;
 };
 
 std::unique_ptr<shell::game> make_game();

@@ -79,15 +79,18 @@ double body_time(const scene& s, const math::shift_matrix& f)
     return c ? c->t.value() : -forever;
 }
 
-// In the Poincare disk a slice length l at disk radius q is (1 - q^2) / 2 * l long, in the
-// Klein disk at most sqrt(1 - q^2) l: with the disk radius R in pixels, a slice disc of radius
-// r (small) covers at most R r sqrt(1 - q^2) pixels either side, doubled for safety.
-double screen_reach(const screen_map& m, const slice_ray& c, double r)
+// In the Poincare disk a slice length l at disk radius q is (1 - q^2) / 2 * l long, in the Klein
+// disk at most sqrt(1 - q^2) l (across the radius): a slice disc of radius r (small) about c
+// is about R r times that many pixels in radius, R the disk radius in pixels.
+double screen_size(const screen_map& m, const slice_ray& c, double r)
 {
     auto [u, v] = disk_point(c, m.model);
     double q2 = std::fmin(1.0, u * u + v * v);
-    return 2 * m.radius * r * std::sqrt(1 - q2) + 2;
+    return m.radius * r * (m.model == projection::klein ? std::sqrt(1 - q2) : (1 - q2) / 2);
 }
+
+// Three times that, and two pixels more: the cone views stretch bodies along their motion.
+double screen_reach(const screen_map& m, const slice_ray& c, double r) { return 3 * screen_size(m, c, r) + 2; }
 
 math::vec4 tile_point_on_slice(const math::shift_matrix& eye_inverse, const math::shift_matrix& tile,
                                const math::vec4& y)

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "shell/config.h"
+#include "shell/drawable.h"
 
 namespace app {
 
@@ -147,6 +148,25 @@ void application::play_tick(const input::tick_command& c, const std::vector<shel
     if (game_->over()) finish_game({});
 }
 
+// The paused camera: `view` in the pause menu hands the controls to the game's camera (a
+// drawable's camera_tick) until pause or back, which bring the menu back.
+bool application::camera_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys)
+{
+    auto* d = dynamic_cast<shell::drawable*>(game_.get());
+    if (!d) return false;
+    if (!camera_) {
+        camera_ = pressed(c, previous_buttons_, input::action::view);
+        return camera_;
+    }
+    if (pressed(c, previous_buttons_, input::action::pause) || has(keys, shell::menu_key::back)) {
+        camera_ = false;
+        d->camera_end();
+        return true;
+    }
+    d->camera_tick(c);
+    return true;
+}
+
 void application::menu_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys)
 {
     if (settings_menu_) {
@@ -173,6 +193,7 @@ void application::menu_tick(const input::tick_command& c, const std::vector<shel
         }
         return;
     }
+    if (flow_.current() == shell::screen::pause_menu && camera_tick(c, keys)) return;
     if (flow_.current() == shell::screen::pause_menu && pressed(c, previous_buttons_, input::action::pause)) {
         handle(flow_.press(shell::menu_key::back));
         return;
@@ -232,6 +253,7 @@ void application::handle(shell::flow_event e)
 bool application::start_game(std::string_view id)
 {
     game_ = available(id) ? factory_(id) : nullptr;
+    camera_ = false;
     if (!game_) {
         notice_ = "The game '" + std::string(id) + "' is not built into this program";
         notice_ticks_ = notice_seconds * tick_rate_;

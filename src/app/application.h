@@ -82,6 +82,7 @@ private:
 
     void menu_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
     void play_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
+    bool camera_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
     void handle(shell::flow_event e);
     void press_menu(shell::menu_key k);
     bool start_game(std::string_view id);
@@ -114,6 +115,7 @@ private:
     std::uint64_t games_started_ = 0;
     std::int64_t game_ticks_ = 0;
     std::uint32_t previous_buttons_ = 0;
+    bool camera_ = false;            // the pause menu handed the controls to the game's camera
     bool game_ended_ = false;        // a game has ended and the kiosk is not told yet
     shell::score_entry last_entry_;  // the finished game, for game over and the table
 

@@ -329,7 +329,7 @@ void application::draw(render::painter& p) const
             break;
         case shell::screen::pause_menu:
             if (game_) draw_game(l, *game_);
-            pause_screen(l, flow_);
+            if (!camera_) pause_screen(l, flow_);
             break;
         case shell::screen::game_over:
             if (game_) draw_game(l, *game_);
