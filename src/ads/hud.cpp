@@ -70,8 +70,7 @@ std::string crash_message(const world& w)
 
 int hud_scale(const render::image_view& t)
 {
-    int by_height = 1 + std::max(0, t.height - 480) / 360, by_width = 1 + std::max(0, t.width - 640) / 480;
-    return std::max(1, std::min(by_height, by_width));
+    return std::max(1, std::min(t.height / 360, t.width / 640));
 }
 
 void draw_hud(render::painter& p, const world& w, const view_options& v, const std::string& status)

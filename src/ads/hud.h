@@ -8,8 +8,8 @@
 
 namespace ads {
 
-// The text scale of the HUD for a target: 1 up to 640x480, then one more per 360 rows (and
-// per 480 columns): 2 at 1280x720, 3 at 1920x1080, 6 at 3840x2160.
+// The text scale of the HUD for a target (the built-in font is 10x20): one per 360 rows and
+// 640 columns, at least 1: 1 at 320x240 and 640x480, 2 at 1280x720, 3 at 1920x1080, 6 at 4K.
 int hud_scale(const render::image_view& t);
 
 // Bars for hull, ammo, fuel and oxygen: ticks at every unit on the top half (1 for hull and
