@@ -156,8 +156,10 @@ TEST(AdsViewCamera, WatchingFromAMissile)
     g.reset(ads_test::game_settings(), 8);
     g.step(ads_test::command({action::fire}));
     coast(g, 60);
-    ASSERT_FALSE(g.state().objects.empty());
-    std::int32_t missile = static_cast<std::int32_t>(g.state().objects.size()) - 1;
+    std::int32_t missile = -1;
+    for (std::size_t i = 0; i < g.state().objects.size(); ++i)
+        if (g.state().objects[i].what == ads::kind::missile) missile = static_cast<std::int32_t>(i);
+    ASSERT_GE(missile, 0);
     auto eye = ads::object_observer(g.state(), missile);
     ASSERT_TRUE(eye.has_value());
     const math::shift_matrix* tile = ads::near_frame(g.state(), eye->tile);

@@ -32,7 +32,7 @@ void draw_hull(scene& s, const math::shift_matrix& f, double heading, std::uint3
 {
     body_lines lines = lines_seen(s, f);
     s.points.clear();
-    for (const math::vec4& q : hull_of(s.w.r.ship_radius(), heading)) s.points.push_back(s.screen.at(cross(lines, q, s.v.mode)));
+    for (const math::vec4& q : hull_of(s.w.r.ship_radius(), heading)) s.points.push_back(s.screen.at(cross(lines, q, s.v)));
     s.p.fill_polygon(s.points, {rgb, 255});
 }
 
@@ -45,36 +45,39 @@ void draw_ship_at_centre(scene& s)
     if (s.v.proper_times) draw_label(s, s.screen.cx, s.screen.cy + 0.06 * s.screen.radius, w.ship_pt, 0xE0E0FF);
 }
 
-// The frame of a recorded state relative to the ship's tile, if its tile is simulated.
-const math::shift_matrix* state_tile(const scene& s, const ship_state& g) { return near_frame(s.w, g.tile); }
+// The ship's clock, as the simulation runs it (M^t when it auto-rotates).
+math::shift_matrix clock(const world& w, double t) { return w.r.auto_rotate ? math::time_shift(t) : math::ship_clock(t); }
 
-// Proper time from the state's start to where its worldline meets the view (timelike, so it
-// meets it once): positive while the state began before the viewed slice or cone.
-double time_to_view(const scene& s, const ship_state& g)
+// Proper time from a record to where the ship's worldline, coasting from it, meets the view
+// (timelike, so it meets it once): positive while the record is before the viewed slice or
+// cone. A record whose tile is no longer simulated counts as long before.
+double time_to_view(const scene& s, const ship_record& r)
 {
-    const math::shift_matrix* t = state_tile(s, g);
-    return t ? body_time(s, *t * g.frame) : forever;
+    const math::shift_matrix* t = near_frame(s.w, r.state.tile);
+    return t ? body_time(s, *t * r.state.at) : forever;
 }
 
-// The ship's worldline is made of the recorded states one after the other; the viewed slice
-// meets it in the last state that began before it (a binary search on the sign), when that
-// state lasted long enough to reach it.
-void draw_ghosts(scene& s, std::span<const ship_state> ghosts)
+// The ship's worldline is the recorded states one after the other, coasting in between; the
+// view meets it in the last record before it (a binary search on the sign), if the ship had
+// reached the view before the next record (or now).
+void draw_ghosts(scene& s)
 {
-    if (ghosts.empty()) return;
-    std::size_t lo = 0, hi = ghosts.size();
+    const std::vector<ship_record>& h = s.w.history;
+    if (h.empty()) return;
+    std::size_t lo = 0, hi = h.size();
     while (hi - lo > 1) {
         std::size_t mid = (lo + hi) / 2;
-        (time_to_view(s, ghosts[mid]) >= 0 ? lo : hi) = mid;
+        (time_to_view(s, h[mid]) >= 0 ? lo : hi) = mid;
     }
-    const ship_state& g = ghosts[lo];
-    double t = time_to_view(s, g);
-    if (!(t >= 0 && t <= g.duration)) return;
-    math::shift_matrix f = *state_tile(s, g) * g.frame * math::ship_clock(t);
-    draw_hull(s, f, g.heading, 0x808080);
+    const ship_record& r = h[lo];
+    double t = time_to_view(s, r);
+    double until = (lo + 1 < h.size() ? h[lo + 1].pt : s.w.ship_pt) - r.pt;
+    if (!(t >= 0 && t <= until)) return;
+    math::shift_matrix f = *near_frame(s.w, r.state.tile) * r.state.at * clock(s.w, t);
+    draw_hull(s, f, s.w.heading, 0x808080);
     if (s.v.proper_times) {
-        auto [x, y] = s.screen.xy(cross(lines_seen(s, f), math::ads_origin, s.v.mode));
-        draw_label(s, x, y + 0.06 * s.screen.radius, g.pt + t, 0xA0A0A0);
+        auto [x, y] = s.screen.xy(cross(lines_seen(s, f), math::ads_origin, s.v));
+        draw_label(s, x, y + 0.06 * s.screen.radius, r.pt + t, 0xA0A0A0);
     }
 }
 
@@ -112,7 +115,7 @@ void draw_label(scene& s, double x, double y, double value, std::uint32_t rgb)
 void draw_marks(scene& s, const view_marks& marks)
 {
     if (marks.light_cone && s.v.mode == view_mode::present) draw_light_cone(s);
-    draw_ghosts(s, marks.ghosts);
+    if (marks.ghosts) draw_ghosts(s);
     if (marks.ship_at_centre) draw_ship_at_centre(s);
 }
 

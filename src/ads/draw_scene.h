@@ -36,6 +36,12 @@ struct scene {
     view_stats drawn;
 };
 
+// Where the body point y meets the view of `v` (its mode, and the observer's time flow).
+inline slice_ray cross(const body_lines& b, const math::vec4& y, const view_options& v)
+{
+    return cross(b, y, v.mode, v.auto_rotate);
+}
+
 // The worldlines of a body with frame `f` (relative to the ship's tile), seen by the observer.
 body_lines lines_seen(const scene& s, const math::shift_matrix& f);
 // The proper time of the body with frame f (relative to the ship's tile) where its centre

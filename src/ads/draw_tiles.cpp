@@ -8,7 +8,6 @@
 #include <numbers>
 
 #include "ads/draw_scene.h"
-#include "ads/generate.h"
 
 namespace ads {
 namespace {
@@ -102,31 +101,133 @@ void stroke_ring(render::painter& p, double cx, double cy, double radius, double
     fill_sparse(p, points, {static_cast<std::size_t>(n), static_cast<std::size_t>(2 * n)}, c);
 }
 
+namespace {
+
+// What a tile shows at tile time t (the reference's colours): its land, or its wall; a gate in
+// orange-red while closed and dark blue while open, with a white outline.
+land_colours look_at(const tile_state& st, double t)
+{
+    switch (st.kind) {
+    case wall::solid: return {0x603000, colours_of(st.where).outline};
+    case wall::destructible:
+        if (t < st.destroyed_at) return {0x301800, colours_of(st.where).outline};
+        break;
+    case wall::great_wall: return {0xC0C0C0, 0xFFFFFF};
+    case wall::gate: return {st.gate.closed_at(t) ? 0xA04020u : 0x080828u, 0xFFFFFF};
+    case wall::none: break;
+    }
+    return colours_of(st.where);
+}
+
+// The tile times in (lo, hi) at which the tile's look changes, in order (at most `most`).
+std::vector<double> changes(const tile_state& st, double lo, double hi)
+{
+    constexpr int most = 64;
+    std::vector<double> out;
+    if (st.kind == wall::destructible && st.destroyed_at > lo && st.destroyed_at < hi) out.push_back(st.destroyed_at);
+    if (st.kind != wall::gate) return out;
+    for (double t = lo; static_cast<int>(out.size()) < most;) {
+        double next = st.gate.closed_at(t) ? st.gate.next_open(t) : st.gate.next_closed(t);
+        if (!(next > t) || next >= hi) break;
+        out.push_back(next);
+        t = next;
+    }
+    return out;
+}
+
+struct timed_point {
+    double x, y, t;
+};
+
+// The part of the polygon where t >= cut (keep_above) or t <= cut: t and the position vary
+// linearly along each edge, so the cut is where the edge reaches that time.
+std::vector<timed_point> clip(const std::vector<timed_point>& poly, double cut, bool keep_above)
+{
+    std::vector<timed_point> out;
+    auto inside = [&](const timed_point& p) { return keep_above ? p.t >= cut : p.t <= cut; };
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const timed_point &a = poly[i], &b = poly[(i + 1) % poly.size()];
+        if (inside(a)) out.push_back(a);
+        if (inside(a) != inside(b)) {
+            double f = (cut - a.t) / (b.t - a.t);
+            out.push_back({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), cut});
+        }
+    }
+    return out;
+}
+
+// A wall or gate whose look changes in time: its outline, then the inset polygon cut into
+// bands of equal look by the tile times of its points. The points of the tile meet the
+// observer's slice at different tile times (the relativity of simultaneity): a gate that
+// opens is seen opening as a front that sweeps across it.
+void draw_bands(scene& s, const tile_state& st, const body_lines& lines, const std::vector<math::vec4>& outline,
+                int step, double centre_time, double cx, double cy)
+{
+    double centre_wrapped = wrapped_time(lines, math::ads_origin, s.v.mode);
+    std::vector<timed_point> poly;
+    double lo = forever, hi = -forever;
+    for (std::size_t k = 0; k < outline.size(); k += step) {
+        auto [x, y] = s.screen.xy(cross(lines, outline[k], s.v));
+        double t = centre_time + std::remainder(wrapped_time(lines, outline[k], s.v.mode) - centre_wrapped, 2 * std::numbers::pi);
+        poly.push_back({x, y, t});
+        lo = std::fmin(lo, t), hi = std::fmax(hi, t);
+    }
+    s.points.clear();
+    for (const timed_point& q : poly) s.points.push_back(render::pt(q.x, q.y));
+    s.p.fill_polygon(s.points, {look_at(st, centre_time).outline, 255});
+    inset(s.points, cx, cy);
+    for (std::size_t k = 0; k < poly.size(); ++k) poly[k].x = s.points[k].x.to_double(), poly[k].y = s.points[k].y.to_double();
+    std::vector<double> cuts = changes(st, lo, hi);
+    cuts.insert(cuts.begin(), lo);
+    cuts.push_back(hi);
+    for (std::size_t b = 0; b + 1 < cuts.size(); ++b) {
+        std::vector<timed_point> band = clip(clip(poly, cuts[b], true), cuts[b + 1], false);
+        if (band.size() < 3) continue;
+        s.points.clear();
+        for (const timed_point& q : band) s.points.push_back(render::pt(q.x, q.y));
+        s.p.fill_polygon(s.points, {look_at(st, (cuts[b] + cuts[b + 1]) / 2).fill, 255});
+    }
+}
+
+bool changes_in_time(const tile_state& st)
+{
+    return st.kind == wall::gate || (st.kind == wall::destructible && st.destroyed_at != forever);
+}
+
+}  // namespace
+
 void draw_tiles(scene& s)
 {
     const std::vector<math::vec4>& outline = outline_points();
     for (std::size_t i : s.tiles) {
         const tiling::placed_tile& t = s.w.near[i];
+        const tile_state& st = tile_at(s.w, t.tile);
+        if (!st.generated) continue;  // as the reference: a tile is drawn once it is made
         body_lines lines = lines_seen(s, t.frame);
-        slice_ray centre = cross(lines, math::ads_origin, s.v.mode);
+        slice_ray centre = cross(lines, math::ads_origin, s.v);
         auto [x, y] = s.screen.xy(centre);
         double reach = screen_reach(s.screen, centre, tile_radius);
         if (!s.screen.visible(x, y, reach)) continue;
-        s.points.clear();
         // Fewer points where the edges are nearly straight on the screen.
         double size = screen_size(s.screen, centre, tile_radius);
         int step = size < small_tile_px ? edge_steps : size < medium_tile_px ? edge_steps / 2 : 1;
-        for (std::size_t k = 0; k < outline.size(); k += step) s.points.push_back(s.screen.at(cross(lines, outline[k], s.v.mode)));
-        land l = land_of(s.w, t.tile);
-        s.p.fill_polygon(s.points, {colours_of(l).outline, 255});
-        inset(s.points, x, y);
-        s.p.fill_polygon(s.points, {colours_of(l).fill, 255});
         ++s.drawn.tiles;
+        if (changes_in_time(st)) {
+            draw_bands(s, st, lines, outline, step, body_time(s, t.frame), x, y);
+            continue;
+        }
+        s.points.clear();
+        for (std::size_t k = 0; k < outline.size(); k += step) s.points.push_back(s.screen.at(cross(lines, outline[k], s.v)));
+        land_colours c = look_at(st, 0);
+        s.p.fill_polygon(s.points, {c.outline, 255});
+        inset(s.points, x, y);
+        s.p.fill_polygon(s.points, {c.fill, 255});
     }
     if (!s.v.proper_times) return;
     for (std::size_t i : s.tiles) {
         const tiling::placed_tile& t = s.w.near[i];
-        slice_ray centre = cross(lines_seen(s, t.frame), math::ads_origin, s.v.mode);
+        if (!tile_at(s.w, t.tile).generated) continue;
+        slice_ray centre = cross(lines_seen(s, t.frame), math::ads_origin, s.v);
         auto [x, y] = s.screen.xy(centre);
         if (screen_size(s.screen, centre, tile_radius) < 20 || !s.screen.visible(x, y, 0)) continue;
         draw_label(s, x, y, body_time(s, t.frame), 0xFF4040);

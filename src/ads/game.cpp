@@ -27,22 +27,12 @@ void game::reset(const shell::settings& s, std::uint64_t seed)
     camera_rules_ = {world_.r.tick_time(), world_.r.accel, s.real("view.pause_speed"), 1 / tick_rate, view_.time_unit};
     camera_.stop();
     watching_ = -1;
-    history_.clear();
 }
 
 void game::step(const input::tick_command& command)
 {
     view_keys(command);
     ads::step(world_, command);
-    record_history();
-}
-
-// Every history_every ticks: the state just reached, lasting until the next record.
-void game::record_history()
-{
-    if (world_.game_over || world_.ticks % history_every != 0) return;
-    history_.push_back({world_.ship.tile, world_.ship.at, world_.ship_pt, history_every * world_.r.tick_time(),
-                        world_.heading});
 }
 
 void game::camera_tick(const input::tick_command& command)
@@ -106,13 +96,13 @@ void game::trace(shell::trace_record& r) const
 void game::draw(render::painter& p) const
 {
     if (camera_.active()) {
-        view_marks marks{false, true, history_, true, camera_.status(camera_rules_)};
+        view_marks marks{false, true, true, true, camera_.status(camera_rules_)};
         draw_view(p, world_, view_, camera_.eye(), marks);
         return;
     }
     if (watching_ >= 0)
         if (std::optional<observer> eye = object_observer(world_, watching_)) {
-            draw_view(p, world_, view_, *eye, {false, false, {}, true, "watching object " + std::to_string(watching_)});
+            draw_view(p, world_, view_, *eye, {false, false, false, true, "watching object " + std::to_string(watching_)});
             return;
         }
     draw_world(p, world_, view_);

@@ -29,23 +29,18 @@ public:
     view_options& view() { return view_; }
     const view_options& view() const { return view_; }
     const ads::camera& free_camera() const { return camera_; }
-    // The ship's recorded past (every few ticks), for the ghosts.
-    const std::vector<ship_state>& history() const { return history_; }
 
 private:
-    static constexpr int history_every = 4;  // ticks between recorded ship states
-    void record_history();
     void view_keys(const input::tick_command& command);
 
     ads::world world_;
     view_options view_;
     std::uint32_t last_buttons_ = 0;  // for the view keys, which are not part of the simulation
     // View-side state, outside the simulation and its hash: the paused camera, the object
-    // watched from (-1: the ship), the ship's past for the ghosts.
+    // watched from (-1: the ship).
     ads::camera camera_;
     camera_rules camera_rules_;
     std::int32_t watching_ = -1;
-    std::vector<ship_state> history_;
 };
 
 std::unique_ptr<shell::game> make_game();

@@ -29,6 +29,7 @@ void read_view_settings(view_options& v, const shell::settings& s)
     v.draw_per_frame = s.integer("view.draw_per_frame");
     v.draw_per_frame_equal = s.integer("view.draw_per_frame_equal");
     v.proper_times = s.flag("view.proper_times");
+    v.auto_rotate = s.flag("ads.auto_rotate");
     v.time_unit = s.real("view.ads_time_unit");
     v.label_scale = s.real("view.label_scale");
     int i = 0;

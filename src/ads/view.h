@@ -8,7 +8,6 @@
 // same code (draw_view). Drawing never changes the simulation.
 #pragma once
 
-#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +24,7 @@ struct view_options {
     projection model = projection::poincare;
     view_mode mode = view_mode::present;
     bool proper_times = false;            // view.proper_times: labels on tiles, objects, the ship
+    bool auto_rotate = false;             // ads.auto_rotate: the observer's time flow is M^t
     double time_unit = 2 * 3.141592653589793;  // view.ads_time_unit: a label shows t / unit
     double label_scale = 0.5;             // view.label_scale: label size, 1 = the HUD's text
     std::int64_t draw_per_frame = 200, draw_per_frame_equal = 200;
@@ -48,19 +48,11 @@ struct observer {
 // The ship's own view.
 observer ship_observer(const world& w);
 
-// A past state of the ship: where it was (its frame at proper time `pt`, relative to `tile`),
-// and for how long it kept that state. Ghosts are drawn from these.
-struct ship_state {
-    tiling::tile_id tile = tiling::origin_tile;
-    math::shift_matrix frame;
-    double pt = 0, duration = 0, heading = 0;
-};
-
 // What a view shows besides the world.
 struct view_marks {
     bool ship_at_centre = true;   // the observer is the ship: drawn at the centre, as it is
     bool light_cone = false;      // the light cone of the ship's present event, on this slice
-    std::span<const ship_state> ghosts;  // the ship's past, where its worldline meets this slice
+    bool ghosts = false;          // the ship's recorded past (world::history) where it meets the view
     bool hud = true;
     std::string status;  // a line the HUD shows (e.g. what the camera is doing)
 };

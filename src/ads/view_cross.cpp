@@ -29,34 +29,47 @@ math::vec4 on_slice(const math::mat4& a, const math::vec4& y)
     return r;
 }
 
-}  // namespace
+// The (cos s, sin s) of the crossing, up to a positive factor, and u, v.
+struct root {
+    math::vec4 u, v;
+    double c, s;
+};
 
-body_lines lines_of(const math::mat4& wrapped_frame) { return {wrapped_frame, times_j(wrapped_frame)}; }
-
-slice_ray cross(const body_lines& b, const math::vec4& y, view_mode mode)
+root root_of(const body_lines& b, const math::vec4& y, view_mode mode)
 {
     math::vec4 u = on_slice(b.a, y), v = on_slice(b.aj, y);
     if (mode == view_mode::present) {
-        double cu = v[2], cv = -u[2];
-        double w = cu * u[3] + cv * v[3];
-        double sign = w < 0 ? -1.0 : 1.0;
-        return {sign * (cu * u[0] + cv * v[0]), sign * (cu * u[1] + cv * v[1]), sign * w};
+        // cos s : sin s = v2 : -u2, and the root with x3 = cos s u3 + sin s v3 > 0.
+        double c = v[2], s = -u[2];
+        double sign = c * u[3] + s * v[3] < 0 ? -1.0 : 1.0;
+        return {u, v, sign * c, sign * s};
     }
     double rho2 = u[3] * u[3] + v[3] * v[3];
     double w = std::sqrt(std::fmax(0.0, rho2 - 1));
     double pm = mode == view_mode::past_cone ? 1.0 : -1.0;
-    double c = u[3] + pm * v[3] * w, s = v[3] - pm * u[3] * w;
-    double p2 = c * u[2] + s * v[2], p3 = c * u[3] + s * v[3];
-    return {c * u[0] + s * v[0], c * u[1] + s * v[1], std::hypot(p2, p3)};
+    return {u, v, u[3] + pm * v[3] * w, v[3] - pm * u[3] * w};
 }
 
-double present_time(const body_lines& b, const math::vec4& y)
+}  // namespace
+
+body_lines lines_of(const math::mat4& wrapped_frame) { return {wrapped_frame, times_j(wrapped_frame)}; }
+
+slice_ray cross(const body_lines& b, const math::vec4& y, view_mode mode, bool observer_flow_m)
 {
-    math::vec4 u = on_slice(b.a, y), v = on_slice(b.aj, y);
-    // cos s : sin s = v2 : -u2, and the root with x3 = cos s u3 + sin s v3 > 0.
-    double s = std::atan2(-u[2], v[2]);
-    if (v[2] * u[3] - u[2] * v[3] < 0) s = s > 0 ? s - std::numbers::pi : s + std::numbers::pi;
-    return s;
+    root r = root_of(b, y, mode);
+    double p0 = r.c * r.u[0] + r.s * r.v[0], p1 = r.c * r.u[1] + r.s * r.v[1];
+    if (mode == view_mode::present) return {p0, p1, r.c * r.u[3] + r.s * r.v[3]};
+    double p2 = r.c * r.u[2] + r.s * r.v[2], p3 = r.c * r.u[3] + r.s * r.v[3];
+    double rho = std::hypot(p2, p3);
+    if (!observer_flow_m) return {p0, p1, rho};
+    // M^-theta with cos theta = p3 / rho, sin theta = p2 / rho, all scaled by rho.
+    return {p0 * p3 - p1 * p2, p1 * p3 + p0 * p2, rho * rho};
+}
+
+double wrapped_time(const body_lines& b, const math::vec4& y, view_mode mode)
+{
+    root r = root_of(b, y, mode);
+    return std::atan2(r.s, r.c);
 }
 
 std::pair<double, double> poincare_of(const slice_ray& r)

@@ -14,8 +14,10 @@
 //    (the present crossing has x3 >= 1); the cone x3 = 1 is met at s = phi -+ delta with
 //    cos delta = 1 / rho. The past root (minus) and the future root (plus) are
 //        cos s = (u3 +- v3 w) / rho^2,  sin s = (v3 -+ u3 w) / rho^2,  w = sqrt(rho^2 - 1).
-//    The event is shown as the ship sees it, carried to S along the observer's own time flow
-//    R_34: (P0, P1, 0, |(P2, P3)|), the direction the light comes from.
+//    The event is shown as the ship sees it, carried to S along the observer's own time flow:
+//    R_34, giving (P0, P1, 0, |(P2, P3)|) (the direction the light comes from), or, for a ship
+//    that auto-rotates (its frame moves by M^t), M^t, which also turns (P0, P1) back by the
+//    event's angle atan2(P2, P3).
 // Each point is exact for its own worldline: a body is never approximated by its centre.
 #pragma once
 
@@ -37,11 +39,12 @@ struct body_lines {
 body_lines lines_of(const math::mat4& wrapped_frame);
 
 // Where the worldline of the body point y (y2 = 0) meets the observer's slice or cone.
-slice_ray cross(const body_lines& b, const math::vec4& y, view_mode mode);
+slice_ray cross(const body_lines& b, const math::vec4& y, view_mode mode, bool observer_flow_m = false);
 
-// The proper time s, in (-pi, pi], at which the body point y crosses the present slice (on the
+// The proper time s, in (-pi, pi], at which the body point y meets the slice or cone (on the
 // wrapped worldline: the branch is the caller's, e.g. from math::present_crossing of the centre).
-double present_time(const body_lines& b, const math::vec4& y);
+double wrapped_time(const body_lines& b, const math::vec4& y, view_mode mode);
+inline double present_time(const body_lines& b, const math::vec4& y) { return wrapped_time(b, y, view_mode::present); }
 
 // The Poincare disk point (x, y) / (w + n), n = sqrt(w^2 - x^2 - y^2), and the Klein disk point
 // (x, y) / w of a slice ray.
