@@ -99,14 +99,22 @@ void draw_light_cone(scene& s)
     s.p.polyline(s.points, render::fixed::from_double(1.5), {0xFF2020, 255}, true);
 }
 
+// Labels are view.label_scale times twice the HUD's text, at least the font's own size.
+int label_scale(const scene& s)
+{
+    return std::max(1, static_cast<int>(std::lround(2 * s.v.label_scale * hud_scale(s.p.target()))));
+}
+
 }  // namespace
+
+int label_height(const scene& s) { return render::builtin_font().height() * label_scale(s); }
 
 void draw_label(scene& s, double x, double y, double value, std::uint32_t rgb)
 {
     char text[32];
     double unit = s.v.time_unit > 0 ? s.v.time_unit : 1;
     std::snprintf(text, sizeof text, "%.2f", value / unit);
-    int scale = std::max(1, static_cast<int>(std::lround(2 * s.v.label_scale * hud_scale(s.p.target()))));
+    int scale = label_scale(s);
     auto [tw, th] = render::text_extent(render::builtin_font(), text, scale);
     render::draw_text(s.p, render::builtin_font(), static_cast<int>(x) - tw / 2, static_cast<int>(y) - th / 2, text,
                       {rgb, 255}, scale);

@@ -73,6 +73,8 @@ inline constexpr std::size_t rasterizer_dense_default = std::size_t{1} << 19;
 // A ring of width `width` pixels about a circle, as a sparse path.
 void stroke_ring(render::painter& p, double cx, double cy, double radius, double width, render::colour c);
 
+// The pixel height of a label.
+int label_height(const scene& s);
 // Text centred at (x, y), scaled for labels.
 void draw_label(scene& s, double x, double y, double value, std::uint32_t rgb);
 

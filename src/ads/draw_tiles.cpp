@@ -224,12 +224,14 @@ void draw_tiles(scene& s)
         s.p.fill_polygon(s.points, {c.fill, 255});
     }
     if (!s.v.proper_times) return;
+    // Labels only where they fit: on tiles at least one and a half labels high.
+    double least = 1.5 * label_height(s);
     for (std::size_t i : s.tiles) {
         const tiling::placed_tile& t = s.w.near[i];
         if (!tile_at(s.w, t.tile).generated) continue;
         slice_ray centre = cross(lines_seen(s, t.frame), math::ads_origin, s.v);
         auto [x, y] = s.screen.xy(centre);
-        if (screen_size(s.screen, centre, tile_radius) < 20 || !s.screen.visible(x, y, 0)) continue;
+        if (screen_size(s.screen, centre, tile_radius) < least || !s.screen.visible(x, y, 0)) continue;
         draw_label(s, x, y, body_time(s, t.frame), 0xFF4040);
     }
 }

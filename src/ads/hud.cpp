@@ -107,7 +107,13 @@ void draw_hud(render::painter& p, const world& w, const view_options& v, const s
         centred(p, my, m, 0xFF8040, s);
         my += line;
     }
-    if (!status.empty()) centred(p, t.height - line - margin, status, 0xFFFFFF, s);
+    if (!status.empty()) centred(p, t.height - 2 * line - margin, status, 0xFFFFFF, s);
+    // Which view this is, at the bottom left.
+    const char* mode = v.mode == view_mode::present     ? "present"
+                       : v.mode == view_mode::past_cone ? "past light cone: what the ship sees"
+                                                        : "future light cone";
+    std::string name = std::string(v.model == projection::klein ? "Klein" : "Poincare") + ", " + mode;
+    render::draw_text(p, f, margin, t.height - line - margin, name, {0xA0A0A0, 255}, s);
 }
 
 }  // namespace ads
