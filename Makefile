@@ -259,3 +259,14 @@ $(BUILD)/ds-bench: $(call obj,$(wildcard tools/ds-bench/*.cpp)) $(platform_lib) 
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
 # The bullets' pixel runs (src/ds/spans.cpp) are loops written to be vectorised, as the renderer's.
 $(BUILD)/obj/src/ds/spans.o: CXXFLAGS += -O3
+
+# --- adsview ---
+# tools/ads-bench: whole AdS frames after 2 minutes of play, timed and counted by callgrind.
+ads_bench_src := $(wildcard tools/ads-bench/*.cpp)
+.PHONY: ads-bench
+bench: ads-bench
+ads-bench: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/relhell-ads-bench
+	@$(BUILD)/relhell-ads-bench
+$(BUILD)/relhell-ads-bench: $(call obj,$(ads_bench_src)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)

@@ -331,7 +331,7 @@ void application::draw(render::painter& p) const
         case shell::screen::tour: break;  // drawn by the tour while it runs (view::tour)
         case shell::screen::pause_menu:
             if (game_) draw_game(l, *game_);
-            pause_screen(l, flow_);
+            if (!camera_) pause_screen(l, flow_);
             break;
         case shell::screen::game_over:
             if (game_) draw_game(l, *game_);
