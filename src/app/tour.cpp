@@ -21,10 +21,15 @@ void select_view(shell::game& g, const tour_page& page)
         a->added().show(page.added_view);
         a->added().opts.camera = page.alternate ? spacetime::eye::outside : spacetime::eye::ship;
         if (page.added_view == 0 && page.alternate) a->view().model = ads::projection::klein;
+        static constexpr ads::view_mode modes[] = {ads::view_mode::present, ads::view_mode::past_cone,
+                                                   ads::view_mode::future_cone};
+        a->view().mode = modes[std::clamp(page.own_view, 0, 2)];
     } else if (auto* d = dynamic_cast<ds::game*>(&g)) {
         d->added().show(page.added_view);
         d->added().opts.camera = page.alternate ? spacetime::eye::outside : spacetime::eye::ship;
         d->added().klein_ball = page.alternate;
+        static constexpr ds::slice slices[] = {ds::slice::present, ds::slice::past, ds::slice::future};
+        d->view().which = slices[std::clamp(page.own_view, 0, 2)];
     }
 }
 

@@ -41,6 +41,7 @@ struct tour_page {
     bool alternate = false;    // Klein disk (own AdS view), outside camera (spacetime), Klein ball (H^3)
     tour_script script = tour_script::coast;
     int warm_up_ticks = 0;     // ticks run before the page is shown
+    int own_view = 0;          // the game's own view: 0 present slice, 1 past light cone, 2 future light cone
 };
 
 const std::vector<tour_page>& tour_pages();

@@ -88,45 +88,54 @@ const std::vector<tour_page>& tour_pages()
          "from the ship that reaches it, scaled by proper time or distance (the log map). Rocks are stacks of "
          "outlines along their worldlines, helices round the ship; blue and orange rings are its light cone.",
          "ads", 5, {{"ads.rock_density", "1"}}, 1, true, tour_script::coast, 0},
-        {"7. The past light cone",
+        {"7. The light cone in spacetime",
          "Light travels on the cone: the ship sees now exactly the events on the lower, blue cone, and can reach "
          "those inside the upper one. A rock crossing the blue cone is what the ship's eyes receive from it; the "
          "outline at the ship's height is where the rock is now.",
          "ads", 5, {{"ads.rock_density", "1"}}, 1, true, tour_script::thrust_pulses, 0},
-        {"8. The ship's eye: a Klein disk of velocities",
+        {"8. What the ship sees: the past light cone",
+         "Instead of the present slice, this view shows where every worldline crosses the ship's past light cone: "
+         "the light that reaches the ship now. Far things are seen as they were long ago, and the map appears "
+         "turned by the time the light took.",
+         "ads", 5, {{"ads.rock_density", "1"}}, 0, false, tour_script::coast, 0, 1},
+        {"9. The future light cone",
+         "The future light cone: where the ship's light will reach each worldline. Missiles fired a moment ago are "
+         "stretched along their flight, since their front and back meet the cone at different times.",
+         "ads", 9, {{"ads.rock_density", "0"}, {"ads.max_ammo", "20"}}, 0, false, tour_script::fire_around, 30, 2},
+        {"10. The ship's eye: a Klein disk of velocities",
          "Looking along its own time axis the ship sees a circle of radius 1: inside are the events it could "
          "reach. That disk is the hyperbolic plane of velocities in the Beltrami-Klein model; the green grid is "
          "the map's rest frame. Each thrust moves it by an isometry of the disk.",
          "ads", 5, {{"ads.rock_density", "1"}}, 1, false, tour_script::thrust_pulses, 0},
-        {"9. Dual spacetime",
+        {"11. Dual spacetime",
          "Anti-de Sitter spacetime is the group SL(2,R), which acts on itself from the left and from the right. "
          "Exchanging the two actions (swapping x1, x2 with x3, x4) gives another, equally valid picture of the same "
          "motions; the map, built from left actions, is not shown.",
          "ads", 5, {{"ads.rock_density", "1"}}, 2, true, tour_script::coast, 0},
-        {"10. de Sitter space: expansion and the horizon",
+        {"12. de Sitter space: expansion and the horizon",
          "In de Sitter space, space expands. The ship thrusts away from the yellow main star and coasts: the star "
          "recedes towards the ship's horizon (the thin circle), and the star time it shows slows down and freezes.",
          "ds", 3, {{"ds.waves", "false"}, {"ds.lost_after", "100"}}, 0, false, tour_script::drift_away, 0},
-        {"11. Equators of bullets",
+        {"13. Equators of bullets",
          "Every geodesic of the sphere comes close to the star once and then escapes towards an equator. The "
          "bullets already avoided lie along one great circle, those still to come along another: the equators of "
          "the star's frame and of the ship's.",
          "ds", 7, {{"ds.invincibility", "6"}}, 0, false, tour_script::dodge, 600},
-        {"12. Time dilation versus score",
+        {"14. Time dilation versus score",
          "The score is the main star's proper time as the ship sees it; the ship's own time is shown beside it. "
          "The star moves on a geodesic and the ship does not, so the score falls behind: that is time dilation, "
          "read off the two clocks.",
          "ds", 7, {{"ds.invincibility", "6"}}, 0, false, tour_script::dodge, 240},
-        {"13. de Sitter spacetime",
+        {"15. de Sitter spacetime",
          "The same spacetime view in de Sitter space: the main star's worldline in yellow, the bullets' in white, "
          "each as a stack of outlines, spread apart by the expansion. Time points up; the ship is at the centre.",
          "ds", 7, {{"ds.invincibility", "6"}}, 1, true, tour_script::dodge, 240},
-        {"14. The H3 dual view",
+        {"16. The H3 dual view",
          "de Sitter space and hyperbolic 3-space have the same isometries. Applied to H3, the ship's view moves a "
          "camera through the {4,3,5} honeycomb of cubes: time carries it forward, thrust sideways. Objects sit at "
          "H3 points; their positions on the slice are ghosts at infinity, in purple.",
          "ds", 7, {{"ds.invincibility", "6"}}, 2, false, tour_script::dodge, 240},
-        {"15. The Klein ball",
+        {"17. The Klein ball",
          "The same dual picture as a Klein ball seen from outside: the honeycomb near the ship inside the ball, the "
          "ghosts at the ideal points in their directions. Straight lines in the ball are the geodesics of H3.",
          "ds", 7, {{"ds.invincibility", "6"}}, 2, true, tour_script::dodge, 240},

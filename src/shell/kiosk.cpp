@@ -29,7 +29,7 @@ kiosk_config kiosk_config_from(const settings& s, int tick_rate)
     c.service_hold = 3 * static_cast<std::int64_t>(tick_rate);
     c.credits_required = s.find("kiosk.credits") && s.flag("kiosk.credits");
     c.tour = s.find("kiosk.attract_tour") && s.flag("kiosk.attract_tour");
-    c.tour_limit = 240 * static_cast<std::int64_t>(tick_rate);
+    c.tour_limit = 300 * static_cast<std::int64_t>(tick_rate);
     return c;
 }
 

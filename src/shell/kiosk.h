@@ -37,7 +37,7 @@ struct kiosk_config {
     std::int64_t service_hold = 3 * 120;    // ticks start and back must be held
     bool credits_required = false;
     bool tour = false;                      // the guided tour follows the dS scores (kiosk.attract_tour)
-    std::int64_t tour_limit = 240 * 120;    // longest the tour plays
+    std::int64_t tour_limit = 300 * 120;    // longest the tour plays
 };
 
 // The kiosk.* settings turned into ticks at `tick_rate`.
