@@ -149,8 +149,9 @@ void draw_floor(spacetime::scene& s, const world& w, const math::shift_matrix& s
 // corners' worldlines as its edges.
 void draw_walls(spacetime::scene& s, const world& w, const math::shift_matrix& ship_inverse)
 {
-    constexpr int steps = 8;
-    constexpr double dt = 0.2;
+    constexpr int steps = 5;
+    constexpr double dt = 0.3;
+    constexpr double block_reach = 1.5;  // slice distance of the tile centres drawn as blocks
     std::vector<math::shift_matrix> corners;
     for (const math::vec4& c : tile_corners()) corners.push_back(math::lift(math::left_translation(c)));
     const std::size_t n = corners.size();
@@ -161,7 +162,7 @@ void draw_walls(spacetime::scene& s, const world& w, const math::shift_matrix& s
         const tiling::placed_tile& t = w.near[static_cast<std::size_t>(nw.near)];
         math::shift_matrix rel = ship_inverse * t.frame;
         math::crossing now = math::present_crossing(rel);
-        if (now.event.y[3] > std::cosh(stack_reach)) continue;
+        if (now.event.y[3] > std::cosh(block_reach)) continue;
         const tile_state& state = tile_at(w, t.tile);
         render::colour fill{block_colour(state.kind), 220}, line{0xC08040, 200};
         double t0 = now.t.value();
@@ -218,7 +219,9 @@ std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const s
         stack_copy c;
         c.proper_time = s;
         c.centre = log_of(frame, s, dual);
-        for (const math::shift_matrix& v : vertices) c.vertices.push_back(log_of(v, s, dual));
+        // Copies beyond the picture keep their centre only (they are not drawn).
+        if (c.centre && spacetime::within_reach(*c.centre))
+            for (const math::shift_matrix& v : vertices) c.vertices.push_back(log_of(v, s, dual));
         out.push_back(std::move(c));
     }
     return out;

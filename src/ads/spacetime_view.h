@@ -21,7 +21,8 @@
 namespace ads {
 
 // One outline of a stack: the proper time of its copy on the object's worldline, and where its
-// centre and vertices are in the ship's tangent space (nothing for a vertex no geodesic reaches).
+// centre and vertices are in the ship's tangent space (nothing for a vertex no geodesic reaches;
+// no vertices at all for a copy whose centre is beyond spacetime::picture_reach).
 struct stack_copy {
     double proper_time = 0;
     std::optional<math::tangent> centre;

@@ -34,7 +34,7 @@ void draw_stack(spacetime::scene& s, const std::vector<stack_copy>& stack, std::
         spacetime::vec3 centre = spacetime::point_of(*c.centre);
         for (const auto& v : c.vertices)
             if (v) outline.push_back(spacetime::point_of(*v));
-        bool torn = outline.size() != c.vertices.size();
+        bool torn = outline.size() != c.vertices.size() || outline.size() < 3;
         for (const spacetime::vec3& v : outline) torn |= spacetime::dot(v - centre, v - centre) > max_outline_radius * max_outline_radius;
         if (torn) continue;
         bool present = std::fabs(c.centre->t) < 1e-9;
@@ -152,7 +152,8 @@ std::vector<stack_copy> object_stack(const math::mat4& a, double radius, int ver
         c.proper_time = cross->t + k * o.step;
         math::mat4 at = a * math::ds_time(c.proper_time);
         c.centre = math::ds_log(at.column(2));
-        for (const math::vec4& v : body) c.vertices.push_back(math::ds_log(at * v));
+        if (c.centre && spacetime::within_reach(*c.centre))  // copies beyond the picture: centre only
+            for (const math::vec4& v : body) c.vertices.push_back(math::ds_log(at * v));
         out.push_back(std::move(c));
     }
     return out;
