@@ -61,7 +61,7 @@ private:
     bool view_held_ = false;         // for the press of the view action (cosmetic)
     std::shared_ptr<const texture_image> player_image_;
     texture texture_;
-    spacetime::added_views added_{2};  // the spacetime and H^3 dual views, after the slice
+    spacetime::added_views added_{2, true};  // the spacetime and H^3 dual views, after the slice
     std::uint32_t ghost_rgba_ = 0x800080FF;
 };
 

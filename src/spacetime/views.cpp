@@ -11,8 +11,8 @@ bool added_views::next()
 
 void added_views::toggle_projection()
 {
-    opts.camera = opts.camera == eye::ship ? eye::outside : eye::ship;
-    klein_ball = !klein_ball;
+    if (ball_ && shown_ == 2) klein_ball = !klein_ball;
+    else opts.camera = opts.camera == eye::ship ? eye::outside : eye::ship;
 }
 
 void added_views::reset(const shell::settings& s)

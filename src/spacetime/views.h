@@ -5,7 +5,7 @@
 // next() instead, and shows its own first view again when next() returns false. While an added
 // view is shown, the projection key calls toggle_projection(): the spacetime views switch
 // between the ship's eye and the outside camera, the H^3 dual view between perspective and the
-// Klein ball. None of this is part of the simulation.
+// Klein ball (each view keeps its own choice). None of this is part of the simulation.
 #pragma once
 
 #include "spacetime/diagram.h"
@@ -14,7 +14,8 @@ namespace spacetime {
 
 class added_views {
 public:
-    explicit added_views(int count) : count_(count) {}
+    // `ball`: the second added view is the H^3 dual view, whose projection is the Klein ball.
+    explicit added_views(int count, bool ball = false) : count_(count), ball_(ball) {}
 
     // 0 while the game's own view is shown, else 1..count.
     int shown() const { return shown_; }
@@ -30,6 +31,7 @@ public:
 
 private:
     int count_;
+    bool ball_;
     int shown_ = 0;
 };
 
