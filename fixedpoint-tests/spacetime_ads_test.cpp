@@ -168,3 +168,25 @@ TEST(SpacetimeAds, GoldenFrames)
     ads::draw_spacetime(p, w, o, true);
     spacetime_test::compare_with_golden(c, "spacetime_ads_dual");
 }
+
+// Another viewer (the paused camera, a watched object): with the ship's own frame the picture is
+// the ship's; with a boosted frame the rest frame moves off the centre and the picture changes.
+TEST(SpacetimeAds, AnyViewerFrame)
+{
+    ads::world w;
+    fixed_scene(w);
+    spacetime::options o;
+    render::canvas a(320, 240), b(320, 240), c(320, 240);
+    render::painter pa(a.view()), pb(b.view()), pc(c.view());
+    ads::draw_spacetime(pa, w, o, false);
+    ads::draw_spacetime(pb, w, o, false, w.ship.at, true);
+    math::shift_matrix boosted = w.ship.at * math::lift(math::boost(1, 2, 0.5));
+    ads::draw_spacetime(pc, w, o, false, boosted, false);
+    int same = 0, differ = 0;
+    for (int y = 0; y < 240; ++y)
+        for (int x = 0; x < 320; ++x) same += a.row(y)[x] == b.row(y)[x], differ += a.row(y)[x] != c.row(y)[x];
+    EXPECT_EQ(same, 320 * 240);
+    EXPECT_GT(differ, 1000);
+    math::tangent u = ads::map_rest_direction(boosted);
+    EXPECT_NEAR(u.y / u.t, -std::tanh(0.5), 1e-12);
+}

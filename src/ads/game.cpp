@@ -106,7 +106,15 @@ void game::trace(shell::trace_record& r) const
 
 void game::draw(render::painter& p) const
 {
-    if (added_.shown()) return draw_spacetime(p, world_, added_.opts, added_.shown() == 2);
+    if (added_.shown()) {
+        // From the paused camera or a watched object when there is one near the ship.
+        std::optional<observer> eye;
+        if (camera_.active()) eye = camera_.eye();
+        else if (watching_ >= 0) eye = object_observer(world_, watching_);
+        const math::shift_matrix* tile = eye ? near_frame(world_, eye->tile) : nullptr;
+        if (tile) return draw_spacetime(p, world_, added_.opts, added_.shown() == 2, *tile * eye->frame, false);
+        return draw_spacetime(p, world_, added_.opts, added_.shown() == 2);
+    }
     if (camera_.active()) {
         view_marks marks{false, true, true, true, camera_.status(camera_rules_)};
         draw_view(p, world_, view_, camera_.eye(), marks);

@@ -203,11 +203,12 @@ void draw_ship(spacetime::scene& s, const world& w)
 
 }  // namespace
 
-std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const spacetime::options& o, bool dual)
+std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const spacetime::options& o, bool dual,
+                                     const math::shift_matrix& viewer)
 {
     std::vector<stack_copy> out;
     const object& obj = w.objects[static_cast<std::size_t>(index)];
-    auto rel = ship_relative(w, obj, math::inverse(w.ship.at));
+    auto rel = ship_relative(w, obj, math::inverse(viewer));
     if (!rel) return out;
     math::shift_matrix frame = dual ? dual_of(*rel) : *rel;
     std::vector<math::shift_matrix> vertices;
@@ -231,9 +232,9 @@ std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const s
 // the derivative of M^t at 0: (J x)_i = x_j, (J x)_j = -x_i for the pairs (i, j) = (0, 1),
 // (2, 3). Its velocity there is J x, and F^-1 J x is that velocity in the ship's frame (a
 // unit timelike vector tangent at O, so its x3 is 0).
-math::tangent map_rest_direction(const world& w)
+math::tangent map_rest_direction(const math::shift_matrix& viewer)
 {
-    math::mat4 f = math::wrapped(w.ship.at), finv = math::isometry_inverse(math::ads_signature, f);
+    math::mat4 f = math::wrapped(viewer), finv = math::isometry_inverse(math::ads_signature, f);
     math::vec4 x = f.column(3);
     math::vec4 jx{{x[1], -x[0], x[3], -x[2]}};
     math::vec4 u = finv * jx;
@@ -242,22 +243,28 @@ math::tangent map_rest_direction(const world& w)
 
 void draw_spacetime(render::painter& p, const world& w, const spacetime::options& o, bool dual)
 {
+    draw_spacetime(p, w, o, dual, w.ship.at, true);
+}
+
+void draw_spacetime(render::painter& p, const world& w, const spacetime::options& o, bool dual,
+                    const math::shift_matrix& viewer, bool viewer_is_ship)
+{
     const render::image_view& t = p.target();
     p.clear(0x000000);
     spacetime::camera cam = spacetime::make_camera(o.camera, t.width, t.height);
     spacetime::scene s(cam, o.camera == spacetime::eye::ship ? 4.0 : 9.0);
-    math::shift_matrix ship_inverse = math::inverse(w.ship.at);
+    math::shift_matrix ship_inverse = math::inverse(viewer);
     if (!dual) draw_floor(s, w, ship_inverse);
     spacetime::draw_light_cone(s);
-    if (!dual) spacetime::draw_velocity_grid(s, map_rest_direction(w), 1.0, {0x40C080, 110});
+    if (!dual) spacetime::draw_velocity_grid(s, map_rest_direction(viewer), 1.0, {0x40C080, 110});
     if (!dual) draw_walls(s, w, ship_inverse);
     for (const world::near_body& n : w.bodies_near) {
         math::shift_matrix rel = ship_inverse * n.frame;
         if (math::present_crossing(rel).event.y[3] > std::cosh(stack_reach)) continue;
-        draw_stack(s, object_stack(w, n.index, o, dual), colour_of(w, w.objects[n.index]));
+        draw_stack(s, object_stack(w, n.index, o, dual, viewer), colour_of(w, w.objects[n.index]));
     }
-    for (std::int32_t k : w.flying) draw_stack(s, object_stack(w, k, o, dual), colour_of(w, w.objects[k]));
-    draw_ship(s, w);
+    for (std::int32_t k : w.flying) draw_stack(s, object_stack(w, k, o, dual, viewer), colour_of(w, w.objects[k]));
+    if (viewer_is_ship) draw_ship(s, w);
     s.flush(p);
     if (o.camera == spacetime::eye::ship) spacetime::draw_eye_overlay(p, cam);
     spacetime::draw_caption(p, dual ? "dual spacetime (left and right actions exchanged)"

@@ -31,12 +31,23 @@ struct stack_copy {
 
 // The copies of object `index` (which must be near the ship) that fall inside its life:
 // proper times s0 + k step for |k| <= copies, s0 where its worldline crosses the ship's slice.
-std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const spacetime::options& o, bool dual);
+// `viewer` is the frame of whoever looks, relative to the ship's tile (the ship: w.ship.at).
+std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const spacetime::options& o, bool dual,
+                                     const math::shift_matrix& viewer);
+inline std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const spacetime::options& o, bool dual)
+{
+    return object_stack(w, index, o, dual, w.ship.at);
+}
 
 // The map's rest direction (the static worldline through the ship's event) in the ship's tangent
 // space: a unit future timelike vector.
-math::tangent map_rest_direction(const world& w);
+math::tangent map_rest_direction(const math::shift_matrix& viewer);
+inline math::tangent map_rest_direction(const world& w) { return map_rest_direction(w.ship.at); }
 
 void draw_spacetime(render::painter& p, const world& w, const spacetime::options& o, bool dual);
+// The same from another viewer (the paused camera, a watched object): its frame relative to the
+// ship's tile; the ship is drawn at the centre only when it is the viewer.
+void draw_spacetime(render::painter& p, const world& w, const spacetime::options& o, bool dual,
+                    const math::shift_matrix& viewer, bool viewer_is_ship);
 
 }  // namespace ads
