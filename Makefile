@@ -261,3 +261,14 @@ $(BUILD)/ds-bench: $(call obj,$(wildcard tools/ds-bench/*.cpp)) $(platform_lib) 
 # The bullets' pixel runs (src/ds/spans.cpp) are loops written to be vectorised, as the renderer's;
 # -fno-math-errno lets the square roots vectorise (it changes no result, only errno).
 $(BUILD)/obj/src/ds/spans.o: CXXFLAGS += -O3 -fno-math-errno
+
+# --- adsview ---
+# tools/ads-bench: whole AdS frames after 2 minutes of play, timed and counted by callgrind.
+ads_bench_src := $(wildcard tools/ads-bench/*.cpp)
+.PHONY: ads-bench
+bench: ads-bench
+ads-bench: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/relhell-ads-bench
+	@$(BUILD)/relhell-ads-bench
+$(BUILD)/relhell-ads-bench: $(call obj,$(ads_bench_src)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)

@@ -1,6 +1,7 @@
 // The AdS game's shell interface: settings in, hashed state and trace records out.
 #include "ads/game.h"
 
+#include "ads/spacetime_view.h"
 #include "shell/state_hash.h"
 
 namespace ads {
@@ -19,19 +20,47 @@ void add_matrix(shell::state_hash& h, const math::shift_matrix& a)
 void game::reset(const shell::settings& s, std::uint64_t seed)
 {
     ads::reset(world_, rules::from(s), seed);
-    view_.draw_per_frame = s.integer("view.draw_per_frame");
-    view_.draw_per_frame_equal = s.integer("view.draw_per_frame_equal");
     view_.model = projection::poincare;
+    view_.mode = view_mode::present;
+    read_view_settings(view_, s);
+    added_.reset(s);
     last_buttons_ = 0;
+    double tick_rate = static_cast<double>(s.integer("game.tick_rate"));
+    camera_rules_ = {world_.r.tick_time(), world_.r.accel, s.real("view.pause_speed"), 1 / tick_rate, view_.time_unit};
+    camera_.stop();
+    watching_ = -1;
 }
 
 void game::step(const input::tick_command& command)
 {
+    view_keys(command);
+    ads::step(world_, command);
+}
+
+void game::camera_tick(const input::tick_command& command)
+{
+    if (!camera_.active()) camera_.start(world_);
+    view_keys(command);
+    camera_.tick(command, camera_rules_);
+}
+
+// The projection and view keys, on their presses; they never reach the simulation.
+void game::view_keys(const input::tick_command& command)
+{
     std::uint32_t pressed = command.buttons & ~last_buttons_;
     last_buttons_ = command.buttons;
-    if (pressed & input::bit(input::action::projection))
+    if ((pressed & input::bit(input::action::projection)) && added_.shown()) added_.toggle_projection();
+    else if (pressed & input::bit(input::action::projection))
         view_.model = view_.model == projection::poincare ? projection::klein : projection::poincare;
-    ads::step(world_, command);
+    if (pressed & input::bit(input::action::view)) {
+        // The slice modes (present, past cone, future cone), then the added spacetime views.
+        if (added_.shown() || next_mode(view_.mode) == view_mode::present) {
+            added_.next();
+            view_.mode = view_mode::present;
+        } else {
+            view_.mode = next_mode(view_.mode);
+        }
+    }
 }
 
 std::uint64_t game::state_hash() const
@@ -91,7 +120,29 @@ void game::trace(shell::trace_record& r) const
                {"collected", collected}, {"walls_hit", walls_hit},     {"tiles", tiles}};
 }
 
-void game::draw(render::painter& p) const { draw_world(p, world_, view_); }
+void game::draw(render::painter& p) const
+{
+    if (added_.shown()) {
+        // From the paused camera or a watched object when there is one near the ship.
+        std::optional<observer> eye;
+        if (camera_.active()) eye = camera_.eye();
+        else if (watching_ >= 0) eye = object_observer(world_, watching_);
+        const math::shift_matrix* tile = eye ? near_frame(world_, eye->tile) : nullptr;
+        if (tile) return draw_spacetime(p, world_, added_.opts, added_.shown() == 2, *tile * eye->frame, false);
+        return draw_spacetime(p, world_, added_.opts, added_.shown() == 2);
+    }
+    if (camera_.active()) {
+        view_marks marks{false, true, true, true, camera_.status(camera_rules_)};
+        draw_view(p, world_, view_, camera_.eye(), marks);
+        return;
+    }
+    if (watching_ >= 0)
+        if (std::optional<observer> eye = object_observer(world_, watching_)) {
+            draw_view(p, world_, view_, *eye, {false, false, false, true, "watching object " + std::to_string(watching_)});
+            return;
+        }
+    draw_world(p, world_, view_);
+}
 
 std::unique_ptr<shell::game> make_game() { return std::make_unique<game>(); }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "shell/config.h"
+#include "shell/drawable.h"
 
 namespace app {
 
@@ -86,6 +87,7 @@ view application::current_view() const
 {
     if (in_service_) return view::service;
     if (demo_) return view::demo;
+    if (tour_) return view::tour;
     if (flow_.current() == shell::screen::playing && game_) return view::playing;
     return view::menu;
 }
@@ -119,6 +121,13 @@ void application::tick(const input::tick_command& c, std::string_view hold_notic
         } else if (!demo_->attract || kiosk_->screen() == shell::kiosk_screen::attract) {
             demo_tick();
         }
+    } else if (tour_) {
+        tour_->tick(keys);
+        if (tour_->done()) {
+            tour_.reset();
+            if (kiosk_ && kiosk_->screen() == shell::kiosk_screen::attract) kiosk_event(kiosk_->demo_finished());
+            else flow_.tour_closed();
+        }
     } else if (kiosk_ && kiosk_->screen() == shell::kiosk_screen::attract) {
         // a high-score page of the attract mode: input only ends it (kiosk_tick)
     } else if (flow_.current() == shell::screen::playing && game_) {
@@ -147,6 +156,25 @@ void application::play_tick(const input::tick_command& c, const std::vector<shel
     if (game_->over()) finish_game({});
 }
 
+// The paused camera: `view` in the pause menu hands the controls to the game's camera (a
+// drawable's camera_tick) until pause or back, which bring the menu back.
+bool application::camera_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys)
+{
+    auto* d = dynamic_cast<shell::drawable*>(game_.get());
+    if (!d) return false;
+    if (!camera_) {
+        camera_ = pressed(c, previous_buttons_, input::action::view);
+        return camera_;
+    }
+    if (pressed(c, previous_buttons_, input::action::pause) || has(keys, shell::menu_key::back)) {
+        camera_ = false;
+        d->camera_end();
+        return true;
+    }
+    d->camera_tick(c);
+    return true;
+}
+
 void application::menu_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys)
 {
     if (settings_menu_) {
@@ -173,6 +201,7 @@ void application::menu_tick(const input::tick_command& c, const std::vector<shel
         }
         return;
     }
+    if (flow_.current() == shell::screen::pause_menu && camera_tick(c, keys)) return;
     if (flow_.current() == shell::screen::pause_menu && pressed(c, previous_buttons_, input::action::pause)) {
         handle(flow_.press(shell::menu_key::back));
         return;
@@ -226,12 +255,14 @@ void application::handle(shell::flow_event e)
     case shell::flow_event::open_settings: settings_menu_ = std::make_unique<shell::settings_menu>(settings_); break;
     case shell::flow_event::enter_name: picker_ = std::make_unique<shell::name_picker>(); break;
     case shell::flow_event::quit: quit_ = true; break;
+    case shell::flow_event::start_tour: tour_ = std::make_unique<app::tour>(settings_, factory_, tick_rate_, false); break;
     }
 }
 
 bool application::start_game(std::string_view id)
 {
     game_ = available(id) ? factory_(id) : nullptr;
+    camera_ = false;
     if (!game_) {
         notice_ = "The game '" + std::string(id) + "' is not built into this program";
         notice_ticks_ = notice_seconds * tick_rate_;

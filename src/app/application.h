@@ -26,6 +26,7 @@
 #include "shell/settings.h"
 #include "shell/settings_menu.h"
 #include "shell/startup.h"
+#include "app/tour.h"
 
 namespace app {
 
@@ -40,7 +41,7 @@ struct app_options {
 };
 
 // What the application is showing, for drawing and for tests.
-enum class view { menu, playing, demo, service };
+enum class view { menu, playing, demo, service, tour };
 
 // The items of the kiosk's service screen.
 std::vector<std::string> service_menu_items();
@@ -82,6 +83,7 @@ private:
 
     void menu_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
     void play_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
+    bool camera_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
     void handle(shell::flow_event e);
     void press_menu(shell::menu_key k);
     bool start_game(std::string_view id);
@@ -114,10 +116,12 @@ private:
     std::uint64_t games_started_ = 0;
     std::int64_t game_ticks_ = 0;
     std::uint32_t previous_buttons_ = 0;
+    bool camera_ = false;            // the pause menu handed the controls to the game's camera
     bool game_ended_ = false;        // a game has ended and the kiosk is not told yet
     shell::score_entry last_entry_;  // the finished game, for game over and the table
 
     std::unique_ptr<demo_state> demo_;  // attract demo or --replay playback
+    std::unique_ptr<app::tour> tour_;   // the guided tour (from the title, or in the attract mode)
     std::size_t service_cursor_ = 0;
     bool in_service_ = false;
     std::string notice_;             // a short message over the screen

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "ds/dual_view.h"
 #include "shell/state_hash.h"
 
 namespace ds {
@@ -80,6 +81,8 @@ void game::reset(const shell::settings& s, std::uint64_t seed)
     camera_detached_ = false;
     looking_ = false;
     projection_held_ = view_held_ = false;
+    added_.reset(s);
+    if (s.find("view.ghost_color")) ghost_rgba_ = static_cast<std::uint32_t>(s.integer("view.ghost_color"));
 }
 
 void game::step(const input::tick_command& command)
@@ -90,7 +93,9 @@ void game::step(const input::tick_command& command)
     view_held_ = command.held(action::view);
     projection_held_ = command.held(action::projection);
     if (view_press) next_view();
-    if (look_press) {
+    if (look_press && added_.shown()) {
+        added_.toggle_projection();  // the added views' own projection, not the paused camera
+    } else if (look_press) {
         looking_ = !looking_;
         camera_detached_ = false;  // looking starts at the ship; leaving it returns there
     }
@@ -98,7 +103,16 @@ void game::step(const input::tick_command& command)
     else ds::step(world_, params_, controls_from(command));
 }
 
-void game::next_view() { view_.which = static_cast<slice>((static_cast<int>(view_.which) + 1) % slice_count); }
+// The slices (present, past cone, future cone), then the added spacetime and H^3 dual views.
+void game::next_view()
+{
+    if (added_.shown() || static_cast<int>(view_.which) + 1 == slice_count) {
+        added_.next();
+        view_.which = slice::present;  // where the cycle goes on after the added views
+        return;
+    }
+    view_.which = static_cast<slice>(static_cast<int>(view_.which) + 1);
+}
 
 observer game::eye() const { return camera_detached_ ? observer{camera_, false} : observer{world_.ship, true}; }
 
@@ -140,7 +154,13 @@ void game::move_camera(const shell::camera_move& m)
     }
 }
 
-void game::draw(render::painter& p) const { draw_view(p, world_, params_, view_, eye()); }
+void game::draw(render::painter& p) const
+{
+    observer e = eye();
+    if (added_.shown() == 1) return draw_spacetime(p, world_, params_, added_.opts, e.frame);
+    if (added_.shown() == 2) return draw_dual(p, world_, params_, {added_.klein_ball, ghost_rgba_}, e.frame);
+    draw_view(p, world_, params_, view_, e);
+}
 
 std::uint64_t game::state_hash() const
 {

@@ -9,6 +9,7 @@
 #include "ds/world.h"
 #include "shell/drawable.h"
 #include "shell/game.h"
+#include "spacetime/views.h"
 
 namespace ds {
 
@@ -44,6 +45,7 @@ public:
     // with view.ds_texture on, each game generates its own. Takes effect at the next reset.
     void set_texture_image(std::shared_ptr<const texture_image> image) { player_image_ = std::move(image); }
     const texture& background() const { return texture_; }
+    spacetime::added_views& added() { return added_; }
 
 private:
     void camera_tick(const input::tick_command& command);
@@ -59,6 +61,8 @@ private:
     bool view_held_ = false;         // for the press of the view action (cosmetic)
     std::shared_ptr<const texture_image> player_image_;
     texture texture_;
+    spacetime::added_views added_{2, true};  // the spacetime and H^3 dual views, after the slice
+    std::uint32_t ghost_rgba_ = 0x800080FF;
 };
 
 // The game; the object is also a shell::drawable and a shell::movable_view (dynamic_cast).
