@@ -131,8 +131,10 @@ void bench_size(const char* self, int w, int h, int frames)
     double median = t[t.size() / 2], p99 = t[std::min(t.size() - 1, t.size() * 99 / 100)];
     double copy = memcpy_ms(static_cast<std::size_t>(w) * h * 4);
     double ir = counted_instructions(self, w, h, 10);
-    std::printf("%dx%d: %zu tiles and %zu objects drawn, %zu tiles generated, %zu objects\n", w, h, st.tiles,
-                st.objects, b.g.state().tiles.size(), b.g.state().objects.size());
+    const ads::world& world = b.g.state();
+    std::printf("%dx%d: %zu tiles and %zu objects drawn; %zu tiles and %zu objects in the world; hull %g%s\n", w, h,
+                st.tiles, st.objects, world.tiles.size(), world.objects.size(), world.hp,
+                world.game_over ? (", game over: " + world.reason).c_str() : "");
     std::printf("  memcpy of a 32-bit frame   %8.3f ms\n", copy);
     std::printf("  frame, median              %8.3f ms  %6.2fx memcpy\n", median, median / copy);
     std::printf("  frame, 99th percentile     %8.3f ms  %6.2fx memcpy\n", p99, p99 / copy);
