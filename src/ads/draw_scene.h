@@ -1,6 +1,8 @@
 // What the drawing passes of one AdS frame share: the observer, the screen, the slice.
 #pragma once
 
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "ads/view.h"
@@ -34,6 +36,9 @@ struct scene {
     std::vector<render::point> points;  // scratch
     std::vector<std::size_t> tiles;     // world::near indices drawn this frame
     view_stats drawn;
+    // Tile outlines, drawn over all the fills: the points of each and its colour.
+    std::vector<render::point> outline_points;
+    std::vector<std::pair<std::size_t, std::uint32_t>> outline_ends;
 };
 
 // Where the body point y meets the view of `v` (its mode, and the observer's time flow).
@@ -63,6 +68,9 @@ void draw_marks(scene& s, const view_marks& marks);
 // ring costs as much to sweep as the fill, with four times the edges). Two neighbouring
 // tiles so leave one 1-pixel line on their shared edge.
 void inset(std::vector<render::point>& poly, double cx, double cy);
+
+// A closed anti-aliased line one pixel wide through the points (draw_lines.cpp).
+void hairline_loop(render::painter& p, std::span<const render::point> poly, std::uint32_t rgb);
 
 // A path of several contours (nonzero) swept by sorted cells, for thin shapes over large boxes
 // (outlines, rings), whose dense accumulation would cost their whole box.

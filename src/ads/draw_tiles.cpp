@@ -135,6 +135,13 @@ std::vector<double> changes(const tile_state& st, double lo, double hi)
     return out;
 }
 
+// Keeps the outline in s.points for the pass over all the fills.
+void remember_outline(scene& s, std::uint32_t rgb)
+{
+    s.outline_points.insert(s.outline_points.end(), s.points.begin(), s.points.end());
+    s.outline_ends.push_back({s.outline_points.size(), rgb});
+}
+
 struct timed_point {
     double x, y, t;
 };
@@ -156,8 +163,8 @@ std::vector<timed_point> clip(const std::vector<timed_point>& poly, double cut, 
     return out;
 }
 
-// A wall or gate whose look changes in time: its outline, then the inset polygon cut into
-// bands of equal look by the tile times of its points. The points of the tile meet the
+// A wall or gate whose look changes in time: the polygon cut into bands of equal look by the
+// tile times of its points, and its outline. The points of the tile meet the
 // observer's slice at different tile times (the relativity of simultaneity): a gate that
 // opens is seen opening as a front that sweeps across it.
 void draw_bands(scene& s, const tile_state& st, const body_lines& lines, const std::vector<math::vec4>& outline,
@@ -172,11 +179,10 @@ void draw_bands(scene& s, const tile_state& st, const body_lines& lines, const s
         poly.push_back({x, y, t});
         lo = std::fmin(lo, t), hi = std::fmax(hi, t);
     }
+    (void)cx, (void)cy;
     s.points.clear();
     for (const timed_point& q : poly) s.points.push_back(render::pt(q.x, q.y));
-    s.p.fill_polygon(s.points, {look_at(st, centre_time).outline, 255});
-    inset(s.points, cx, cy);
-    for (std::size_t k = 0; k < poly.size(); ++k) poly[k].x = s.points[k].x.to_double(), poly[k].y = s.points[k].y.to_double();
+    remember_outline(s, look_at(st, centre_time).outline);
     std::vector<double> cuts = changes(st, lo, hi);
     cuts.insert(cuts.begin(), lo);
     cuts.push_back(hi);
@@ -219,9 +225,13 @@ void draw_tiles(scene& s)
         s.points.clear();
         for (std::size_t k = 0; k < outline.size(); k += step) s.points.push_back(s.screen.at(cross(lines, outline[k], s.v)));
         land_colours c = look_at(st, 0);
-        s.p.fill_polygon(s.points, {c.outline, 255});
-        inset(s.points, x, y);
         s.p.fill_polygon(s.points, {c.fill, 255});
+        remember_outline(s, c.outline);
+    }
+    std::size_t from = 0;
+    for (auto [end, rgb] : s.outline_ends) {
+        hairline_loop(s.p, std::span(s.outline_points).subspan(from, end - from), rgb);
+        from = end;
     }
     if (!s.v.proper_times) return;
     // Labels only where they fit: on tiles at least one and a half labels high.

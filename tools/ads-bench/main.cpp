@@ -28,16 +28,16 @@ namespace {
 
 constexpr int ticks_per_frame = 2;
 constexpr int play_ticks = 2 * 60 * 120;  // 2 minutes at 120 ticks per second
+int burst_ticks = 30;
 
 double cpu_ms() { return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// The scripted play: every 10 s a second of thrust in a direction that turns from burst to
-// burst, and a missile every half second.
+// The scripted play: every 10 s a burst of thrust (a quarter of a second, about 0.12 of
+// rapidity) in a direction that turns from burst to burst, and a missile every half second.
 input::tick_command scripted(int t)
 {
     input::tick_command c;
-    int second = t / 120;
-    if (second % 10 == 0) {
+    if (t % 1200 < burst_ticks) {
         double a = 2.1 * (t / 1200);
         c.stick_x = static_cast<std::int16_t>(32767 * std::cos(a));
         c.stick_y = static_cast<std::int16_t>(32767 * std::sin(a));
@@ -148,6 +148,13 @@ int main(int argc, char** argv)
 {
     if (argc == 5 && std::strcmp(argv[1], "--callgrind") == 0)
         return callgrind_frames(std::atoi(argv[2]), std::atoi(argv[3]), std::max(1, std::atoi(argv[4])));
+    if (argc == 3 && std::strcmp(argv[1], "--burst") == 0) {  // how the script's ship fares
+        burst_ticks = std::atoi(argv[2]);
+        bench_game b;
+        std::printf("burst %d: hull %g, tile distance %d, %s\n", burst_ticks, b.g.state().hp,
+                    b.g.state().tiles.distance(b.g.state().ship.tile), b.g.state().reason.c_str());
+        return 0;
+    }
     if (argc > 1) {
         std::fprintf(stderr, "relhell-ads-bench: unknown option %s\n", argv[1]);
         return 2;
