@@ -28,38 +28,44 @@ struct canvas_ref {
     const render::image_view& t;
     std::uint32_t rgb;
 
-    void plot(int x, int y, double weight) const
+    // a in 0..255 (255: opaque).
+    void plot(int x, int y, std::uint32_t a) const
     {
-        if (x < 0 || y < 0 || x >= t.width || y >= t.height) return;
-        auto a = static_cast<std::uint32_t>(weight * 255 + 0.5);
-        if (a == 0) return;
+        if (static_cast<unsigned>(x) >= static_cast<unsigned>(t.width) ||
+            static_cast<unsigned>(y) >= static_cast<unsigned>(t.height) || a == 0)
+            return;
         std::uint32_t* px = t.row(y) + x;
         *px = a >= 255 ? rgb : mix(*px, rgb, a);
     }
 };
 
-// The segment from a to b (pixel coordinates, pixel (i, j) covering [i, i+1) x [j, j+1)):
-// at each pixel centre of the major axis in [a, b), the minor coordinate of the line.
+// The segment from a to b (pixel coordinates, pixel (i, j) covering [i, i+1) x [j, j+1)): at
+// each pixel centre i + 1/2 of the major axis in [a, b), the line's minor coordinate m - 1/2
+// (kept in 16.16 fixed point, stepping by the slope) splits 255 between rows floor and
+// floor + 1.
 void segment(const canvas_ref& c, double ax, double ay, double bx, double by)
 {
     bool steep = std::fabs(by - ay) > std::fabs(bx - ax);
     if (steep) std::swap(ax, ay), std::swap(bx, by);
     if (ax > bx) std::swap(ax, bx), std::swap(ay, by);
-    const render::image_view& t = c.t;
-    double major_end = steep ? t.height : t.width;
+    double major_end = steep ? c.t.height : c.t.width, minor_end = steep ? c.t.width : c.t.height;
     double from = std::fmax(std::ceil(ax - 0.5), 0.0), to = std::fmin(std::ceil(bx - 0.5), major_end);
-    if (!(to > from) || to - from > 1e5) return;
+    if (!(to > from)) return;
     double slope = (by - ay) / (bx - ax);
-    for (double i = from; i < to; ++i) {
-        double minor = ay + (i + 0.5 - ax) * slope - 0.5;
-        double j = std::floor(minor), frac = minor - j;
-        int ii = static_cast<int>(i), jj = static_cast<int>(std::fmax(-2.0, std::fmin(j, 1e6)));
+    double first = ay + (from + 0.5 - ax) * slope - 0.5;
+    if (!(std::fabs(first) < 4 * minor_end + 1e4)) return;  // far off the screen (or not finite)
+    constexpr double one = 65536;
+    auto m = static_cast<std::int64_t>(std::floor(first * one));
+    auto dm = static_cast<std::int64_t>(std::lround(slope * one));
+    for (int i = static_cast<int>(from), end = static_cast<int>(to); i < end; ++i, m += dm) {
+        int j = static_cast<int>(m >> 16);
+        auto below = static_cast<std::uint32_t>((m & 0xFFFF) * 255 >> 16);
         if (steep) {
-            c.plot(jj, ii, 1 - frac);
-            c.plot(jj + 1, ii, frac);
+            c.plot(j, i, 255 - below);
+            c.plot(j + 1, i, below);
         } else {
-            c.plot(ii, jj, 1 - frac);
-            c.plot(ii, jj + 1, frac);
+            c.plot(i, j, 255 - below);
+            c.plot(i, j + 1, below);
         }
     }
 }

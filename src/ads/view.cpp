@@ -22,6 +22,16 @@ math::vec4 at_distance(double r, double angle)
 // The frame of the observer relative to the ship's tile, if its tile is simulated.
 const math::shift_matrix* tile_frame(const world& w, tiling::tile_id t) { return near_frame(w, t); }
 
+// The disk's boundary, the slice's infinity: a hairline through 3-pixel chords.
+void rim(render::painter& p, const screen_map& m)
+{
+    int n = std::max(32, static_cast<int>(2 * pi * m.radius / 3));
+    std::vector<render::point> points;
+    for (int k = 0; k < n; ++k)
+        points.push_back(render::pt(m.cx + m.radius * std::cos(2 * pi * k / n), m.cy + m.radius * std::sin(2 * pi * k / n)));
+    hairline_loop(p, points, 0x808080);
+}
+
 }  // namespace
 
 void read_view_settings(view_options& v, const shell::settings& s)
@@ -162,7 +172,7 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
         s.tiles = tiles_in_view(w, v, eye);
         draw_tiles(s);
     }
-    stroke_ring(p, s.screen.cx, s.screen.cy, s.screen.radius, 1.5, {0x606060, 255});
+    rim(p, s.screen);
     if (home) {
         draw_objects(s);
         draw_marks(s, marks);
