@@ -7,10 +7,14 @@
 #include <numbers>
 
 #include "ads/game.h"
+#include "app/application.h"
+#include "app/games.h"
+#include "host/files.h"
 #include "ads/hud.h"
 #include "ads_support.h"
 #include "math/crossing.h"
 #include "render/canvas.h"
+#include "shell/game_settings.h"
 
 namespace {
 
@@ -202,6 +206,47 @@ TEST(AdsViewCamera, TheHudScalesFrom320x240To4K)
         }
         EXPECT_GT(count_of(c, 0xFFD500), 20u) << w;  // "Pt"
     }
+}
+
+}  // namespace
+
+namespace {
+
+// Through the application: in the pause menu `view` hands the controls to the game's camera,
+// which moves without moving the game; `pause` gives them back to the menu.
+TEST(AdsViewCamera, ThePauseMenuHandsTheControlsToTheCamera)
+{
+    shell::settings settings;
+    shell::define_game_settings(settings);
+    host::memory_files files;
+    app::app_options o;
+    o.seed = 5;
+    o.data_dir = "/data";
+    o.games = {"ads"};
+    app::application a(settings, files, app::built_in_games(), o);
+    auto press = [&](action act) {
+        a.tick(ads_test::command({act}));
+        a.tick({});
+    };
+    press(action::menu_ok);  // Play
+    press(action::menu_ok);  // the AdS game
+    ASSERT_NE(a.running(), nullptr);
+    for (int t = 0; t < 20; ++t) a.tick({});
+    press(action::pause);
+    ASSERT_EQ(a.flow().current(), shell::screen::pause_menu);
+    const auto* g = dynamic_cast<const ads::game*>(a.running());
+    ASSERT_NE(g, nullptr);
+    std::uint64_t hash = g->state_hash();
+    press(action::view);
+    for (int t = 0; t < 30; ++t) a.tick(ads_test::command({action::rotate_right}));
+    ASSERT_TRUE(g->free_camera().active());
+    EXPECT_GT(g->free_camera().eye().proper_time, g->state().ship_pt + 0.1);
+    EXPECT_EQ(g->view().mode, ads::view_mode::present);  // the handing-over press switched nothing
+    EXPECT_EQ(g->state_hash(), hash);
+    press(action::pause);
+    EXPECT_FALSE(g->free_camera().active());
+    EXPECT_EQ(a.flow().current(), shell::screen::pause_menu);
+    EXPECT_EQ(g->state_hash(), hash);
 }
 
 }  // namespace
