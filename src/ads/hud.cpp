@@ -113,6 +113,9 @@ void draw_hud(render::painter& p, const world& w, const view_options& v, const s
                        : v.mode == view_mode::past_cone ? "past light cone: what the ship sees"
                                                         : "future light cone";
     std::string name = std::string(v.model == projection::klein ? "Klein" : "Poincare") + ", " + mode;
+    if (render::text_extent(f, name, s).first > t.width - 2 * margin)  // small screens: the short name
+        name = std::string(v.model == projection::klein ? "Klein" : "Poincare") +
+               (v.mode == view_mode::present ? "" : v.mode == view_mode::past_cone ? ", past" : ", future");
     render::draw_text(p, f, margin, t.height - line - margin, name, {0xA0A0A0, 255}, s);
 }
 
