@@ -39,7 +39,10 @@ void game::step(const input::tick_command& command)
 
 void game::camera_tick(const input::tick_command& command)
 {
-    if (!camera_.active()) camera_.start(world_);
+    if (!camera_.active()) {
+        camera_.start(world_);
+        last_buttons_ = command.buttons;  // the key that handed over the controls is not a press
+    }
     view_keys(command);
     camera_.tick(command, camera_rules_);
 }

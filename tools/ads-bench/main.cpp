@@ -28,16 +28,16 @@ namespace {
 
 constexpr int ticks_per_frame = 2;
 constexpr int play_ticks = 2 * 60 * 120;  // 2 minutes at 120 ticks per second
+int burst_ticks = 30;
 
 double cpu_ms() { return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// The scripted play: every 10 s a second of thrust in a direction that turns from burst to
-// burst, and a missile every half second.
+// The scripted play: every 10 s a burst of thrust (a quarter of a second, about 0.12 of
+// rapidity) in a direction that turns from burst to burst, and a missile every half second.
 input::tick_command scripted(int t)
 {
     input::tick_command c;
-    int second = t / 120;
-    if (second % 10 == 0) {
+    if (t % 1200 < burst_ticks) {
         double a = 2.1 * (t / 1200);
         c.stick_x = static_cast<std::int16_t>(32767 * std::cos(a));
         c.stick_y = static_cast<std::int16_t>(32767 * std::sin(a));
@@ -131,8 +131,10 @@ void bench_size(const char* self, int w, int h, int frames)
     double median = t[t.size() / 2], p99 = t[std::min(t.size() - 1, t.size() * 99 / 100)];
     double copy = memcpy_ms(static_cast<std::size_t>(w) * h * 4);
     double ir = counted_instructions(self, w, h, 10);
-    std::printf("%dx%d: %zu tiles and %zu objects drawn, %zu tiles generated, %zu objects\n", w, h, st.tiles,
-                st.objects, b.g.state().tiles.size(), b.g.state().objects.size());
+    const ads::world& world = b.g.state();
+    std::printf("%dx%d: %zu tiles and %zu objects drawn; %zu tiles and %zu objects in the world; hull %g%s\n", w, h,
+                st.tiles, st.objects, world.tiles.size(), world.objects.size(), world.hp,
+                world.game_over ? (", game over: " + world.reason).c_str() : "");
     std::printf("  memcpy of a 32-bit frame   %8.3f ms\n", copy);
     std::printf("  frame, median              %8.3f ms  %6.2fx memcpy\n", median, median / copy);
     std::printf("  frame, 99th percentile     %8.3f ms  %6.2fx memcpy\n", p99, p99 / copy);
@@ -146,6 +148,13 @@ int main(int argc, char** argv)
 {
     if (argc == 5 && std::strcmp(argv[1], "--callgrind") == 0)
         return callgrind_frames(std::atoi(argv[2]), std::atoi(argv[3]), std::max(1, std::atoi(argv[4])));
+    if (argc == 3 && std::strcmp(argv[1], "--burst") == 0) {  // how the script's ship fares
+        burst_ticks = std::atoi(argv[2]);
+        bench_game b;
+        std::printf("burst %d: hull %g, tile distance %d, %s\n", burst_ticks, b.g.state().hp,
+                    b.g.state().tiles.distance(b.g.state().ship.tile), b.g.state().reason.c_str());
+        return 0;
+    }
     if (argc > 1) {
         std::fprintf(stderr, "relhell-ads-bench: unknown option %s\n", argv[1]);
         return 2;
