@@ -248,3 +248,13 @@ $(GUEST_BIN)/guest-usbpad: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidr
 $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
+
+# --- shell ---
+# make bench also prints the shell's figures (build/shell-bench): an hour of
+# each game, the start-up of build/relhell, the peak memory of a game.
+.PHONY: bench-shell
+bench: bench-shell
+bench-shell: $(BUILD)/shell-bench $(BUILD)/relhell
+	@$(BUILD)/shell-bench --relhell $(BUILD)/relhell
+$(BUILD)/shell-bench: $(call obj,$(wildcard tools/shell-bench/*.cpp)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
