@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string_view>
 
 #include "shell/game.h"
@@ -52,6 +53,8 @@ public:
         r.reason = over() ? "oxygen ran out" : "";
     }
     bool over() const override { return oxygen_ <= 0; }
+    std::unique_ptr<shell::game> clone() const override { return std::make_unique<toy_game>(*this); }
+    std::size_t footprint() const override { return sizeof(*this); }
 
 private:
     std::int64_t glitch_at_;

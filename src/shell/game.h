@@ -4,7 +4,9 @@
 // recording and checking replays, traces.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string_view>
 
 #include "input/actions.h"
@@ -29,6 +31,14 @@ public:
     // Fills every field of `r` except tick.
     virtual void trace(trace_record& r) const = 0;
     virtual bool over() const = 0;
+
+    // A copy of the whole game (simulation and view state), for rewinding
+    // a replay: periodic snapshots, re-simulated from the nearest earlier
+    // one (shell/timeline.h). Null when the game cannot be copied; then a
+    // rewind re-simulates from the start.
+    virtual std::unique_ptr<game> clone() const { return nullptr; }
+    // About how many bytes a clone holds, for the snapshots' memory cap.
+    virtual std::size_t footprint() const { return 0; }
 };
 
 }  // namespace shell
