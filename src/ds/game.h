@@ -21,6 +21,8 @@ public:
     void trace(shell::trace_record& r) const override;
     bool over() const override { return ds::over(world_); }
     void draw(render::painter& p) const override;
+    std::unique_ptr<shell::game> clone() const override { return std::make_unique<game>(*this); }
+    std::size_t footprint() const override { return sizeof(*this) + world_.objects.capacity() * sizeof(object); }
 
     const world& state() const { return world_; }
     world& state() { return world_; }
