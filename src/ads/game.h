@@ -19,6 +19,17 @@ public:
     void trace(shell::trace_record& r) const override;
     bool over() const override { return world_.game_over; }
     void draw(render::painter& p) const override;
+    std::unique_ptr<shell::game> clone() const override { return std::make_unique<game>(*this); }
+    // The vectors' contents, hash-table entries at about 64 bytes each, the tiles.
+    std::size_t footprint() const override
+    {
+        const ads::world& w = world_;
+        return sizeof(*this) + w.objects.capacity() * sizeof(object) + w.events.capacity() * sizeof(event) +
+               w.generated.capacity() + w.lands.capacity() + (w.at_tile.size() + w.near_index.size()) * 64 +
+               w.objects.size() * 4 + w.near.capacity() * sizeof(tiling::placed_tile) +
+               w.rocks_near.capacity() * sizeof(world::near_rock) + w.flying.capacity() * 4 +
+               w.tiles.size() * tiling::tessellation::bytes_per_tile();
+    }
 
     const ads::world& state() const { return world_; }
     ads::world& state() { return world_; }

@@ -1,6 +1,7 @@
 // Lazy generation of the {7,3} heptagon graph by the ring rules of tessellation.h.
 #include "tiling/tessellation.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace tiling {
@@ -33,6 +34,21 @@ tessellation::tessellation()
     o.distance = 0;
     o.kind = tile_kind::origin;
     add(o);
+}
+
+tessellation::tessellation(const tessellation& other) : count_(other.count_)
+{
+    constexpr std::size_t block = std::size_t{1} << block_bits;
+    for (const auto& b : other.blocks_) {
+        blocks_.push_back(std::make_unique<tile[]>(block));
+        std::copy(b.get(), b.get() + block, blocks_.back().get());
+    }
+}
+
+tessellation& tessellation::operator=(const tessellation& other)
+{
+    if (this != &other) *this = tessellation(other);
+    return *this;
 }
 
 tile_id tessellation::add(const tile& t)

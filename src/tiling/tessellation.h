@@ -54,6 +54,11 @@ enum class tile_kind : std::uint8_t { origin, one_parent, two_parents };
 class tessellation {
 public:
     tessellation();
+    // Copies are deep (a snapshot of the world, for rewinding replays).
+    tessellation(const tessellation& other);
+    tessellation& operator=(const tessellation& other);
+    tessellation(tessellation&&) = default;
+    tessellation& operator=(tessellation&&) = default;
 
     // The tile across edge e of t (generated if new), the edge of it that leads back to t, and
     // the level of the directed edge t -> neighbour.
