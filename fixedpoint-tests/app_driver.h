@@ -16,8 +16,22 @@
 
 namespace {
 
-// The toy game with a picture: a disc that moves with the game's state.
-class drawn_toy final : public shell::game, public shell::drawable {
+// The toy's free camera: a point of the toy's plane with its own velocity.
+struct toy_camera final : shell::camera {
+    double x = 0, y = 0, vx = 0, vy = 0;
+    void move(double thrust_x, double thrust_y, double, int tick_rate) override
+    {
+        vx += thrust_x / tick_rate;
+        vy += thrust_y / tick_rate;
+        x += vx / tick_rate;
+        y += vy / tick_rate;
+    }
+};
+
+// The toy game with a picture: a disc that moves with the game's state,
+// seen from the ship, from one of two beacons (at x = -1 and +1) or from a
+// free camera.
+class drawn_toy final : public shell::game, public shell::drawable, public shell::watchable {
 public:
     std::string_view id() const override { return sim_.id(); }
     void reset(const shell::settings& s, std::uint64_t seed) override { sim_.reset(s, seed); }
@@ -25,14 +39,44 @@ public:
     std::uint64_t state_hash() const override { return sim_.state_hash(); }
     void trace(shell::trace_record& r) const override { sim_.trace(r); }
     bool over() const override { return sim_.over(); }
-    void draw(render::painter& p) const override
+    std::unique_ptr<shell::game> clone() const override { return std::make_unique<drawn_toy>(*this); }
+    std::size_t footprint() const override { return sizeof(*this); }
+    void draw(render::painter& p) const override { draw_from(p, {}, nullptr); }
+
+    std::size_t object_count() const override { return 2; }
+    std::string observer_name(const shell::observer& o) const override
+    {
+        using kind = shell::observer::kind;
+        return o.what == kind::ship ? "ship" : o.what == kind::object ? "beacon " + std::to_string(o.object) : "camera";
+    }
+    std::unique_ptr<shell::camera> make_camera(const shell::observer& from) const override
+    {
+        auto c = std::make_unique<toy_camera>();
+        c->x = where(from, nullptr);
+        if (from.what == shell::observer::kind::ship) c->vx = sim_.v();
+        return c;
+    }
+    void draw_from(render::painter& p, const shell::observer& o, const shell::camera* c) const override
     {
         int w = p.target().width, h = p.target().height;
+        auto cam = dynamic_cast<const toy_camera*>(c);
+        double dy = o.what == shell::observer::kind::free_camera && cam ? cam->y : 0;
+        double dx = sim_.x() - where(o, c);
         p.clear(0x000010);
-        p.fill_circle(render::pt(w / 2.0, h / 2.0), render::fixed::from_int(h / 10 + 1), {0x40a0ff, 255});
+        p.fill_circle(render::pt(w / 2.0 + dx * w / 4, h / 2.0 + dy * h / 4), render::fixed::from_int(h / 10 + 1),
+                      {0x40a0ff, 255});
     }
 
 private:
+    double where(const shell::observer& o, const shell::camera* c) const
+    {
+        using kind = shell::observer::kind;
+        if (o.what == kind::object) return o.object == 0 ? -1.0 : 1.0;
+        auto cam = dynamic_cast<const toy_camera*>(c);
+        if (o.what == kind::free_camera && cam) return cam->x;
+        return sim_.x();
+    }
+
     toy_game sim_;
 };
 

@@ -85,11 +85,14 @@ TEST(AppFlow, GameOverEntersTheNameAndSavesTheTable)
     app_fixture viewer;
     ASSERT_EQ(viewer.app->watch(*d.value, "ads-last.rhr"), "");
     viewer.idle(200);
-    EXPECT_TRUE(viewer.app->quit());
     EXPECT_FALSE(viewer.app->diverged());
     std::vector<std::string> m = viewer.app->take_messages();
     ASSERT_EQ(m.size(), 1u);
     EXPECT_EQ(m[0], "ads-last.rhr: 128 ticks replayed, every hash matches");
+    // It waits at its end (to be stepped back) until back leaves it.
+    EXPECT_FALSE(viewer.app->quit());
+    viewer.press(action::menu_back);
+    EXPECT_TRUE(viewer.app->quit());
 }
 
 TEST(AppFlow, AReplayWithAWrongHashStopsWithAMessage)

@@ -55,6 +55,8 @@ public:
     bool over() const override { return oxygen_ <= 0; }
     std::unique_ptr<shell::game> clone() const override { return std::make_unique<toy_game>(*this); }
     std::size_t footprint() const override { return sizeof(*this); }
+    double x() const { return x_; }
+    double v() const { return v_; }
 
 private:
     std::int64_t glitch_at_;

@@ -30,16 +30,6 @@ int tick_rate_of(const shell::settings& s)
     return s.find("game.tick_rate") ? static_cast<int>(s.integer("game.tick_rate")) : 120;
 }
 
-// Settings with a replay's recorded values applied; "" or the reason not.
-std::string apply_recorded(shell::settings& s, const shell::replay& r)
-{
-    for (const auto& [key, value] : r.header.settings) {
-        if (!s.find(key)) return "the recorded setting '" + key + "' is unknown to this version";
-        if (std::string e = s.set(key, value); !e.empty()) return e;
-    }
-    return {};
-}
-
 }  // namespace
 
 application::application(shell::settings& s, host::file_store& files, shell::game_factory factory, app_options options)
@@ -113,11 +103,9 @@ void application::tick(const input::tick_command& c, std::string_view hold_notic
             for (shell::menu_key k : keys) service_key(k);
     } else if (demo_) {
         if (!demo_->attract && has(keys, shell::menu_key::back)) {
-            say(demo_->name + ": stopped at tick " + std::to_string(demo_->player->tick()));
-            demo_.reset();
-            quit_ = true;
+            stop_watching();
         } else if (!demo_->attract || kiosk_->screen() == shell::kiosk_screen::attract) {
-            demo_tick();
+            demo_tick(c);
         }
     } else if (kiosk_ && kiosk_->screen() == shell::kiosk_screen::attract) {
         // a high-score page of the attract mode: input only ends it (kiosk_tick)
@@ -226,6 +214,7 @@ void application::handle(shell::flow_event e)
     case shell::flow_event::open_settings: settings_menu_ = std::make_unique<shell::settings_menu>(settings_); break;
     case shell::flow_event::enter_name: picker_ = std::make_unique<shell::name_picker>(); break;
     case shell::flow_event::quit: quit_ = true; break;
+    case shell::flow_event::watch_replay: watch_last(flow_.game()); break;
     }
 }
 
@@ -286,48 +275,6 @@ void application::name_done()
         if (!e.empty()) say(e);
     }
     flow_.name_entered();
-}
-
-std::string application::watch(const shell::replay& r, std::string name)
-{
-    if (!available(r.header.game)) return name + ": the game '" + r.header.game + "' is not built into this program";
-    auto d = std::make_unique<demo_state>();
-    d->recording = r;
-    d->name = std::move(name);
-    d->game = factory_(r.header.game);
-    shell::settings recorded = settings_;
-    if (std::string e = apply_recorded(recorded, r); !e.empty()) return d->name + ": " + e;
-    d->game->reset(recorded, r.header.seed);
-    d->player = std::make_unique<shell::replay_player>(d->recording);
-    d->checker = std::make_unique<shell::replay_checker>(d->recording);
-    if (auto m = d->checker->check(0, [&] { return d->game->state_hash(); })) return d->name + ": " + m->message();
-    demo_ = std::move(d);
-    return {};
-}
-
-void application::demo_tick()
-{
-    demo_state& d = *demo_;
-    if (!d.player->done()) {
-        d.game->step(d.player->next());
-        if (d.attract) return;
-        auto m = d.checker->check(d.player->tick(), [&] { return d.game->state_hash(); });
-        if (m) {
-            say(d.name + ": " + m->message());
-            diverged_ = true;
-            demo_.reset();
-            quit_ = true;
-        }
-        return;
-    }
-    if (d.attract) {
-        demo_.reset();
-        kiosk_event(kiosk_->demo_finished());
-        return;
-    }
-    say(d.name + ": " + std::to_string(d.recording.ticks) + " ticks replayed, every hash matches");
-    demo_.reset();
-    quit_ = true;
 }
 
 }  // namespace app

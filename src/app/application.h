@@ -21,13 +21,18 @@
 #include "shell/kiosk.h"
 #include "shell/menu_input.h"
 #include "shell/name_picker.h"
+#include "shell/drawable.h"
 #include "shell/replay.h"
+#include "shell/replay_control.h"
 #include "shell/run.h"
 #include "shell/settings.h"
 #include "shell/settings_menu.h"
 #include "shell/startup.h"
+#include "shell/timeline.h"
 
 namespace app {
+
+class layout;
 
 struct app_options {
     bool kiosk = false;
@@ -53,8 +58,12 @@ public:
     // One simulation tick with player 1's command. A non-empty hold_notice
     // (a pad went away) holds the game and is shown instead.
     void tick(const input::tick_command& command, std::string_view hold_notice = {});
-    // Plays a replay on screen (--replay): returns "" or why it cannot.
-    std::string watch(const shell::replay& r, std::string name);
+    // Plays a replay on screen (--replay, the Replays menu), with the time
+    // controls of shell/replay_control.h and the observers of
+    // shell/drawable.h; returns "" or why it cannot. It stops at its end or
+    // at its first differing hash, paused there; back leaves it (and, when
+    // quit_after, the program).
+    std::string watch(const shell::replay& r, std::string name, bool quit_after = true);
     void draw(render::painter& p) const;
 
     bool quit() const { return quit_; }
@@ -70,15 +79,24 @@ public:
     const shell::score_table& scores(std::string_view game) const;
 
 private:
-    // A replay being shown: an attract demo, or --replay checked as it plays.
+public:
+    // A replay being shown: an attract demo, or one watched (checked as it plays).
     struct demo_state {
         shell::replay recording;
-        std::unique_ptr<shell::game> game;
-        std::unique_ptr<shell::replay_player> player;
-        std::unique_ptr<shell::replay_checker> checker;
+        shell::settings recorded;  // the settings with the recording's applied
+        std::unique_ptr<shell::timeline> line;
+        shell::replay_control control;
+        shell::observer seen_by;
+        std::unique_ptr<shell::camera> camera;
         std::string name;
         bool attract = false;
+        bool quit_after = true;  // leaving it leaves the program (--replay)
+        bool ended = false;      // its end or divergence reached, and said
     };
+    // The replay on screen, for drawing and tests (null when none).
+    const demo_state* watching() const { return demo_.get(); }
+
+private:
 
     void menu_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
     void play_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys);
@@ -91,7 +109,12 @@ private:
     bool kiosk_tick(const input::tick_command& c);  // true: the input only woke the cabinet
     void kiosk_event(shell::kiosk_event e);
     void start_attract_item();
-    void demo_tick();
+    std::string show_replay(const shell::replay& r, std::string name, bool quit_after, bool attract);
+    void demo_tick(const input::tick_command& c);
+    void draw_replay(const layout& l) const;
+    void watch_keys(const input::tick_command& c);
+    void stop_watching();
+    void watch_last(std::string_view id);
     void service_key(shell::menu_key k);
     bool available(std::string_view id) const;
     void say(std::string message) { messages_.push_back(std::move(message)); }

@@ -275,9 +275,7 @@ void application::draw(render::painter& p) const
         }
         break;
     case view::demo:
-        draw_game(l, *demo_->game);
-        l.text(l.margin(), l.height() - l.line_height(), attract ? "DEMO - press any button" : "REPLAY " + demo_->name + "  back stops",
-               palette::accent);
+        draw_replay(l);
         break;
     case view::playing: draw_game(l, *game_); break;
     case view::menu:
@@ -304,6 +302,10 @@ void application::draw(render::painter& p) const
             l.footer("fire starts, back returns");
             break;
         }
+        case shell::screen::replays:
+            l.menu(l.heading("Replays"), flow_.items(), flow_.cursor());
+            l.footer("fire watches, back returns");
+            break;
         case shell::screen::help: help_screen(l, flow_.help_page()); break;
         case shell::screen::credits: credits_screen(l); break;
         case shell::screen::scores: {

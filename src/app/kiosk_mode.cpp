@@ -54,10 +54,7 @@ void application::start_attract_item()
     if (!options_.data_dir.empty() && available(id) && files_.exists(path)) {
         host::read_result file = files_.read(path);
         shell::decoded_replay d = shell::decode_replay(file.data, path);
-        if (d.value && watch(*d.value, path).empty()) {
-            demo_->attract = true;
-            return;
-        }
+        if (d.value && show_replay(*d.value, path, false, true).empty()) return;
         say(d.value ? path + ": cannot be shown" : d.error);
     }
     kiosk_event(kiosk_->demo_finished());

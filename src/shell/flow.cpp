@@ -7,14 +7,17 @@ namespace {
 constexpr const char* play = "Play";
 constexpr const char* ads_item = "Anti-de Sitter: shoot rocks, mine resources, collect treasure";
 constexpr const char* ds_item = "De Sitter: dodge the energy balls, stay near the main star";
+constexpr const char* ads_replay = "The last anti-de Sitter game";
+constexpr const char* ds_replay = "The last de Sitter game";
 
 std::vector<std::string> menu_of(screen s, bool kiosk)
 {
     switch (s) {
     case screen::title:
         if (kiosk) return {play, "High scores", "Help", "Credits"};
-        return {play, "High scores", "Settings", "Help", "Credits", "Quit"};
+        return {play, "High scores", "Settings", "Help", "Credits", "Replays", "Quit"};
     case screen::choose_game: return {ads_item, ds_item};
+    case screen::replays: return {ads_replay, ds_replay};
     case screen::pause_menu:
         if (kiosk) return {"Resume", "Help", "End this game"};
         return {"Resume", "Settings", "Help", "End this game", "Quit"};
@@ -64,6 +67,11 @@ flow_event flow::choose(std::string item)
         return flow_event::start_game;
     }
     if (item == "High scores") return show(screen::scores), flow_event::none;
+    if (item == "Replays") return show(screen::replays), flow_event::none;
+    if (item == ads_replay || item == ds_replay) {
+        game_ = item == ads_replay ? "ads" : "ds";
+        return flow_event::watch_replay;
+    }
     if (item == "Credits") return show(screen::credits), flow_event::none;
     if (item == "Help" || item == "Settings") {
         return_to_ = screen_;
@@ -85,6 +93,7 @@ flow_event flow::back()
 {
     switch (screen_) {
     case screen::choose_game:
+    case screen::replays:
     case screen::scores:
     case screen::credits: show(screen::title); break;
     case screen::help: show(return_to_); break;

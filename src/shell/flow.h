@@ -15,7 +15,7 @@
 
 namespace shell {
 
-enum class screen { title, choose_game, help, credits, scores, settings, playing, pause_menu, game_over, name_entry };
+enum class screen { title, choose_game, help, credits, scores, settings, playing, pause_menu, game_over, name_entry, replays };
 
 enum class flow_event {
     none,
@@ -25,6 +25,7 @@ enum class flow_event {
     open_settings,  // show the settings menu (settings_menu.h); call settings_closed() after
     enter_name,     // show the name picker (name_picker.h); call name_entered() after
     quit,           // leave the program
+    watch_replay,   // show the last replay of game() (the Replays menu; the title stays behind it)
 };
 
 class flow {

@@ -62,6 +62,8 @@ void define_common(settings& s)
     s.define_real("game.creature_scale", 1, 0.1, 10, play, "size of the ship, rocks and missiles");
     s.define_integer("game.tick_rate", 120, 30, 1000, play, "simulation ticks per real second");
     s.define_integer("replay.hash_every", 60, 1, 100000, view, "ticks between the state hashes kept in a replay");
+    s.define_integer("replay.rewind_memory", 16, 0, 1024, view,
+                     "MB of game snapshots kept for stepping a watched replay back (0: re-simulate from the start)");
 }
 
 void define_view(settings& s)
