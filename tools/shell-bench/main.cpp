@@ -67,12 +67,17 @@ shell::settings endurance_settings(const std::string& game, bool slow)
 }
 
 // A player who keeps moving and shooting: every 2.5 s a 1/3 s burst of
-// forward thrust with one missile.
+// thrust, turning through up, left, down and right (so the ship neither
+// runs away nor stands still), and a missile every other burst.
 shell::input_script player_script(std::int64_t ticks)
 {
+    const char* directions[] = {"thrust_up", "thrust_left", "thrust_down", "thrust_right"};
     std::string text;
-    for (std::int64_t t = 0; t < ticks; t += 300)
-        text += std::to_string(t) + " thrust_up=1 fire=1\n" + std::to_string(t + 40) + " thrust_up=0 fire=0\n";
+    for (std::int64_t t = 0, n = 0; t < ticks; t += 300, ++n) {
+        std::string d = directions[n % 4], fire = n % 2 == 0 ? " fire=" : "";
+        text += std::to_string(t) + " " + d + "=1" + (fire.empty() ? "" : fire + "1") + "\n";
+        text += std::to_string(t + 40) + " " + d + "=0" + (fire.empty() ? "" : fire + "0") + "\n";
+    }
     shell::input_script script;
     std::vector<std::string> errors = shell::parse_input_script(text, "bench-script", script);
     if (!errors.empty()) std::fprintf(stderr, "shell-bench: %s\n", errors.front().c_str()), std::exit(1);
@@ -80,8 +85,9 @@ shell::input_script player_script(std::int64_t ticks)
 }
 
 // One game, recorded as the application records it, for `minutes`
-// simulated minutes; prints the CPU time per tick of the first and the last
-// minute and the replay's size.
+// simulated minutes; prints the CPU time per tick of the first minute and
+// of the last whole minute played (before the game ended, if it did) and
+// the replay's size.
 void history(const std::string& id, int minutes)
 {
     shell::settings s = endurance_settings(id, true);
@@ -91,30 +97,36 @@ void history(const std::string& id, int minutes)
     g->reset(s, 1);
     shell::replay_recorder recorder(shell::make_replay_header(s, id, 1));
     recorder.start(g->state_hash());
-    std::int64_t first = 0, last = 0, over_at = -1, start = wall_ns();
+    std::vector<std::int64_t> per_minute(static_cast<std::size_t>(minutes), 0);
+    std::vector<std::int64_t> objects(static_cast<std::size_t>(minutes), 0);
+    std::int64_t over_at = -1, start = wall_ns();
+    shell::trace_record r;
     for (std::int64_t t = 0; t < ticks; ++t) {
         input::tick_command c = script.at(t);
         std::int64_t t0 = thread_cpu_ns();
         g->step(c);
         recorder.record(c);
         if (recorder.hash_due()) recorder.record_hash(g->state_hash());
-        std::int64_t spent = thread_cpu_ns() - t0;
-        if (t < minute) first += spent;
-        if (t >= ticks - minute) last += spent;
+        per_minute[static_cast<std::size_t>(t / minute)] += thread_cpu_ns() - t0;
         if (over_at < 0 && g->over()) over_at = t + 1;
+        if ((t + 1) % minute == 0) {
+            g->trace(r);
+            objects[static_cast<std::size_t>(t / minute)] = r.objects;
+        }
     }
-    shell::trace_record r;
-    g->trace(r);
+    std::size_t last = static_cast<std::size_t>(over_at < 0 ? minutes - 1 : std::max<std::int64_t>(0, over_at / minute - 1));
     std::size_t bytes = shell::encode_replay(recorder.recorded()).size();
-    double first_us = first / 1e3 / minute, last_us = last / 1e3 / minute;
-    std::printf("  %-3s %d simulated minutes in %.1f s: first minute %.2f us/tick, last minute %.2f us/tick, "
-                "ratio %.2fx (target <= 1.2x)\n",
-                id.c_str(), minutes, (wall_ns() - start) / 1e9, first_us, last_us, last_us / first_us);
-    std::printf("      replay %zu bytes = %.0f bytes per simulated minute (target < 1 MiB); %s; "
-                "%lld live objects near the ship, tile distance %lld at the end\n",
-                bytes, double(bytes) / minutes,
-                over_at < 0 ? "still playing at the end" : ("game over at tick " + std::to_string(over_at)).c_str(),
-                static_cast<long long>(r.objects), static_cast<long long>(r.tile_dist.value_or(-1)));
+    double first_us = per_minute[0] / 1e3 / minute, last_us = per_minute[last] / 1e3 / minute;
+    std::printf("  %-3s %d simulated minutes in %.1f s: minute 1 %.2f us/tick (%lld objects near the ship at its end), "
+                "minute %zu %.2f us/tick (%lld objects): ratio %.2fx (target <= 1.2x)\n",
+                id.c_str(), minutes, (wall_ns() - start) / 1e9, first_us, static_cast<long long>(objects[0]), last + 1,
+                last_us, static_cast<long long>(objects[last]), last_us / first_us);
+    std::printf("      replay %zu bytes = %.0f bytes per simulated minute (target < 1 MiB); %s\n", bytes,
+                double(bytes) / minutes,
+                over_at < 0 ? "still playing at the end"
+                            : ("the game ended at tick " + std::to_string(over_at) + " (minute " +
+                               std::to_string(over_at / minute + 1) + "): later minutes are not compared")
+                                  .c_str());
 }
 
 struct child_result {
@@ -213,9 +225,9 @@ void startup(const std::string& relhell, int runs)
 void peak_memory(const std::string& self)
 {
     for (const char* id : {"ads", "ds"}) {
-        child_result base = run_child({self, "--child", id, "0", "1280x720", "60"});
-        child_result game = run_child({self, "--child", id, std::to_string(10 * minute), "1280x720", "60"});
-        std::printf("  %-3s 10-minute game drawn at 1280x720 (2 frames per second): peak %.1f MB "
+        child_result base = run_child({self, "--child", id, "0", "1280x720", "600"});
+        child_result game = run_child({self, "--child", id, std::to_string(10 * minute), "1280x720", "600"});
+        std::printf("  %-3s 10-minute game drawn at 1280x720 (a frame every 5 s): peak %.1f MB "
                     "(target <= 24 MB); the same process for 0 ticks %.1f MB; %.1f s%s\n",
                     id, game.maxrss_kb / 1024.0, base.maxrss_kb / 1024.0, game.wall_ms / 1e3,
                     game.status == 0 ? "" : "  [FAILED: non-zero exit]");
