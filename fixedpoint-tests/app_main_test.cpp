@@ -76,6 +76,24 @@ TEST(AppMain, HeadlessRunWritesTheTraceAndDumpsEveryKTicks)
     EXPECT_EQ(std::system(("rm -rf " + d).c_str()), 0);
 }
 
+TEST(AppMain, ExportWritesAReplayAsNumberedPngFrames)
+{
+    char dir[] = "/tmp/relhell-export-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    std::string d(dir);
+    ASSERT_EQ(run("--headless --game ads --ticks 90 --seed 2 --record " + d + "/r.rhr").status, 0);
+    result r = run("--replay " + d + "/r.rhr --export " + d + "/frames --export-every 30 --size 320x240");
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("90 ticks replayed, every hash matches"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("3 frames of 320x240, one every 30 ticks"), std::string::npos) << r.out;
+    for (const char* f : {"frame-000000.png", "frame-000001.png", "frame-000002.png"})
+        EXPECT_EQ(access((d + "/frames/" + f).c_str(), R_OK), 0) << f;
+    EXPECT_NE(access((d + "/frames/frame-000003.png").c_str(), R_OK), 0);
+    EXPECT_EQ(run("--export " + d + "/x").status, 2);
+    EXPECT_EQ(run("--replay " + d + "/r.rhr --export " + d + "/x --export-every 0").status, 2);
+    EXPECT_EQ(std::system(("rm -rf " + d).c_str()), 0);
+}
+
 TEST(AppMain, PngFramesShowTheTitle)
 {
     char dir[] = "/tmp/relhell-app-XXXXXX";

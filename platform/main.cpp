@@ -39,6 +39,7 @@ struct program_options {
     std::string dump_dir = "relhell-frames";
     int dump_every = 1;
     std::string format = "png";  // png, or a raw pixel format
+    std::string export_dir;      // --export DIR: a replay as numbered PNG frames
 };
 
 const char* program_usage()
@@ -48,7 +49,11 @@ const char* program_usage()
            "  --game ads|ds       Play starts this game (no game choice); the game of --headless\n"
            "  --seed N            seed of the first game (then N+1, ...), 0..2^64-1\n"
            "  --kiosk             cabinet mode: attract mode, never exits on its own\n"
-           "  --replay FILE       watch a replay, checking its hashes\n"
+           "  --replay FILE       watch a replay, checking its hashes (P pause, Q/E step or speed,\n"
+           "                      Space reverse, Tab observer, arrows fly the free camera)\n"
+           "  --replay FILE --export DIR [--export-every K]\n"
+           "                      write the replay as DIR/frame-NNNNNN.png, one frame every K ticks\n"
+           "                      (default 1; picture size --size WxH), checking its hashes\n"
            "  --record FILE       write every game's replay to FILE\n"
            "  --set KEY=VALUE     override a setting (repeatable)\n"
            "  --config FILE       read FILE instead of ~/.config/relhell/relhell.conf\n"
@@ -70,12 +75,20 @@ bool take_program_options(const std::vector<std::string>& rest, program_options&
         bool has_value = false;
         if (auto eq = arg.find('='); arg.starts_with("--") && eq != std::string::npos)
             value = arg.substr(eq + 1), arg = arg.substr(0, eq), has_value = true;
-        bool valued = arg == "--dump" || arg == "--format";
+        bool valued = arg == "--dump" || arg == "--format" || arg == "--export" || arg == "--export-every";
         if (valued && !has_value) {
             if (i + 1 >= rest.size()) return error = "option " + arg + " needs a value", false;
             value = rest[++i];
         }
-        if (arg == "--demo" && !has_value) p.demo = true;
+        if (arg == "--export") {
+            if (value.empty()) return error = "option --export: bad value ''", false;
+            p.export_dir = value, p.dump_dir = value, p.dump_given = true;
+        } else if (arg == "--export-every") {
+            if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos ||
+                std::stoi(value) < 1)
+                return error = "option --export-every: bad value '" + value + "'", false;
+            sink_args.push_back("--dump-every=" + value);
+        } else if (arg == "--demo" && !has_value) p.demo = true;
         else if (arg == "--list-inputs" && !has_value) p.list_inputs = true;
         else if (arg == "--dump" || arg == "--dump-dir") {
             if (value.empty() && arg == "--dump") return error = "option --dump: bad value ''", false;
@@ -200,7 +213,7 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
         return shell::exit_bad_input;
     }
     std::unique_ptr<host::frame_sink> sink;
-    render::canvas canvas(o.width, o.height);
+    render::canvas canvas(p.dump_given ? o.width : 1, p.dump_given ? o.height : 1);
     if (p.dump_given) {
         platform::dump_options d;
         d.dir = p.dump_dir, d.width = o.width, d.height = o.height, d.png = p.format == "png";
@@ -211,13 +224,18 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
     shell::headless_io io;
     if (trace) io.trace = [&](std::string_view line) { std::fwrite(line.data(), 1, line.size(), trace); };
     io.log = [](std::string_view m) { std::fprintf(stderr, "relhell: %.*s\n", static_cast<int>(m.size()), m.data()); };
+    long long frames = 0;
     if (sink) io.after_tick = [&](std::int64_t ticks) {
         if (!current || ticks % o.dump_every != 0) return;
         render::painter painter(canvas.view());
         app::draw_game_frame(painter, *current);
         sink->present(canvas.view());
+        ++frames;
     };
     int status = shell::run_headless_command(so, s, host::system_files(), watched, io);
+    if (!p.export_dir.empty())
+        std::fprintf(stderr, "relhell: %s: %lld frames of %dx%d, one every %d ticks\n", p.export_dir.c_str(), frames,
+                     o.width, o.height, o.dump_every);
     if (trace) std::fclose(trace);
     return status;
 }
@@ -254,7 +272,9 @@ int main(int argc, char** argv)
     for (const std::string& d : shell::configure(host::system_files(), env, so, settings))
         std::fprintf(stderr, "relhell: %s\n", d.c_str());
     if (!o.rotate_given) platform::parse_rotation(settings.choice("display.rotate"), o.rotate);
-    if (so.headless) return run_headless(so, p, o, settings);
+    if (!p.export_dir.empty() && (so.replay_file.empty() || p.format != "png"))
+        return fail("--export needs --replay FILE (and writes PNG frames)");
+    if (so.headless || !p.export_dir.empty()) return run_headless(so, p, o, settings);
 
     std::optional<shell::replay> replay;
     if (!so.replay_file.empty()) {
