@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "input/term_keys.h"
 #include "output_pty.h"
 #include "../platform/term.h"
 
@@ -165,7 +166,8 @@ TEST(OutputTerm, CloseRestoresTermiosAndScreen)
     EXPECT_NE(closed.find("\x1b[?1049l"), std::string::npos);
 }
 
-TEST(OutputTerm, KeysFromThePtyBecomeCommands)
+// The sink hands the raw bytes to the input layer's terminal decoder.
+TEST(OutputTerm, KeysFromThePtyReachTheInputDecoder)
 {
     pty_pair p(10, 4);
     ASSERT_TRUE(p.ok);
@@ -173,13 +175,19 @@ TEST(OutputTerm, KeysFromThePtyBecomeCommands)
     ASSERT_NE(sink, nullptr);
     ASSERT_EQ(write(p.master, "\x1b[A ", 4), 4);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    input::tick_command c = sink->poll_keys(1'000'000'000);
-    EXPECT_TRUE(c.held(input::action::thrust_up));
-    EXPECT_TRUE(c.held(input::action::fire));
-    EXPECT_FALSE(c.held(input::action::thrust_left));
+    input::term_decoder d;
+    std::uint8_t bytes[64];
+    std::size_t n = sink->read_keyboard(bytes, sizeof bytes);
+    d.feed({bytes, n}, 1'000'000'000);
+    auto held = d.held(1'000'000'000);
+    EXPECT_TRUE(held[input::ev::key_up]);
+    EXPECT_TRUE(held[input::ev::key_space]);
+    EXPECT_FALSE(held[input::ev::key_left]);
     ASSERT_EQ(write(p.master, "\x03", 1), 1);  // Ctrl-C is a key in raw mode, not SIGINT
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    EXPECT_TRUE(sink->poll_keys(1'010'000'000).held(input::action::quit));
+    n = sink->read_keyboard(bytes, sizeof bytes);
+    d.feed({bytes, n}, 1'010'000'000);
+    EXPECT_TRUE(d.interrupted());
 }
 
 }  // namespace

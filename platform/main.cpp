@@ -115,6 +115,8 @@ shell::environment environment_from_os()
     return {get("HOME"), get("XDG_CONFIG_HOME"), get("XDG_DATA_HOME")};
 }
 
+input::tick_input poll_input(platform::opened_output& out, std::int64_t now);
+
 // The renderer's demonstration scene, one tick per frame on the headless
 // sinks (reproducible frames) and at 60 ticks per second on screens.
 void run_demo(const platform::options& o, platform::opened_output& out)
@@ -125,7 +127,7 @@ void run_demo(const platform::options& o, platform::opened_output& out)
     render::canvas canvas;
     std::int64_t next = host::now_ns();
     for (long long frame = 0; frames < 0 || frame < frames; ++frame) {
-        input::tick_command cmd = out.keyboard ? out.keyboard->poll_keys(host::now_ns()) : input::tick_command{};
+        input::tick_command cmd = headless ? input::tick_command{} : poll_input(out, host::now_ns()).player[0];
         if (cmd.held(input::action::quit)) break;
         demo::step(scene, cmd);
         host::video_mode mode = out.sink->mode();
@@ -286,7 +288,6 @@ int main(int argc, char** argv)
     }
 
     platform::install_exit_handlers();
-    o.kitty_keys = o.kitty_keys && p.demo;  // the input layer reads the legacy key encoding
     platform::opened_output out;
     if (!platform::open_output(o, out, error)) host::fatal(error.c_str(), 2);
     std::string banner = out.sink->banner();
@@ -294,7 +295,10 @@ int main(int argc, char** argv)
     if (!on_screen) std::fprintf(stderr, "relhell: %s\n", banner.c_str());
     int status = 0;
     if (p.demo) {
+        bool devices = !platform::is_headless(out.kind);  // reproducible frames read no device
+        if (devices) platform::input_open({}, stderr);
         run_demo(o, out);
+        if (devices) platform::input_close();
     } else {
         platform::input_open({}, stderr);
         app::app_options ao;

@@ -123,8 +123,6 @@ bool parse_options(int argc, const char* const* argv, options& o, std::string& e
             o.vsync = false;
         else if (arg == "--no-console")
             o.console = false;
-        else if (arg == "--legacy-keys")
-            o.kitty_keys = false;
         else if (arg == "--hash")
             o.print_hashes = true;
         else {
@@ -147,7 +145,6 @@ const char* usage_text()
            "  --no-vsync          frame timer instead of FBIO_WAITFORVSYNC\n"
            "  --no-console        leave the VT alone (no graphics mode, keyboard stays on)\n"
            "  --colors 24|256     terminal colours (default: from COLORTERM)\n"
-           "  --legacy-keys       do not ask the terminal for key releases\n"
            "  --fps N             frame rate of the terminal and dumps (default 30 / 60)\n"
            "headless and test runs:\n"
            "  --size WxH          picture size for png/raw/null (default 640x480)\n"

@@ -32,7 +32,6 @@ struct options {
     int fps = 0;                     // frame rate of unpaced sinks; 0: 30 in a terminal, else 60
     bool colors_given = false;
     term::color_mode colors = term::color_mode::truecolor;
-    bool kitty_keys = true;
     bool print_hashes = false;       // "frame N hash H" on stdout for every frame
     bool help = false;
     bool version = false;

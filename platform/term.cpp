@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "restore.h"
-#include "term/keys.h"
 
 namespace platform {
 namespace {
@@ -143,30 +142,6 @@ public:
                (options_.colors == term::color_mode::truecolor ? "24-bit colour" : "256 colours");
     }
 
-    input::tick_command poll_keys(std::int64_t now_ns) override
-    {
-        events_.clear();
-        bool got = false;
-        if (saved.have_termios) {
-            char bytes[256];
-            for (;;) {
-                ssize_t n = read(options_.in_fd, bytes, sizeof bytes);
-                if (n <= 0)
-                    break;
-                keys_.feed(bytes, static_cast<std::size_t>(n), events_);
-                got = true;
-            }
-        }
-        // A lone ESC with nothing after it for 40 ms was the Escape key.
-        if (got)
-            last_input_ns_ = now_ns;
-        else if (keys_.pending() && now_ns - last_input_ns_ > 40'000'000)
-            keys_.flush(events_);
-        for (const term::key_event& e : events_)
-            hold_.apply(e, now_ns);
-        return term::to_command(hold_, now_ns);
-    }
-
     std::size_t read_keyboard(std::uint8_t* out, std::size_t size) override
     {
         if (!saved.have_termios || size == 0)
@@ -181,10 +156,6 @@ private:
     struct sigaction old_winch_ {};
     term::screen_encoder screen_;
     std::string out_;
-    term::key_decoder keys_;
-    term::key_hold hold_;
-    std::vector<term::key_event> events_;
-    std::int64_t last_input_ns_ = 0;
 };
 
 }  // namespace

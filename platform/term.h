@@ -15,7 +15,7 @@ struct term_options {
     int out_fd = 1;              // the terminal drawn on
     int in_fd = 0;               // its keyboard; -1 for none
     term::color_mode colors = term::color_mode::truecolor;
-    bool kitty_keys = true;      // ask for key release events (CSI > 3 u)
+    bool kitty_keys = false;     // ask for key release events (CSI > 3 u); the input layer reads the legacy encoding
 };
 
 // The colours this terminal says it has: 24-bit when COLORTERM is
@@ -25,11 +25,8 @@ term::color_mode detect_colors();
 class term_sink : public host::frame_sink {
 public:
     ~term_sink() override = default;
-    // Keys pressed since the last call, as the command for the next tick.
-    virtual input::tick_command poll_keys(std::int64_t now_ns) = 0;
     // The keyboard's raw bytes waiting now (never blocks), for the input
-    // layer's terminal decoder (platform::input_terminal_bytes). Use either
-    // this or poll_keys, not both: each consumes what it reads.
+    // layer's terminal decoder (platform::input_terminal_bytes, input/term_keys.h).
     virtual std::size_t read_keyboard(std::uint8_t* out, std::size_t size) = 0;
 };
 
