@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "host/files.h"
+#include "input/ini.h"
 #include "shell/config.h"
 #include "shell/game_settings.h"
 #include "shell/settings.h"
@@ -132,8 +133,8 @@ TEST(ShellConfig, IniSectionsCommentsAndDiagnosticsWithLineNumbers)
         "/etc/relhell.conf:7: ads.simspeed: 'lots' is not a number (write e.g. 0.5, 12tau, tau/4); keeping "
         "0.6283185307179586",
         "/etc/relhell.conf:8: unknown key 'ads.warp'",
-        "/etc/relhell.conf:11: expected KEY = VALUE, not 'draw_per_frame'",
-        "/etc/relhell.conf:12: bad section header '[bad section'",
+        "/etc/relhell.conf:11: expected key = value",
+        "/etc/relhell.conf:12: malformed section header",
         "/etc/relhell.conf:15: particles.crash_count: '200' is outside 0..100; keeping 8",
     };
     EXPECT_EQ(diagnostics.size(), expected.size());
@@ -160,8 +161,28 @@ TEST(ShellConfig, InputSectionsAreLeftToTheInputMappingAndUnknownOnesReportedOnc
                               "[ads]\n"
                               "accel = 5\n",
                               "c.conf");
-    EXPECT_EQ(d, std::vector<std::string>{"c.conf:6: unknown section [adss]"});
+    EXPECT_EQ(d, std::vector<std::string>{"c.conf:7: unknown section [adss]"});
     EXPECT_EQ(s.real("ads.accel"), 5);
+}
+
+// One reader for the whole file: each malformed line is reported once, by
+// the part whose section it is in.
+TEST(ShellConfig, EachMalformedLineIsReportedOnceByItsOwner)
+{
+    const char* text = "[ads]\n"
+                       "accel 4\n"
+                       "[keys]\n"
+                       "fire space\n"
+                       "[ads\n"
+                       "simspeed = 1\n";
+    shell::settings s = game_settings();
+    std::vector<std::string> shell_says = shell::apply_ini(s, text, "c.conf");
+    EXPECT_EQ(shell_says, (std::vector<std::string>{"c.conf:2: expected key = value", "c.conf:5: malformed section header"}));
+    EXPECT_NE(s.real("ads.simspeed"), 1);  // after a malformed header: no entry
+    std::vector<std::string> input_says;
+    auto mapping = [](std::string_view sec) { return sec == "input" || sec == "keys" || sec == "pad" || sec == "gpio"; };
+    input::parse_ini(text, "c.conf", input_says, mapping);
+    EXPECT_EQ(input_says, std::vector<std::string>{"c.conf:4: expected key = value"});
 }
 
 TEST(ShellConfig, SavingKeepsTheInputSectionsOfTheFile)

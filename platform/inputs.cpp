@@ -58,7 +58,9 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
             std::fprintf(log, "input: %s: cannot read\n", ini.c_str());
             return false;
         }
-        if (got > 0) input::apply_config(input::parse_ini(text, ini, errors), ini, c.config, errors);
+        // Malformed lines of the other sections are the shell's to report (shell/config.h).
+        auto mapping = [](std::string_view s) { return s == "input" || s == "keys" || s == "pad" || s == "gpio"; };
+        if (got > 0) input::apply_config(input::parse_ini(text, ini, errors, mapping), ini, c.config, errors);
     }
     std::string db = dir + "/gamecontrollerdb.txt";
     if (read_file(db, text) > 0) c.db.add_text(text, db, errors);

@@ -1,6 +1,10 @@
 // INI parsing and writing, --set, and the configuration search order.
 #include "shell/config.h"
 
+#include <algorithm>
+
+#include "input/ini.h"
+
 namespace shell {
 namespace {
 
@@ -13,21 +17,16 @@ std::string_view trim(std::string_view s)
     return s;
 }
 
-// Removes a trailing comment that follows whitespace (" ; note", " # note").
-std::string_view strip_comment(std::string_view line)
+// The line number of a diagnostic "FILE:LINE: ...", for keeping them in file order.
+long line_of(std::string_view message, std::string_view file)
 {
-    for (std::size_t i = 1; i < line.size(); ++i)
-        if ((line[i] == ';' || line[i] == '#') && (line[i - 1] == ' ' || line[i - 1] == '\t'))
-            return line.substr(0, i);
-    return line;
-}
-
-bool valid_name(std::string_view s)
-{
-    if (s.empty()) return false;
-    for (char c : s)
-        if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.')) return false;
-    return true;
+    message.remove_prefix(std::min(message.size(), file.size() + 1));
+    long n = 0;
+    for (char c : message) {
+        if (c < '0' || c > '9') break;
+        n = n * 10 + (c - '0');
+    }
+    return n;
 }
 
 std::string section_of(std::string_view key)
@@ -51,56 +50,41 @@ std::string parent_of(const std::string& path)
 
 }  // namespace
 
-// The section a line falls in, and whether its lines are ours to apply.
-struct section_state {
-    std::string name;
-    bool skip = false;
-};
-
-// Reads a "[name]" header into `state`; returns "" or the diagnostic.
-std::string enter_section(const settings& s, std::string_view line, section_state& state)
+// Whether the settings have keys in this section ("" : dotted keys at the top).
+bool known_section(const settings& s, const std::string& name)
 {
-    std::string_view name = line.back() == ']' ? trim(line.substr(1, line.size() - 2)) : "";
-    state.name = std::string(name);
-    state.skip = true;
-    if (!valid_name(name)) return "bad section header '" + std::string(line) + "'";
-    if (is_foreign(name)) return {};
+    if (name.empty()) return true;
     for (std::size_t i = 0; i < s.size(); ++i)
-        if (s.def(i).key.starts_with(state.name + ".")) {
-            state.skip = false;
-            return {};
-        }
-    return "unknown section [" + state.name + "]";
+        if (s.def(i).key.starts_with(name + ".")) return true;
+    return false;
 }
 
+// The file is read by the input layer's INI reader (input/ini.h), which
+// also serves the mapping's sections: one grammar for the whole file. Its
+// malformed lines are reported here unless they are in a foreign section
+// (the input layer reports those).
 std::vector<std::string> apply_ini(settings& s, std::string_view text, std::string_view file)
 {
     std::vector<std::string> diagnostics;
-    section_state section;
-    int number = 0;
-    while (!text.empty()) {
-        auto eol = text.find('\n');
-        std::string_view line = trim(text.substr(0, eol));
-        text.remove_prefix(eol == std::string_view::npos ? text.size() : eol + 1);
-        std::string where = std::string(file) + ":" + std::to_string(++number) + ": ";
-        if (line.empty() || line[0] == ';' || line[0] == '#') continue;
-        line = trim(strip_comment(line));
-        if (line.front() == '[') {
-            std::string error = enter_section(s, line, section);
-            if (!error.empty()) diagnostics.push_back(where + error);
-            continue;
+    auto ours = [](std::string_view section) { return !is_foreign(section); };
+    std::vector<input::ini_entry> entries = input::parse_ini(text, file, diagnostics, ours);
+    std::string section = first_section;
+    bool skip = false;
+    for (const input::ini_entry& e : entries) {
+        std::string where = std::string(file) + ":" + std::to_string(e.line) + ": ";
+        if (e.section != section) {
+            section = e.section;
+            skip = is_foreign(section) || !known_section(s, section);
+            if (!is_foreign(section) && skip) diagnostics.push_back(where + "unknown section [" + section + "]");
         }
-        if (section.skip) continue;  // another part's section, or one already reported
-        auto eq = line.find('=');
-        if (eq == std::string_view::npos) {
-            diagnostics.push_back(where + "expected KEY = VALUE, not '" + std::string(line) + "'");
-            continue;
-        }
-        std::string_view name = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
-        std::string key = section.name.empty() ? std::string(name) : section.name + "." + std::string(name);
-        std::string error = s.set(key, value);
+        if (skip) continue;  // another part's section, or one already reported
+        std::string key = section.empty() ? e.key : section + "." + e.key;
+        std::string error = s.set(key, e.value);
         if (!error.empty()) diagnostics.push_back(where + error + (s.find(key) ? "; keeping " + s.text(key) : ""));
     }
+    std::stable_sort(diagnostics.begin(), diagnostics.end(), [&](const std::string& a, const std::string& b) {
+        return line_of(a, file) < line_of(b, file);
+    });
     return diagnostics;
 }
 
