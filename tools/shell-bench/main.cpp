@@ -5,7 +5,7 @@
 // game drawn at 1280x720 (against the same child run for no tick at all).
 //
 //   relhell-shell-bench [--relhell PATH] [--minutes N] [--runs N]
-//   relhell-shell-bench --child GAME TICKS WxH DRAW_EVERY   (the measured child)
+//   relhell-shell-bench --child GAME TICKS WxH DRAW_EVERY slow|default   (the measured child)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -222,25 +222,36 @@ void startup(const std::string& relhell, int runs)
     if (dir != "/tmp") std::system(("rm -rf " + dir).c_str());
 }
 
+// The 10-minute games run at the history's pace (the ship stays near its
+// start); the third row lets the AdS ship run away at the default pace for
+// one minute, where the world it generates keeps growing.
 void peak_memory(const std::string& self)
 {
-    for (const char* id : {"ads", "ds"}) {
-        child_result base = run_child({self, "--child", id, "0", "1280x720", "600"});
-        child_result game = run_child({self, "--child", id, std::to_string(10 * minute), "1280x720", "600"});
-        std::printf("  %-3s 10-minute game drawn at 1280x720 (a frame every 5 s): peak %.1f MB "
-                    "(target <= 24 MB); the same process for 0 ticks %.1f MB; %.1f s%s\n",
-                    id, game.maxrss_kb / 1024.0, base.maxrss_kb / 1024.0, game.wall_ms / 1e3,
+    struct row {
+        const char* id;
+        std::int64_t ticks;
+        const char* pace;
+        const char* what;
+    } rows[] = {{"ads", 10 * minute, "slow", "10-minute game"},
+                {"ds", 10 * minute, "slow", "10-minute game"},
+                {"ads", minute, "default", "1 minute at the default pace, the ship running away"}};
+    for (const row& r : rows) {
+        child_result base = run_child({self, "--child", r.id, "0", "1280x720", "600", r.pace});
+        child_result game = run_child({self, "--child", r.id, std::to_string(r.ticks), "1280x720", "600", r.pace});
+        std::printf("  %-3s %s, drawn at 1280x720 every 5 s: peak %.1f MB (target <= 24 MB); the same process for "
+                    "0 ticks %.1f MB; %.1f s%s\n",
+                    r.id, r.what, game.maxrss_kb / 1024.0, base.maxrss_kb / 1024.0, game.wall_ms / 1e3,
                     game.status == 0 ? "" : "  [FAILED: non-zero exit]");
     }
 }
 
 // The measured child: one game of TICKS ticks with the player's script,
 // recorded, drawn every DRAW_EVERY ticks into a WxH canvas.
-int child(const std::string& id, std::int64_t ticks, const std::string& size, int draw_every)
+int child(const std::string& id, std::int64_t ticks, const std::string& size, int draw_every, bool slow)
 {
     int w = 0, h = 0;
     if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2) return 2;
-    shell::settings s = endurance_settings(id, false);
+    shell::settings s = endurance_settings(id, slow);
     std::unique_ptr<shell::game> g = app::built_in_games()(id);
     shell::input_script script = player_script(ticks);
     render::canvas canvas(w, h);
@@ -263,8 +274,9 @@ int child(const std::string& id, std::int64_t ticks, const std::string& size, in
 
 int main(int argc, char** argv)
 {
-    if (argc == 6 && std::strcmp(argv[1], "--child") == 0)
-        return child(argv[2], std::atoll(argv[3]), argv[4], std::max(1, std::atoi(argv[5])));
+    if (argc == 7 && std::strcmp(argv[1], "--child") == 0)
+        return child(argv[2], std::atoll(argv[3]), argv[4], std::max(1, std::atoi(argv[5])),
+                     std::strcmp(argv[6], "slow") == 0);
     std::string relhell = "build/relhell";
     int minutes = 60, runs = 9;
     for (int i = 1; i + 1 < argc; i += 2) {
