@@ -29,7 +29,8 @@ TEST(AppFlow, TitleToGameToPauseAndBackToTheTitle)
     ASSERT_EQ(f.app->flow().current(), screen::pause_menu);
     f.idle(30);
     EXPECT_EQ(f.app->running()->state_hash(), hash) << "a paused game must not move";
-    for (int i = 0; i < 3; ++i) f.press(action::menu_down);  // Resume, Settings, Help, End this game
+    for (int i = 0; i < 6 && f.app->flow().items()[f.app->flow().cursor()] != "End this game"; ++i)
+        f.press(action::menu_down);
     ASSERT_EQ(f.app->flow().items()[f.app->flow().cursor()], "End this game");
     f.press(action::menu_ok);
     ASSERT_EQ(f.app->flow().current(), screen::game_over);

@@ -181,4 +181,40 @@ TEST(AppWatch, ObserversCycleAndTheFreeCameraFlies)
     EXPECT_EQ(v.app->watching()->camera, nullptr);
 }
 
+TEST(AppWatch, ThePauseMenuReviewsTheGameSoFarAndResumesIt)
+{
+    app_fixture f;
+    f.press(action::menu_ok);
+    f.press(action::menu_ok);
+    ASSERT_EQ(f.app->current_view(), app::view::playing);
+    input::tick_command c;
+    c.stick_x = 12000;
+    for (int i = 0; i < 90; ++i) f.app->tick(c);
+    std::uint64_t live = f.app->running()->state_hash();
+    f.press(action::pause);
+    ASSERT_EQ(f.app->flow().current(), shell::screen::pause_menu);
+    f.press(action::menu_down);
+    ASSERT_EQ(f.app->flow().items()[f.app->flow().cursor()], "Review");
+    f.press(action::menu_ok);
+    ASSERT_EQ(f.app->current_view(), app::view::demo);
+    const auto* w = f.app->watching();
+    std::int64_t end = w->line->end();
+    EXPECT_EQ(w->line->tick(), end);
+    EXPECT_EQ(w->line->current().state_hash(), live);
+    f.press(action::rotate_left);
+    f.press(action::rotate_left);
+    EXPECT_EQ(f.app->watching()->line->tick(), end - 2);
+    f.press(action::rotate_right);
+    f.press(action::rotate_right);
+    EXPECT_EQ(f.app->watching()->line->current().state_hash(), live) << "re-simulated to the paused state";
+    f.press(action::menu_back);
+    EXPECT_EQ(f.app->current_view(), app::view::menu);
+    EXPECT_EQ(f.app->flow().current(), shell::screen::pause_menu);
+    EXPECT_EQ(f.app->running()->state_hash(), live) << "the paused game did not move";
+    EXPECT_FALSE(f.app->quit());
+    f.press(action::menu_up);
+    f.press(action::menu_ok);  // Resume
+    EXPECT_EQ(f.app->current_view(), app::view::playing);
+}
+
 }  // namespace

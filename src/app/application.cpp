@@ -215,6 +215,7 @@ void application::handle(shell::flow_event e)
     case shell::flow_event::enter_name: picker_ = std::make_unique<shell::name_picker>(); break;
     case shell::flow_event::quit: quit_ = true; break;
     case shell::flow_event::watch_replay: watch_last(flow_.game()); break;
+    case shell::flow_event::review: review_game(); break;
     }
 }
 

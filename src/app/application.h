@@ -92,6 +92,7 @@ public:
         bool attract = false;
         bool quit_after = true;  // leaving it leaves the program (--replay)
         bool ended = false;      // its end or divergence reached, and said
+        bool review = false;     // the paused game so far (the pause menu's Review)
     };
     // The replay on screen, for drawing and tests (null when none).
     const demo_state* watching() const { return demo_.get(); }
@@ -115,6 +116,7 @@ private:
     void watch_keys(const input::tick_command& c);
     void stop_watching();
     void watch_last(std::string_view id);
+    void review_game();
     void service_key(shell::menu_key k);
     bool available(std::string_view id) const;
     void say(std::string message) { messages_.push_back(std::move(message)); }

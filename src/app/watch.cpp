@@ -85,6 +85,19 @@ void application::watch_last(std::string_view id)
     notice_ticks_ = 3 * tick_rate_;
 }
 
+// The paused game so far, as a replay starting where the game is now
+// (a copy of it: the game itself waits behind the pause menu). The first
+// step back re-simulates from the start once, making snapshots as it goes.
+void application::review_game()
+{
+    if (!game_ || !recorder_) return;
+    std::string e = show_replay(recorder_->recorded(), "this game", false, false);
+    if (!e.empty()) return say(e);
+    demo_->line->adopt(game_ticks_, game_->clone());
+    demo_->control.pause();
+    demo_->review = true;
+}
+
 void application::stop_watching()
 {
     say(demo_->name + ": stopped at tick " + std::to_string(demo_->line->tick()));
@@ -129,6 +142,7 @@ void application::demo_tick(const input::tick_command& c)
     d.control.tick(c, *d.line);
     watch_keys(c);
     if (d.ended) return;
+    if (d.review && !d.line->mismatch()) return;  // its end is now: nothing to report there
     if (const auto& m = d.line->mismatch(); m && static_cast<std::int64_t>(m->tick) == d.line->tick()) {
         say(d.name + ": " + m->message());
         diverged_ = true;
@@ -179,6 +193,8 @@ void application::draw_replay(const layout& l) const
             l.text(l.margin(), y, line, palette::warning);
             y += l.line_height();
         }
+    else if (d.review)
+        l.text(l.margin(), y, "the game so far: back returns to the pause menu", palette::text);
     else if (d.ended)
         l.text(l.margin(), y, "end of the replay: every hash matches", palette::text);
     std::string keys = d.control.paused() ? "P play  Q/E step  Space direction" : "P pause  Q/E speed  Space direction";

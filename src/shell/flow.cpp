@@ -19,8 +19,8 @@ std::vector<std::string> menu_of(screen s, bool kiosk)
     case screen::choose_game: return {ads_item, ds_item};
     case screen::replays: return {ads_replay, ds_replay};
     case screen::pause_menu:
-        if (kiosk) return {"Resume", "Help", "End this game"};
-        return {"Resume", "Settings", "Help", "End this game", "Quit"};
+        if (kiosk) return {"Resume", "Review", "Help", "End this game"};
+        return {"Resume", "Review", "Settings", "Help", "End this game", "Quit"};
     case screen::game_over: return {"Continue"};
     default: return {};
     }
@@ -80,6 +80,7 @@ flow_event flow::choose(std::string item)
         return item == "Help" ? flow_event::none : flow_event::open_settings;
     }
     if (item == "Resume") return show(screen::playing), flow_event::resume;
+    if (item == "Review") return flow_event::review;
     if (item == "End this game") return flow_event::end_game;
     if (item == "Continue") {
         show(qualifies_ ? screen::name_entry : screen::scores);

@@ -26,6 +26,7 @@ enum class flow_event {
     enter_name,     // show the name picker (name_picker.h); call name_entered() after
     quit,           // leave the program
     watch_replay,   // show the last replay of game() (the Replays menu; the title stays behind it)
+    review,         // show the running game so far as a replay (the pause menu stays behind it)
 };
 
 class flow {

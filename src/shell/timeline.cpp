@@ -65,6 +65,13 @@ void timeline::seek(std::int64_t t)
     }
 }
 
+void timeline::adopt(std::int64_t t, std::unique_ptr<game> state)
+{
+    if (!state || t < 0 || t > end()) return seek(t);
+    game_ = std::move(state);
+    tick_ = t;
+}
+
 std::int64_t timeline::fine_every() const
 {
     return std::max<std::int64_t>(1, interval_ / std::max<std::int64_t>(1, config_.fine_snapshots));

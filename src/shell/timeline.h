@@ -52,6 +52,10 @@ public:
     bool back();
     // To tick t (clamped to 0..end(), and to the divergence when there is one).
     void seek(std::int64_t t);
+    // To tick t with `state` as the game there (a copy of the game that
+    // played the replay, e.g. one paused now), without re-simulating; null:
+    // seek(t).
+    void adopt(std::int64_t t, std::unique_ptr<game> state);
 
     std::size_t snapshot_count() const { return coarse_.size(); }
     std::size_t snapshot_bytes() const { return coarse_bytes_; }
