@@ -5,6 +5,7 @@
 // game is a shell::watchable.
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "app/application.h"
 #include "app/frame.h"
@@ -186,17 +187,17 @@ void application::draw_replay(const layout& l) const
     std::string status = "REPLAY " + clock_text(d.line->tick(), rate) + "/" + clock_text(d.line->end(), rate) +
                          "  tick " + std::to_string(d.line->tick()) + "  " + state;
     if (w) status += "  seen by " + w->observer_name(d.seen_by);
-    l.text(l.margin(), l.margin(), layout::fit(status, l.columns(0)), palette::accent);
-    int y = l.margin() + l.line_height();
-    if (d.ended && d.line->mismatch())
-        for (const std::string& line : layout::wrap(d.line->mismatch()->message(), l.columns(0))) {
-            l.text(l.margin(), y, line, palette::warning);
-            y += l.line_height();
-        }
-    else if (d.review)
-        l.text(l.margin(), y, "the game so far: back returns to the pause menu", palette::text);
-    else if (d.ended)
-        l.text(l.margin(), y, "end of the replay: every hash matches", palette::text);
+    // Above the keys, clear of the game's own HUD at the top: a note, then the status.
+    std::vector<std::string> note;
+    if (d.ended && d.line->mismatch()) note = layout::wrap(d.line->mismatch()->message(), l.columns(0));
+    else if (d.review) note = {"the game so far: back returns to the pause menu"};
+    else if (d.ended) note = {"end of the replay: every hash matches"};
+    int y = bottom - l.line_height() * static_cast<int>(note.size() + 1);
+    for (const std::string& line : note) {
+        l.text(l.margin(), y, line, d.line->mismatch() ? palette::warning : palette::text);
+        y += l.line_height();
+    }
+    l.text(l.margin(), y, layout::fit(status, l.columns(0)), palette::accent);
     std::string keys = d.control.paused() ? "P play  Q/E step  Space direction" : "P pause  Q/E speed  Space direction";
     if (w) keys += "  Tab observer";
     if (d.camera) keys += "  arrows fly";
