@@ -272,3 +272,13 @@ ads-bench: deps
 	@$(BUILD)/relhell-ads-bench
 $(BUILD)/relhell-ads-bench: $(call obj,$(ads_bench_src)) $(platform_lib) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
+
+# --- shell ---
+# make bench also prints the shell's figures (build/shell-bench): an hour of
+# each game, the start-up of build/relhell, the peak memory of a game.
+.PHONY: bench-shell
+bench: bench-shell
+bench-shell: $(BUILD)/shell-bench $(BUILD)/relhell
+	@$(BUILD)/shell-bench --relhell $(BUILD)/relhell
+$(BUILD)/shell-bench: $(call obj,$(wildcard tools/shell-bench/*.cpp)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)

@@ -29,7 +29,8 @@ TEST(AppFlow, TitleToGameToPauseAndBackToTheTitle)
     ASSERT_EQ(f.app->flow().current(), screen::pause_menu);
     f.idle(30);
     EXPECT_EQ(f.app->running()->state_hash(), hash) << "a paused game must not move";
-    for (int i = 0; i < 3; ++i) f.press(action::menu_down);  // Resume, Settings, Help, End this game
+    for (int i = 0; i < 6 && f.app->flow().items()[f.app->flow().cursor()] != "End this game"; ++i)
+        f.press(action::menu_down);
     ASSERT_EQ(f.app->flow().items()[f.app->flow().cursor()], "End this game");
     f.press(action::menu_ok);
     ASSERT_EQ(f.app->flow().current(), screen::game_over);
@@ -85,11 +86,14 @@ TEST(AppFlow, GameOverEntersTheNameAndSavesTheTable)
     app_fixture viewer;
     ASSERT_EQ(viewer.app->watch(*d.value, "ads-last.rhr"), "");
     viewer.idle(200);
-    EXPECT_TRUE(viewer.app->quit());
     EXPECT_FALSE(viewer.app->diverged());
     std::vector<std::string> m = viewer.app->take_messages();
     ASSERT_EQ(m.size(), 1u);
     EXPECT_EQ(m[0], "ads-last.rhr: 128 ticks replayed, every hash matches");
+    // It waits at its end (to be stepped back) until back leaves it.
+    EXPECT_FALSE(viewer.app->quit());
+    viewer.press(action::menu_back);
+    EXPECT_TRUE(viewer.app->quit());
 }
 
 TEST(AppFlow, AReplayWithAWrongHashStopsWithAMessage)

@@ -24,6 +24,19 @@ public:
     void camera_tick(const input::tick_command& command) override;
     void camera_end() override { camera_.stop(); }
     void watch(std::int64_t subject) override { watching_ = static_cast<std::int32_t>(subject); }
+    std::unique_ptr<shell::game> clone() const override { return std::make_unique<game>(*this); }
+    // The vectors' contents, hash-table entries at about 64 bytes each, the tiles.
+    std::size_t footprint() const override
+    {
+        const ads::world& w = world_;
+        return sizeof(*this) + w.objects.capacity() * sizeof(object) + w.events.capacity() * sizeof(event) +
+               w.land_memo.capacity() + (w.tile_info.size() + w.at_tile.size() + w.near_index.size()) * 64 +
+               w.objects.size() * 4 + w.near.capacity() * sizeof(tiling::placed_tile) +
+               w.bodies_near.capacity() * sizeof(world::near_body) +
+               w.walls_near.capacity() * sizeof(world::near_wall) + w.flying.capacity() * 4 +
+               w.history.capacity() * sizeof(ship_record) + w.particles.capacity() * sizeof(particle) +
+               w.tiles.size() * tiling::tessellation::bytes_per_tile();
+    }
 
     const ads::world& state() const { return world_; }
     ads::world& state() { return world_; }

@@ -25,6 +25,8 @@ public:
     void trace(shell::trace_record& r) const override;
     bool over() const override { return ds::over(world_); }
     void draw(render::painter& p) const override;
+    std::unique_ptr<shell::game> clone() const override { return std::make_unique<game>(*this); }
+    std::size_t footprint() const override { return sizeof(*this) + world_.objects.capacity() * sizeof(object); }
 
     void move_camera(const shell::camera_move& m) override;
     void follow_player() override { camera_detached_ = false; }

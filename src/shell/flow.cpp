@@ -7,17 +7,20 @@ namespace {
 constexpr const char* play = "Play";
 constexpr const char* ads_item = "Anti-de Sitter: shoot rocks, mine resources, collect treasure";
 constexpr const char* ds_item = "De Sitter: dodge the energy balls, stay near the main star";
+constexpr const char* ads_replay = "The last anti-de Sitter game";
+constexpr const char* ds_replay = "The last de Sitter game";
 
 std::vector<std::string> menu_of(screen s, bool kiosk)
 {
     switch (s) {
     case screen::title:
         if (kiosk) return {play, "High scores", "Help", "Credits", "Guided tour"};
-        return {play, "High scores", "Settings", "Help", "Credits", "Guided tour", "Quit"};
+        return {play, "High scores", "Settings", "Help", "Credits", "Guided tour", "Replays", "Quit"};
     case screen::choose_game: return {ads_item, ds_item};
+    case screen::replays: return {ads_replay, ds_replay};
     case screen::pause_menu:
-        if (kiosk) return {"Resume", "Help", "End this game"};
-        return {"Resume", "Settings", "Help", "End this game", "Quit"};
+        if (kiosk) return {"Resume", "Review", "Help", "End this game"};
+        return {"Resume", "Review", "Settings", "Help", "End this game", "Quit"};
     case screen::game_over: return {"Continue"};
     default: return {};
     }
@@ -69,6 +72,11 @@ flow_event flow::choose(std::string item)
         return flow_event::start_game;
     }
     if (item == "High scores") return show(screen::scores), flow_event::none;
+    if (item == "Replays") return show(screen::replays), flow_event::none;
+    if (item == ads_replay || item == ds_replay) {
+        game_ = item == ads_replay ? "ads" : "ds";
+        return flow_event::watch_replay;
+    }
     if (item == "Credits") return show(screen::credits), flow_event::none;
     if (item == "Guided tour") return show(screen::tour), flow_event::start_tour;
     if (item == "Help" || item == "Settings") {
@@ -78,6 +86,7 @@ flow_event flow::choose(std::string item)
         return item == "Help" ? flow_event::none : flow_event::open_settings;
     }
     if (item == "Resume") return show(screen::playing), flow_event::resume;
+    if (item == "Review") return flow_event::review;
     if (item == "End this game") return flow_event::end_game;
     if (item == "Continue") {
         show(qualifies_ ? screen::name_entry : screen::scores);
@@ -91,6 +100,7 @@ flow_event flow::back()
 {
     switch (screen_) {
     case screen::choose_game:
+    case screen::replays:
     case screen::scores:
     case screen::credits: show(screen::title); break;
     case screen::help: show(return_to_); break;

@@ -15,7 +15,7 @@
 
 namespace shell {
 
-enum class screen { title, choose_game, help, credits, scores, settings, playing, pause_menu, game_over, name_entry, tour };
+enum class screen { title, choose_game, help, credits, scores, settings, playing, pause_menu, game_over, name_entry, tour, replays };
 
 enum class flow_event {
     none,
@@ -26,6 +26,8 @@ enum class flow_event {
     enter_name,     // show the name picker (name_picker.h); call name_entered() after
     quit,           // leave the program
     start_tour,     // show the guided tour; call tour_closed() after
+    watch_replay,   // show the last replay of game() (the Replays menu; the title stays behind it)
+    review,         // show the running game so far as a replay (the pause menu stays behind it)
 };
 
 class flow {
