@@ -18,6 +18,7 @@
 #include "host/clock.h"
 #include "host/system.h"
 #include "input.h"
+#include "live_trace.h"
 #include "options.h"
 #include "restore.h"
 #include "shell/config.h"
@@ -143,7 +144,9 @@ input::tick_input poll_input(platform::opened_output& out, std::int64_t now)
 
 // The game: the application at the settings' tick rate, drawn at the
 // sink's rate; on the headless sinks one tick per frame.
-int run_game(const platform::options& o, platform::opened_output& out, app::application& a, int tick_rate)
+// trace: --trace outside headless runs (platform/live_trace.h), or null.
+int run_game(const platform::options& o, platform::opened_output& out, app::application& a, int tick_rate,
+             std::FILE* trace)
 {
     render::canvas canvas;
     auto draw = [&] {
@@ -166,11 +169,17 @@ int run_game(const platform::options& o, platform::opened_output& out, app::appl
     int fps = o.fps > 0 ? o.fps : out.kind == platform::output_kind::term ? 30 : 60;
     shell::loop_config config{tick_rate, 12, out.sink->paced() ? 0 : fps};
     shell::frame_loop loop(config, host::system_clock());
+    std::int64_t ticks = 0;
     while (!a.quit() && (o.frames < 0 || loop.frames_drawn() < o.frames)) {
         loop.run_frame(
             [&](std::int64_t) {
                 input::tick_input in = poll_input(out, host::now_ns());
                 a.tick(in.player[0], in.hold ? std::string_view(in.notice) : std::string_view());
+                if (trace) {
+                    std::string line = platform::live_trace_line(++ticks, in.player[0], in.hold, a);
+                    std::fwrite(line.data(), 1, line.size(), trace);
+                    std::fflush(trace);
+                }
             },
             draw);
         print_messages(a);
@@ -265,6 +274,9 @@ int main(int argc, char** argv)
         replay = std::move(d.value);
     }
 
+    std::FILE* trace = nullptr;
+    if (!so.trace_file.empty() && !(trace = std::fopen(so.trace_file.c_str(), "w")))
+        return std::fprintf(stderr, "relhell: %s: cannot write\n", so.trace_file.c_str()), 2;
     platform::install_exit_handlers();
     o.kitty_keys = o.kitty_keys && p.demo;  // the input layer reads the legacy key encoding
     platform::opened_output out;
@@ -294,11 +306,12 @@ int main(int argc, char** argv)
                 return std::fprintf(stderr, "relhell: %s\n", e.c_str()), 2;
             }
         }
-        status = run_game(o, out, a, static_cast<int>(settings.integer("game.tick_rate")));
+        status = run_game(o, out, a, static_cast<int>(settings.integer("game.tick_rate")), trace);
         platform::input_close();
         print_messages(a);
     }
     out.sink.reset();
+    if (trace) std::fclose(trace);
     if (on_screen) std::fprintf(stderr, "relhell: %s\n", banner.c_str());
     return status;
 }
