@@ -210,10 +210,13 @@ $(BUILD)/tiling-bench: $(call obj,$(wildcard tools/tiling-bench/*.cpp)) $(core_l
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^
 
 # --- guest ---
-# Device tests under a real kernel in a QEMU guest (see tools/guest/README.md). Not part of
-# `make test`: `make device-test` installs the guest packages, builds the programs below and
-# boots the guest. The programs use kernel uAPI headers, libdrm's (header only), hidapi,
-# libgpiod and libusb.
+# Device tests under a real kernel in a QEMU guest (see tools/guest/README.md), with the game
+# itself on the guest's framebuffer, DRM card, VT and input devices. `make test` runs them
+# first (device-suite: installs the guest packages, builds, boots; under TCG when KVM is not
+# usable) and the test runner counts each of their checks as a test Device.<name>
+# (fixedpoint-tests/device_suite_test.cpp reads RH_DEVICE_RESULTS). `make device-test` runs
+# them alone. The programs use kernel uAPI headers, libdrm's (header only), hidapi, libgpiod
+# and libusb.
 GUEST_BIN       := $(BUILD)/guest/bin
 guest_lib_src   := $(wildcard fixedpoint-tests/guest/lib/*.cpp)
 guest_prog_src  := $(wildcard fixedpoint-tests/guest/guest_*.cpp)
@@ -221,9 +224,18 @@ guest_programs  := $(patsubst fixedpoint-tests/guest/guest_%.cpp,$(GUEST_BIN)/gu
 guest_lib       := $(BUILD)/guest/libguest.a
 GUEST_CPPFLAGS   = -Ifixedpoint-tests/guest $(shell $(PKG_CONFIG) --cflags libdrm hidapi-hidraw libgpiod libusb-1.0 2>/dev/null)
 
-.PHONY: guest-programs device-test
+.PHONY: guest-programs device-test device-suite
 
-guest-programs: $(guest_programs) $(BUILD)/guest/rh-screencheck
+test: device-suite
+test: export RH_DEVICE_RESULTS = $(abspath $(GUEST_CACHE_DIR))/run/results.txt
+GUEST_CACHE_DIR ?= $(BUILD)/guest
+# A failed check is not the end of make test: the runner counts it (and then fails).
+device-suite: deps
+	@tools/install-deps --guest
+	@$(MAKE) --no-print-directory -j$(JOBS) tests guest-programs
+	-@GUEST_CACHE=$(GUEST_CACHE_DIR) tools/guest/run-device-tests
+
+guest-programs: $(guest_programs) $(BUILD)/guest/rh-screencheck $(BUILD)/relhell $(BUILD)/relhell-restore-console
 
 device-test:
 	@tools/install-deps --guest
@@ -244,6 +256,8 @@ $(GUEST_BIN)/guest-%: $(BUILD)/obj/fixedpoint-tests/guest/guest_%.o $(guest_lib)
 $(GUEST_BIN)/guest-uhid: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidraw) -pthread
 $(GUEST_BIN)/guest-gpio: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs libgpiod)
 $(GUEST_BIN)/guest-usbpad: GUEST_LIBS = $(shell $(PKG_CONFIG) --libs hidapi-hidraw libusb-1.0)
+# The game-level tests drive the game itself; the uhid pads' reader is a thread.
+$(GUEST_BIN)/guest-gameinput $(GUEST_BIN)/guest-gameconsole $(GUEST_BIN)/guest-gamescreen: GUEST_LIBS = -pthread
 
 $(BUILD)/guest/rh-screencheck: $(call obj,tools/guest/host/screencheck.cpp) $(guest_lib)
 	@mkdir -p $(@D)

@@ -9,9 +9,11 @@
 // console gets its keyboard back.
 #include <dirent.h>
 #include <fcntl.h>
+#include <grp.h>
 #include <linux/input.h>
 #include <sys/inotify.h>
 #include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -96,11 +98,25 @@ bool already_open(const std::string& path)
     return false;
 }
 
-void add_node(input_context& c, const std::string& path)
+// At start a node the user may not read is said once, naming the group that
+// may (on hotplug udev may still be setting the permissions: silence).
+void say_no_permission(input_context& c, const std::string& path)
+{
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) return;
+    const group* g = getgrgid(st.st_gid);
+    std::fprintf(c.log, "evdev: cannot open %s: %s (add the user to group '%s')\n", path.c_str(), std::strerror(EACCES),
+                 g != nullptr ? g->gr_name : std::to_string(st.st_gid).c_str());
+}
+
+void add_node(input_context& c, const std::string& path, bool at_start = false)
 {
     if (already_open(path)) return;
     int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) return;  // no permission yet (udev may still be setting it) or gone
+    if (fd < 0) {
+        if (at_start && errno == EACCES) say_no_permission(c, path);
+        return;  // no permission yet (udev may still be setting it) or gone
+    }
     auto n = std::make_unique<node>();
     n->path = path;
     // With `--input hid` the pads are read as raw HID; evdev keeps keyboards.
@@ -145,7 +161,7 @@ void scan(input_context& c)
     DIR* dir = opendir("/dev/input");
     if (!dir) return;
     while (dirent* e = readdir(dir))
-        if (is_event_node(e->d_name)) add_node(c, std::string("/dev/input/") + e->d_name);
+        if (is_event_node(e->d_name)) add_node(c, std::string("/dev/input/") + e->d_name, true);
     closedir(dir);
 }
 

@@ -12,7 +12,9 @@
 // Restores: releases every requested line and closes the chip, so the lines
 // return to the kernel as they were (their bias setting with them).
 #include <gpiod.h>
+#include <grp.h>
 #include <poll.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include <dirent.h>
@@ -264,12 +266,27 @@ const char* line_name(gpiod_chip* ch, const input::gpio_pin& pin, int& offset)
 
 }  // namespace
 
+// ", add the user to group 'gpio'" for a chip the user may not open: the
+// node's group, as a Raspberry Pi OS system sets it.
+static std::string group_hint(const std::string& spec)
+{
+    std::string path = spec;
+    if (!spec.empty() && spec.find_first_not_of("0123456789") == std::string::npos) path = "/dev/gpiochip" + spec;
+    else if (spec.find('/') == std::string::npos) path = "/dev/" + spec;
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) return "";
+    const group* g = getgrgid(st.st_gid);
+    return "; add the user to group '" + (g != nullptr ? std::string(g->gr_name) : std::to_string(st.st_gid)) + "'";
+}
+
 bool gpio_open(input_context& c)
 {
     if (c.config.gpio.pins.empty()) return true;
     chip = open_chip(c.config.gpio.chip);
     if (!chip) {
-        std::fprintf(c.log, "gpio: cannot open chip %s (%s)\n", c.config.gpio.chip.c_str(), std::strerror(errno));
+        const int error = errno;
+        std::fprintf(c.log, "gpio: cannot open chip %s (%s%s)\n", c.config.gpio.chip.c_str(), std::strerror(error),
+                     error == EACCES ? group_hint(c.config.gpio.chip).c_str() : "");
         return false;
     }
     if (!request_lines(c)) {

@@ -26,144 +26,16 @@
 #include "lib/hid_descriptors.h"
 #include "lib/report.h"
 #include "lib/sysfs.h"
+#include "lib/uhid_pad.h"
 
 namespace {
 
 using guest::check;
-using bytes = std::vector<std::uint8_t>;
-
-struct pad_spec {
-    std::string tag;
-    std::string name;
-    std::uint16_t vendor, product;
-    bytes descriptor;
-    bytes report;  // one input report, report ID included when the descriptor has IDs
-    int axis, axis_value, button;  // what evdev must show for `report`
-    // Feature reports the driver asks for while binding (report ID -> reply); none = EIO.
-    std::function<bytes(std::uint8_t)> feature;
-};
-
-void put_le16(bytes& b, std::size_t at, int v) {
-    b[at] = static_cast<std::uint8_t>(v & 0xff);
-    b[at + 1] = static_cast<std::uint8_t>((v >> 8) & 0xff);
-}
-
-// hid-sony refuses a USB DualShock 4 that does not answer feature reports 0x81 (MAC address,
-// 7 bytes), 0x02 (motion sensor calibration, 37 bytes) and 0xa3 (versions, 49 bytes).
-bytes ds4_feature(std::uint8_t id) {
-    if (id == 0x81) return {0x81, 0x66, 0x55, 0x44, 0x33, 0x22, 0x11};
-    if (id == 0xa3) {
-        bytes b(49, 0);
-        b[0] = 0xa3;
-        put_le16(b, 35, 0x0100);  // hardware version
-        put_le16(b, 41, 0x0200);  // firmware version
-        return b;
-    }
-    if (id != 0x02) return {};
-    // Calibration: gyro biases 0, +-8000 per axis at 540 deg/s, accelerometers +-8192 = +-1 g
-    // (offsets 1..33, little endian); zero ranges would make the driver divide by zero.
-    bytes b(37, 0);
-    b[0] = 0x02;
-    for (std::size_t at = 7; at <= 15; at += 4) {
-        put_le16(b, at, 8000);
-        put_le16(b, at + 2, -8000);
-    }
-    put_le16(b, 19, 540);
-    put_le16(b, 21, 540);
-    for (std::size_t at = 23; at <= 31; at += 4) {
-        put_le16(b, at, 8192);
-        put_le16(b, at + 2, -8192);
-    }
-    return b;
-}
-
-pad_spec dualshock4() {
-    bytes r(64, 0);
-    r[0] = 0x01;                       // report ID
-    r[1] = 0x10;                       // LX far left
-    r[2] = r[3] = r[4] = 0x80;         // other sticks centred
-    r[5] = 0x08 | 0x20;                // hat centred (8) + button 2 (cross)
-    // hid-sony maps cross (button 2) to BTN_SOUTH.
-    return {"ds4", "Sony Interactive Entertainment Wireless Controller", 0x054c, 0x09cc,
-            guest::dualshock4_descriptor(), r, ABS_X, 0x10, BTN_SOUTH, ds4_feature};
-}
-
-pad_spec generic_pad() {
-    return {"generic", "rh generic gamepad", 0x1209, 0x0001, guest::generic_gamepad_descriptor(),
-            bytes{0x01, 100, 0x9c}, ABS_Y, -100, BTN_SOUTH, nullptr};
-}
-
-// The uhid side of one device. A thread drains /dev/uhid the whole time: the kernel sends
-// START/OPEN/CLOSE, and a GET_REPORT left unanswered would stall the reader for 5 s.
-class uhid_device {
-public:
-    bool create(const pad_spec& spec, std::string& why) {
-        fd_ = open("/dev/uhid", O_RDWR | O_CLOEXEC);
-        if (fd_ < 0) return why = guest::errno_text("/dev/uhid"), false;
-        uhid_event ev{};
-        ev.type = UHID_CREATE2;
-        std::snprintf(reinterpret_cast<char*>(ev.u.create2.name), sizeof ev.u.create2.name, "%s",
-                      spec.name.c_str());
-        std::snprintf(reinterpret_cast<char*>(ev.u.create2.phys), sizeof ev.u.create2.phys, "rh-uhid/%s",
-                      spec.tag.c_str());
-        ev.u.create2.rd_size = static_cast<std::uint16_t>(spec.descriptor.size());
-        ev.u.create2.bus = BUS_USB;
-        ev.u.create2.vendor = spec.vendor;
-        ev.u.create2.product = spec.product;
-        std::memcpy(ev.u.create2.rd_data, spec.descriptor.data(), spec.descriptor.size());
-        if (write(fd_, &ev, sizeof ev) != static_cast<ssize_t>(sizeof ev))
-            return why = guest::errno_text("UHID_CREATE2"), false;
-        feature_ = spec.feature;
-        drain_ = std::thread([this] { drain(); });
-        return true;
-    }
-
-    bool send(const bytes& report) {
-        uhid_event ev{};
-        ev.type = UHID_INPUT2;
-        ev.u.input2.size = static_cast<std::uint16_t>(report.size());
-        std::memcpy(ev.u.input2.data, report.data(), report.size());
-        return write(fd_, &ev, sizeof ev) == static_cast<ssize_t>(sizeof ev);
-    }
-
-    ~uhid_device() {
-        stop_ = true;
-        if (drain_.joinable()) drain_.join();
-        if (fd_ >= 0) {
-            uhid_event ev{};
-            ev.type = UHID_DESTROY;
-            if (write(fd_, &ev, sizeof ev) < 0) std::perror("UHID_DESTROY");
-            close(fd_);
-        }
-    }
-
-private:
-    void drain() {
-        while (!stop_) {
-            pollfd p{fd_, POLLIN, 0};
-            if (poll(&p, 1, 50) != 1) continue;
-            uhid_event ev{};
-            if (read(fd_, &ev, sizeof ev) <= 0) continue;
-            if (ev.type == UHID_GET_REPORT) answer(ev.u.get_report.id, ev.u.get_report.rnum);
-        }
-    }
-
-    void answer(std::uint32_t request, std::uint8_t report) {
-        const bytes data = feature_ ? feature_(report) : bytes{};
-        uhid_event reply{};
-        reply.type = UHID_GET_REPORT_REPLY;
-        reply.u.get_report_reply.id = request;
-        reply.u.get_report_reply.err = data.empty() ? EIO : 0;
-        reply.u.get_report_reply.size = static_cast<std::uint16_t>(data.size());
-        std::memcpy(reply.u.get_report_reply.data, data.data(), data.size());
-        if (write(fd_, &reply, sizeof reply) < 0) std::perror("UHID_GET_REPORT_REPLY");
-    }
-
-    int fd_ = -1;
-    std::function<bytes(std::uint8_t)> feature_;
-    std::atomic<bool> stop_{false};
-    std::thread drain_;
-};
+using guest::bytes;
+using guest::pad_spec;
+using guest::uhid_device;
+using guest::dualshock4;
+using guest::generic_pad;
 
 // The sysfs directory of the HID device BUS:VENDOR:PRODUCT.N, waiting up to 3 s for it and
 // for its hidraw child.

@@ -6,6 +6,10 @@
 //   rh-screencheck compare-ppm DUMP.ppm EXPECTED.ppm TAG [TOLERANCE]
 //       the same against any picture (a headless rendering): PASS when no channel of any pixel
 //       differs by more than TOLERANCE (default 0)
+//   rh-screencheck compare-raw DUMP.ppm WIDTH HEIGHT LAYOUT TAG RAW...
+//       the same against raw frames of the game's headless rendering (LAYOUT xrgb8888 or
+//       rgb565, rows of WIDTH pixels, no padding), widened to 8 bits as QEMU shows them:
+//       PASS when the screen equals one of them exactly, saying which
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <sys/un.h>
@@ -159,6 +163,68 @@ int compare_ppm(const std::string& dump_path, const std::string& expected_path, 
     return guest::exit_status();
 }
 
+// One packed pixel of `layout` as the display shows it: each channel widened to 8 bits by
+// repeating its top bits.
+guest::rgb unpack(std::uint32_t v, const guest::pixel_layout& l) {
+    auto widen = [v](int offset, int length) {
+        std::uint32_t c = (v >> offset) & ((1u << length) - 1);
+        c <<= 8 - length;
+        return static_cast<std::uint8_t>(c | (c >> length));
+    };
+    return {widen(l.red_offset, l.red_length), widen(l.green_offset, l.green_length),
+            widen(l.blue_offset, l.blue_length)};
+}
+
+// Pixels of the screendump that differ from the raw frame at `path`; -1 when unreadable.
+long raw_differences(const ppm& dump, const std::string& path, const guest::pixel_layout& layout, std::string& first) {
+    const std::size_t bytes = static_cast<std::size_t>(layout.bits_per_pixel / 8);
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::uint8_t> raw(static_cast<std::size_t>(dump.width) * dump.height * bytes);
+    if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()))) return -1;
+    long differing = 0;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(dump.width) * dump.height; ++i) {
+        std::uint32_t v = 0;
+        for (std::size_t b = 0; b < bytes; ++b) v |= std::uint32_t{raw[i * bytes + b]} << (8 * b);
+        const guest::rgb want = unpack(v, layout);
+        const guest::rgb got{dump.rgb[i * 3], dump.rgb[i * 3 + 1], dump.rgb[i * 3 + 2]};
+        if (got == want) continue;
+        if (differing++ == 0) {
+            char text[96];
+            std::snprintf(text, sizeof text, "at (%zu,%zu) %02x%02x%02x, wanted %02x%02x%02x", i % dump.width,
+                          i / dump.width, got.r, got.g, got.b, want.r, want.g, want.b);
+            first = text;
+        }
+    }
+    return differing;
+}
+
+int compare_raw(const std::string& dump_path, int width, int height, const std::string& layout_text,
+                const std::string& tag, const std::vector<std::string>& raws) {
+    const std::string name = tag + ".screendump-equals-headless";
+    guest::pixel_layout layout{};
+    if (!layout_from_name(layout_text, layout)) return guest::check(false, name, "unknown layout " + layout_text), 1;
+    ppm dump;
+    std::string why;
+    if (!read_ppm(dump_path, dump, why)) return guest::check(false, name, why), 1;
+    if (dump.width != width || dump.height != height)
+        return guest::check(false, name, "screen is " + std::to_string(dump.width) + "x" +
+                                             std::to_string(dump.height) + ", frame " + std::to_string(width) + "x" +
+                                             std::to_string(height)),
+               1;
+    std::string report;
+    for (const std::string& raw : raws) {
+        std::string first;
+        const long d = raw_differences(dump, raw, layout, first);
+        if (d == 0) {
+            std::printf("INFO %s: the screen is %s\n", tag.c_str(), raw.c_str());
+            return guest::check(true, name), 0;
+        }
+        report += (report.empty() ? "" : "; ") + raw.substr(raw.rfind('/') + 1) + ": " +
+                  (d < 0 ? "unreadable" : std::to_string(d) + " pixels differ, first " + first);
+    }
+    return guest::check(false, name, report), 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -167,11 +233,15 @@ int main(int argc, char** argv) {
     if (cmd == "compare" && argc == 8)
         return compare(argv[2], std::atoi(argv[3]), std::atoi(argv[4]), argv[5],
                        static_cast<unsigned>(std::strtoul(argv[6], nullptr, 10)), argv[7]);
+    if (cmd == "compare-raw" && argc >= 8)
+        return compare_raw(argv[2], std::atoi(argv[3]), std::atoi(argv[4]), argv[5], argv[6],
+                           std::vector<std::string>(argv + 7, argv + argc));
     if (cmd == "compare-ppm" && (argc == 5 || argc == 6))
         return compare_ppm(argv[2], argv[3], argv[4], argc == 6 ? std::atoi(argv[5]) : 0);
     std::fprintf(stderr,
                  "usage: rh-screencheck screendump QMP_SOCKET OUT.ppm\n"
                  "       rh-screencheck compare DUMP.ppm WIDTH HEIGHT LAYOUT SEED TAG\n"
-                 "       rh-screencheck compare-ppm DUMP.ppm EXPECTED.ppm TAG [TOLERANCE]\n");
+                 "       rh-screencheck compare-ppm DUMP.ppm EXPECTED.ppm TAG [TOLERANCE]\n"
+                 "       rh-screencheck compare-raw DUMP.ppm WIDTH HEIGHT LAYOUT TAG RAW...\n");
     return 2;
 }
