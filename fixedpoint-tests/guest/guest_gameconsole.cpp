@@ -250,6 +250,7 @@ bool run_as(perm_run& r, const std::string& name, const std::vector<gid_t>& grou
     guest::game_launch l;
     l.uid = plain_uid;
     l.groups = groups;
+    l.controlling_tty = true;
     l.args = std::move(args);
     l.env = guest::game_env("/tmp/" + name, conf);
     chown(("/tmp/" + name).c_str(), plain_uid, plain_uid);

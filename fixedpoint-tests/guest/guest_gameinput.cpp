@@ -43,17 +43,20 @@ struct traced_game {
     guest::game_process process;
     std::unique_ptr<guest::trace_reader> trace;
     std::size_t at = 0;  // lines before this one are consumed
+    std::string log;     // the game's standard error
+    long long started_ms = 0;
 
     bool start(const std::string& name, const std::string& conf) {
         const std::string dir = "/tmp/game-" + name;
         guest::game_launch l;
         l.env = guest::game_env(dir, conf);
-        l.log_path = "/out/game-" + name + ".log";
+        log = l.log_path = "/out/game-" + name + ".log";
         l.stdin_path = "/dev/tty2";
         l.stdout_is_stdin = true;
         l.args = {"--output", "term", "--game", "ads", "--seed", "3", "--data-dir", dir + "/data",
                   "--trace", dir + "/trace.json"};
         trace = std::make_unique<guest::trace_reader>(dir + "/trace.json");
+        started_ms = guest::now_ms();
         std::string why;
         if (!check(process.start(l, why), name + ".game-starts", why)) return false;
         return wait(name + ".game-traces", [](const std::string&) { return true; }, start_ms);
@@ -78,11 +81,22 @@ struct traced_game {
     }
 
     bool stop(const std::string& name) {
+        trace->update();
+        std::printf("INFO %s: %zu ticks traced in %.1f s\n", name.c_str(), trace->lines().size(),
+                    (guest::now_ms() - started_ms) / 1000.0);
         const int st = process.stop(SIGTERM, 15000);
         return check(st != -1 && ((WIFEXITED(st) && WEXITSTATUS(st) == 0) || (WIFSIGNALED(st) && WTERMSIG(st) == SIGTERM)),
                      name + ".game-ends-on-sigterm", "wait status " + std::to_string(st));
     }
 };
+
+// How many times text occurs in the file at path.
+int count_in(const std::string& path, const std::string& text) {
+    const std::string all = guest::read_all_text(path);
+    int n = 0;
+    for (std::size_t at = all.find(text); at != std::string::npos; at = all.find(text, at + 1)) ++n;
+    return n;
+}
 
 line_test holds(std::string action) {
     return [action](const std::string& l) { return guest::trace_has_action(l, action); };
@@ -213,13 +227,16 @@ int test_evdev() {
             failure = "cycle " + std::to_string(i) + ": " + why;
             break;
         }
-        // The new node must be open before the press, or the press is not seen: press until
-        // the hold ends.
+        // A press before the game has opened the new node would be lost: wait for the game's
+        // log to say it has the pad (once more per cycle), then press until the hold ends.
+        const std::string opened = ": gamepad \"rh test gamepad\"";
+        const long long until = guest::now_ms() + step_ms;
+        while (count_in(g.log, opened) < i + 2 && g.process.running() && guest::now_ms() < until) guest::sleep_ms(5);
         bool back = false;
-        for (int tries = 0; tries < 20 && !back; ++tries) {
-            pad.send(EV_KEY, BTN_EAST, 1);
-            back = g.wait("", playing(), 1000, false);
-            pad.send(EV_KEY, BTN_EAST, 0);
+        for (int tries = 0; tries < 10 && !back; ++tries) {
+            pad.send(EV_KEY, BTN_TL, 1);  // rotate_left: harmless in play (B would open the menu)
+            back = g.wait("", playing(), 2000, false);
+            pad.send(EV_KEY, BTN_TL, 0);
         }
         if (!back) {
             failure = "cycle " + std::to_string(i) + ": play did not resume; last: " + g.last();

@@ -48,8 +48,9 @@ bool game_process::start(const game_launch& launch, std::string& why) {
     if (pid_ == 0) {
         // No session of its own: as under a login shell, the VT is not the game's controlling
         // tty, so its exit does not hang up the VT for everyone else holding it open.
-        setpgid(0, 0);
-        int in = open(launch.stdin_path.c_str(), O_RDWR | O_NOCTTY);
+        if (launch.controlling_tty) setsid();
+        else setpgid(0, 0);
+        int in = open(launch.stdin_path.c_str(), O_RDWR | (launch.controlling_tty ? 0 : O_NOCTTY));
         int out = open(launch.log_path.empty() ? "/dev/null" : launch.log_path.c_str(),
                        O_WRONLY | O_CREAT | O_TRUNC, 0644);
         if (in < 0 || out < 0) _exit(126);

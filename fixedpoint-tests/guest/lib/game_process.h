@@ -18,6 +18,9 @@ struct game_launch {
     std::string stdin_path = "/dev/tty1";
     std::string log_path;             // stderr goes here, and stdout unless stdout_is_stdin
     bool stdout_is_stdin = false;     // the terminal sink: stdout is the VT of stdin
+    // The VT becomes the game's controlling tty, as a login on it gives (a plain user needs
+    // that for VT_SETMODE); its exit then hangs the VT up, as a logout does.
+    bool controlling_tty = false;
     std::vector<std::string> env;     // NAME=VALUE, the whole environment
     int uid = -1;                     // >= 0: run as this user, in `groups` only
     std::vector<gid_t> groups;

@@ -216,7 +216,7 @@ int compare_raw(const std::string& dump_path, int width, int height, const std::
         std::string first;
         const long d = raw_differences(dump, raw, layout, first);
         if (d == 0) {
-            std::printf("INFO %s: the screen is %s\n", tag.c_str(), raw.c_str());
+            std::printf("INFO %s: the screen is headless %s\n", tag.c_str(), raw.substr(raw.rfind('/') + 1).c_str());
             return guest::check(true, name), 0;
         }
         report += (report.empty() ? "" : "; ") + raw.substr(raw.rfind('/') + 1) + ": " +
