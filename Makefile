@@ -229,6 +229,7 @@ GUEST_CPPFLAGS   = -Ifixedpoint-tests/guest $(shell $(PKG_CONFIG) --cflags libdr
 test: device-suite
 test: export RH_DEVICE_RESULTS = $(abspath $(GUEST_CACHE_DIR))/run/results.txt
 GUEST_CACHE_DIR ?= $(BUILD)/guest
+$(BUILD)/obj/fixedpoint-tests/device_live_trace_test.o: CPPFLAGS += -Iplatform
 # A failed check is not the end of make test: the runner counts it (and then fails).
 device-suite: deps
 	@tools/install-deps --guest
