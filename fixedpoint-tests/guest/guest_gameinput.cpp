@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -316,7 +317,7 @@ int test_gpio() {
     // Buttons wire the line to ground (active low, pull-up bias): released = pull-up.
     for (int i = 0; i < 4; ++i) chip.pull(i, true);
     const std::string conf = "[gpio]\nchip = " + chip.device_path() +
-                             "\ndebounce_ms = 20\nactive_low = yes\nbias = pull-up\n"
+                             "\ndebounce_ms = 100\nactive_low = yes\nbias = pull-up\n"
                              "menu_ok = label:P1_START\nstart = label:P1_START\nfire = label:P1_FIRE\n"
                              "thrust_up = label:P1_UP\nthrust_left = label:P1_LEFT\n";
     traced_game g;
@@ -330,24 +331,34 @@ int test_gpio() {
     chip.pull(2, true);
     g.wait("gpio.up-released", released("thrust_up"));
 
-    // Bouncing contacts: each press and each release chatters five times within 2 ms; with a
-    // 20 ms debounce every press must count once, and no release may be lost.
+    // Bouncing contacts: each press and each release chatters five times; with a 100 ms
+    // debounce every press must count once, and no release may be lost. Under TCG on a busy
+    // host even sysfs writes are slow, so each burst is timed: one longer than the debounce
+    // time would be real presses.
     const std::size_t from = g.at;
     const int presses = 10;
+    long long longest_burst = 0;
+    auto burst = [&](bool end_high) {
+        const long long t0 = guest::now_ms();
+        for (int b = 0; b < 5; ++b) chip.pull(1, !end_high), chip.pull(1, end_high);
+        chip.pull(1, !end_high);
+        chip.pull(1, end_high);
+        longest_burst = std::max(longest_burst, guest::now_ms() - t0);
+    };
     for (int p = 0; p < presses; ++p) {
-        for (int b = 0; b < 5; ++b) chip.pull(1, false), chip.pull(1, true);
-        chip.pull(1, false);
+        burst(false);
         g.wait("", holds("fire"), step_ms, false);
-        guest::sleep_ms(60);
-        for (int b = 0; b < 5; ++b) chip.pull(1, true), chip.pull(1, false);
-        chip.pull(1, true);
+        guest::sleep_ms(150);
+        burst(true);
         g.wait("", released("fire"), step_ms, false);
-        guest::sleep_ms(60);
+        guest::sleep_ms(150);
     }
+    std::printf("INFO gpio: the longest bounce burst took %lld ms (debounce 100 ms)\n", longest_burst);
     g.ticks(5);
     const int counted = guest::trace_presses(g.trace->lines(), "fire", from, g.trace->lines().size());
-    check(counted == presses, "gpio.bouncing-presses-count-once",
-          std::to_string(counted) + " presses in the trace for " + std::to_string(presses));
+    check(counted == presses && longest_burst < 100, "gpio.bouncing-presses-count-once",
+          std::to_string(counted) + " presses in the trace for " + std::to_string(presses) + ", longest burst " +
+              std::to_string(longest_burst) + " ms");
     check(!guest::trace_has_action(g.last(), "fire"), "gpio.no-release-lost", "fire still held: " + g.last());
     // A tap shorter than the debounce time is still one press and one release.
     const std::size_t tap_from = g.at;

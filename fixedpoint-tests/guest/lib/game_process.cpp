@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <grp.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -63,6 +64,9 @@ bool game_process::start(const game_launch& launch, std::string& why) {
                 setuid(static_cast<uid_t>(launch.uid)) != 0)
                 _exit(125);
         }
+        // The game dies with the test (a test killed by its time limit leaves no game behind to
+        // grab the next test's devices). Set after the user change, which clears it.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
         execve(game_binary, argv.data(), envp.data());
         std::fprintf(stderr, "cannot run %s: %s\n", game_binary, std::strerror(errno));
         _exit(127);
