@@ -234,7 +234,7 @@ $(BUILD)/obj/fixedpoint-tests/device_live_trace_test.o: CPPFLAGS += -Iplatform
 device-suite: deps
 	@tools/install-deps --guest
 	@$(MAKE) --no-print-directory -j$(JOBS) tests guest-programs
-	-@GUEST_CACHE=$(GUEST_CACHE_DIR) tools/guest/run-device-tests
+	-@GUEST_CACHE=$(abspath $(GUEST_CACHE_DIR)) tools/guest/run-device-tests
 
 guest-programs: $(guest_programs) $(BUILD)/guest/rh-screencheck $(BUILD)/relhell $(BUILD)/relhell-restore-console
 
