@@ -58,6 +58,12 @@ struct traced_game {
                   "--trace", dir + "/trace.json"};
         trace = std::make_unique<guest::trace_reader>(dir + "/trace.json");
         started_ms = guest::now_ms();
+        // A small terminal: the frames cost little, and each unplug/plug cycle needs a few.
+        if (int vt = open(l.stdin_path.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC); vt >= 0) {
+            winsize ws{12, 40, 0, 0};
+            ioctl(vt, TIOCSWINSZ, &ws);
+            close(vt);
+        }
         std::string why;
         if (!check(process.start(l, why), name + ".game-starts", why)) return false;
         return wait(name + ".game-traces", [](const std::string&) { return true; }, start_ms);

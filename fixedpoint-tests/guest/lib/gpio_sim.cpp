@@ -5,6 +5,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstring>
+
 #include "report.h"
 #include "sysfs.h"
 
@@ -33,6 +35,8 @@ bool gpio_sim_chip::create(const std::string& name, const std::string& label, co
 }
 
 gpio_sim_chip::~gpio_sim_chip() {
+    for (int fd : pull_fds_)
+        if (fd >= 0) close(fd);
     if (config_.empty()) return;
     write_file(config_ + "/live", "0");
     for (int i = 0; i < lines_; ++i) rmdir((config_ + "/bank0/line" + std::to_string(i)).c_str());
@@ -45,7 +49,13 @@ std::string gpio_sim_chip::sim_file(int offset, const char* what) const {
 }
 
 bool gpio_sim_chip::pull(int offset, bool high) {
-    return write_file(sim_file(offset, "pull"), high ? "pull-up" : "pull-down");
+    if (offset < 0) return false;
+    if (pull_fds_.size() <= static_cast<std::size_t>(offset)) pull_fds_.resize(static_cast<std::size_t>(offset) + 1, -1);
+    int& fd = pull_fds_[static_cast<std::size_t>(offset)];
+    if (fd < 0) fd = open(sim_file(offset, "pull").c_str(), O_WRONLY | O_CLOEXEC);
+    const char* text = high ? "pull-up" : "pull-down";
+    const auto size = static_cast<ssize_t>(std::strlen(text));
+    return fd >= 0 && pwrite(fd, text, static_cast<std::size_t>(size), 0) == size;
 }
 
 int gpio_sim_chip::driven_value(int offset) {

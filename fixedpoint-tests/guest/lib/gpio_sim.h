@@ -22,6 +22,9 @@ public:
 
 private:
     std::string sim_file(int offset, const char* what) const;
+    // The lines' open `pull` files: a bounce burst is many writes in a row, and under TCG an
+    // open and close per write would make the burst longer than a debounce time.
+    std::vector<int> pull_fds_;
 
     std::string config_;    // /sys/kernel/config/gpio-sim/NAME
     std::string sysfs_;     // /sys/devices/platform/gpio-sim.N/gpiochipM
