@@ -371,6 +371,9 @@ int test_gpio() {
     chip.pull(3, false);
     guest::sleep_ms(3);
     chip.pull(3, true);
+    // The release is taken when the debounce time ends: wait for it, then a few ticks more.
+    g.wait("", holds("thrust_left"), step_ms, false);
+    g.wait("", released("thrust_left"), step_ms, false);
     g.ticks(5);
     const int taps = guest::trace_presses(g.trace->lines(), "thrust_left", tap_from, g.trace->lines().size());
     check(taps == 1 && !guest::trace_has_action(g.last(), "thrust_left"), "gpio.short-tap-press-and-release",
