@@ -148,6 +148,10 @@ int run(const options& o) {
     guest::check(read_back(fd, visible, back) && same_visible(back.data(), want_bytes.data(), var, fix, where),
                  t + "readback", where.empty() ? "read() of /dev/fb0 failed" : where);
     write_dump(o.dump, back);
+    // DRM's fbdev emulation copies the written pages to the scanout buffer from a deferred
+    // worker (50 ms after the first write); on a loaded host it can still be behind when the
+    // host takes the screendump, which then misses the last pages. Give it time.
+    usleep(300000);
     guest::check(guest::announce_screen(o.tag, static_cast<int>(var.xres), static_cast<int>(var.yres),
                                         layout_of(var), o.seed),
                  t + "screendump-ack", "the host did not acknowledge SCREEN_READY");
