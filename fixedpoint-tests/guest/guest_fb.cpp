@@ -150,7 +150,7 @@ int run(const options& o) {
     write_dump(o.dump, back);
     // DRM's fbdev emulation copies the written pages to the scanout buffer from a deferred
     // worker (50 ms after the first write); on a loaded host it can still be behind when the
-    // host takes the screendump, which then misses the last pages. Give it time.
+    // host takes the screendump, which then misses some of them. Give it time.
     usleep(300000);
     guest::check(guest::announce_screen(o.tag, static_cast<int>(var.xres), static_cast<int>(var.yres),
                                         layout_of(var), o.seed),
