@@ -14,6 +14,7 @@ const char* view_name(app::view v)
     case app::view::playing: return "playing";
     case app::view::demo: return "demo";
     case app::view::service: return "service";
+    case app::view::tour: return "tour";
     }
     return "menu";
 }
