@@ -2,6 +2,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "ads/camera.h"
 #include "ads/view.h"
@@ -12,7 +14,7 @@
 
 namespace ads {
 
-class game final : public shell::game, public shell::drawable {
+class game final : public shell::game, public shell::drawable, public shell::watchable {
 public:
     std::string_view id() const override { return "ads"; }
     void reset(const shell::settings& s, std::uint64_t seed) override;
@@ -25,6 +27,15 @@ public:
     void camera_end() override { camera_.stop(); }
     void watch(std::int64_t subject) override { watching_ = static_cast<std::int32_t>(subject); }
     std::unique_ptr<shell::game> clone() const override { return std::make_unique<game>(*this); }
+
+    // Watching a replay from elsewhere (watch.cpp): the rocks, missiles and turrets that can be
+    // ridden now, a free camera of the game's own kind, and the frame as each of them sees it.
+    std::size_t object_count() const override { return watch_list().size(); }
+    std::string observer_name(const shell::observer& o) const override;
+    std::unique_ptr<shell::camera> make_camera(const shell::observer& from) const override;
+    void draw_from(render::painter& p, const shell::observer& o, const shell::camera* c) const override;
+    // The world's object indices behind observers 0 .. object_count() - 1, in index order.
+    std::vector<std::int32_t> watch_list() const;
     // The vectors' contents, hash-table entries at about 64 bytes each, the tiles.
     std::size_t footprint() const override
     {
@@ -47,6 +58,7 @@ public:
 
 private:
     void view_keys(const input::tick_command& command);
+    void draw_seen_by(render::painter& p, const observer& eye, const std::string& status) const;
 
     ads::world world_;
     view_options view_;

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "ds/draw.h"
 #include "ds/texture.h"
@@ -16,7 +19,7 @@ namespace ds {
 params params_from(const shell::settings& s);
 view_options view_from(const shell::settings& s);
 
-class game final : public shell::game, public shell::drawable, public shell::movable_view {
+class game final : public shell::game, public shell::drawable, public shell::movable_view, public shell::watchable {
 public:
     std::string_view id() const override { return "ds"; }
     void reset(const shell::settings& s, std::uint64_t seed) override;
@@ -32,6 +35,18 @@ public:
     void follow_player() override { camera_detached_ = false; }
     bool follows_player() const override { return !camera_detached_; }
     void next_view() override;
+
+    // Watching a replay from elsewhere (watch.cpp): the main star, then the bullets and
+    // missiles that cross the ship's present slice; a free camera; the frame each one sees.
+    std::size_t object_count() const override { return 1 + watch_list().size(); }
+    std::string observer_name(const shell::observer& o) const override;
+    std::unique_ptr<shell::camera> make_camera(const shell::observer& from) const override;
+    void draw_from(render::painter& p, const shell::observer& o, const shell::camera* c) const override;
+    // The world's object indices behind observers 1 .. object_count() - 1 (0 is the star).
+    std::vector<std::size_t> watch_list() const;
+    // Observer `o`'s frame at its present event (where its worldline meets the ship's present
+    // slice), if it still exists.
+    std::optional<math::ds_frame> frame_of(const shell::observer& o) const;
 
     const world& state() const { return world_; }
     world& state() { return world_; }
@@ -51,6 +66,7 @@ public:
 
 private:
     void camera_tick(const input::tick_command& command);
+    void draw_seen_by(render::painter& p, const math::ds_frame& eye) const;
 
     ds::params params_;
     world world_;
