@@ -7,6 +7,7 @@
 
 #include "ads/game.h"
 #include "ads_support.h"
+#include "math/crossing.h"
 #include "render/canvas.h"
 
 namespace {
@@ -133,6 +134,43 @@ TEST(AdsWatch, AFreeCameraMovedByThrustChangesThePictureNotTheState)
     EXPECT_NE(thrust, start);
     EXPECT_NE(thrust, coast) << "thrust changed the camera's velocity, not only its clock";
     EXPECT_EQ(g.state_hash(), hash);
+}
+
+}  // namespace
+
+namespace {
+
+// The paper's example: a rock that a missile destroyed is gone on the ship's present slice and
+// still there on the present slice of some object one can ride.
+TEST(AdsWatch, ARockDestroyedForTheShipIsStillAliveForAnotherObserver)
+{
+    ads::game g;
+    g.reset(busy(), 9);
+    const ads::world& w = g.state();
+    auto time_on_slice = [&](const ads::observer& eye, const ads::object& o) {
+        math::shift_matrix f = *ads::near_frame(w, o.where.tile) * o.where.at;
+        return math::present_crossing(math::inverse(*ads::near_frame(w, eye.tile) * eye.frame) * f).t.value();
+    };
+    std::size_t hits = 0, found = 0, seen_events = 0;
+    for (int t = 0; t < 1500; ++t) {
+        g.step(recorded(t));
+        for (; seen_events < w.events.size(); ++seen_events) {
+            const ads::event& e = w.events[seen_events];
+            if (e.what != ads::event::type::missile_hit) continue;
+            const ads::object& rock = w.objects[static_cast<std::size_t>(e.b)];
+            ASSERT_TRUE(ads::near_frame(w, rock.where.tile));
+            ++hits;
+            EXPECT_FALSE(ads::object_observer(w, e.b)) << "gone on the ship's slice";
+            EXPECT_GE(time_on_slice(ads::ship_observer(w), rock), rock.life_end);
+            for (std::int32_t k : g.watch_list())
+                if (time_on_slice(*ads::object_observer(w, k), rock) < rock.life_end) {
+                    ++found;
+                    break;
+                }
+        }
+    }
+    EXPECT_GT(hits, 0u);
+    EXPECT_GT(found, 0u);
 }
 
 }  // namespace
