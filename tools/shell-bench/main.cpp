@@ -4,7 +4,7 @@
 // of starting /bin/true, measured here), and the peak memory of a 10-minute
 // game drawn at 1280x720 (against the same child run for no tick at all).
 //
-//   relhell-shell-bench [--relhell PATH] [--minutes N] [--runs N]
+//   relhell-shell-bench [--relhell PATH] [--minutes N] [--runs N] [--startup-only]
 //   relhell-shell-bench --child GAME TICKS WxH DRAW_EVERY slow|default   (the measured child)
 #include <algorithm>
 #include <cstdio>
@@ -279,12 +279,19 @@ int main(int argc, char** argv)
                      std::strcmp(argv[6], "slow") == 0);
     std::string relhell = "build/relhell";
     int minutes = 60, runs = 9;
+    bool startup_only = false;
+    if (argc > 1 && std::strcmp(argv[argc - 1], "--startup-only") == 0) startup_only = true, --argc;
     for (int i = 1; i + 1 < argc; i += 2) {
         std::string a = argv[i];
         if (a == "--relhell") relhell = argv[i + 1];
         else if (a == "--minutes") minutes = std::max(2, std::atoi(argv[i + 1]));
         else if (a == "--runs") runs = std::max(1, std::atoi(argv[i + 1]));
         else return std::fprintf(stderr, "shell-bench: unknown option %s\n", argv[i]), 2;
+    }
+    if (startup_only) {
+        std::printf("start-up of %s to its first presented frame (median of %d runs):\n", relhell.c_str(), runs);
+        startup(relhell, runs);
+        return 0;
     }
     std::printf("shell benchmark\n");
     std::printf("history: %d simulated minutes of each game at 120 ticks/s, thread CPU time of game step plus "
