@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <random>
 #include <fstream>
+#include <iterator>
+#include <vector>
 
 #include "../platform/rawdump.h"
 
@@ -54,6 +56,35 @@ TEST(RenderDump, RoundTripsEveryFormat)
                 for (int shift : {16, 8, 0})
                     ASSERT_NEAR(static_cast<int>(a >> shift & 255), static_cast<int>(b >> shift & 255), tol);
             }
+        }
+    }
+    std::remove(path.c_str());
+    std::remove((path + ".geometry").c_str());
+}
+
+// The dump is converted a band of rows at a time: its bytes must be those of
+// one whole-frame conversion, dither phase included, for a height that is
+// not a multiple of the band and a source with padded rows.
+TEST(RenderDump, BandedWriteMatchesWholeFrameConversion)
+{
+    const int w = 9, h = 37;
+    render::canvas c(w, h, 12);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            c.row(y)[x] = static_cast<std::uint32_t>((x * 29 + y * 7) % 256 << 16 | (y * 53) % 256 << 8 | (x * y * 3) % 256);
+    const std::string path = temp_path("render_dump_banded.raw");
+    for (pixel_format f : {pixel_format::xrgb8888, pixel_format::xbgr8888, pixel_format::rgb565, pixel_format::bgr565}) {
+        for (bool dither : {false, true}) {
+            const std::size_t stride = static_cast<std::size_t>(w * render::bytes_per_pixel(f));
+            std::vector<std::uint8_t> want(stride * h);
+            render::convert(render::image_view{c.row(0), w, h, c.stride()}, f,
+                            want.data(), stride, dither);
+            std::string error;
+            ASSERT_TRUE(platform::write_raw_dump(path, render::image_view{c.row(0), w, h, c.stride()}, f, dither, error))
+                << error;
+            std::ifstream in(path, std::ios::binary);
+            std::vector<std::uint8_t> got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            EXPECT_EQ(got, want) << render::format_name(f) << (dither ? " dithered" : "");
         }
     }
     std::remove(path.c_str());

@@ -1,6 +1,7 @@
 // Raw dumps and their sidecar, through stdio; sizes are checked before reading.
 #include "rawdump.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -17,16 +18,35 @@ struct closer {
     void operator()(std::FILE* f) const { std::fclose(f); }
 };
 
+// Converts and writes the image a band of rows at a time: a frame-sized
+// conversion buffer would be fresh memory on every dump, and faulting its
+// pages in costs more than the conversion. Bands start on multiples of 4
+// rows, so the ordered dither (which reads y & 3) gives the same bytes as one
+// whole-frame conversion.
+bool write_converted(std::FILE* f, const render::image_view& image, render::pixel_format format, bool dither,
+                     std::size_t stride)
+{
+    constexpr int band_rows = 16;
+    std::vector<std::uint8_t> band(stride * band_rows);
+    for (int y = 0; y < image.height; y += band_rows) {
+        const int rows = std::min(band_rows, image.height - y);
+        const render::image_view part{image.row(y), image.width, rows, image.stride};
+        render::convert(part, format, band.data(), stride, dither);
+        const std::size_t bytes = stride * static_cast<std::size_t>(rows);
+        if (std::fwrite(band.data(), 1, bytes, f) != bytes) return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 bool write_raw_dump(const std::string& path, const render::image_view& image, render::pixel_format format, bool dither,
                     std::string& error)
 {
     const std::size_t stride = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(render::bytes_per_pixel(format));
-    std::vector<std::uint8_t> bytes(stride * static_cast<std::size_t>(image.height));
-    render::convert(image, format, bytes.data(), stride, dither);
     std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fclose(f) != 0) {
+    const bool written = f && write_converted(f, image, format, dither, stride);
+    if (!f || std::fclose(f) != 0 || !written) {
         error = path + ": cannot write dump (" + std::strerror(errno) + ")";
         return false;
     }
