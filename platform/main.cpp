@@ -16,6 +16,7 @@
 #include "ds_texture.h"
 #include "demo/scene.h"
 #include "headless.h"
+#include "huge_buffers.h"
 #include "host/clock.h"
 #include "host/system.h"
 #include "input.h"
@@ -257,6 +258,7 @@ int fail(const std::string& message)
 
 int main(int argc, char** argv)
 {
+    platform::use_huge_page_buffers();
     shell::shell_options so;
     program_options p;
     std::vector<std::string> sink_args;

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "render/memory.h"
+
 namespace render {
 
 // A window onto pixels owned elsewhere (a canvas, a mapped buffer).
@@ -42,7 +44,7 @@ private:
     int width_ = 0;
     int height_ = 0;
     int stride_ = 0;
-    std::vector<std::uint32_t> pixels_;
+    std::vector<std::uint32_t, buffer_allocator<std::uint32_t>> pixels_;
 };
 
 // Formats named as the kernel's DRM fourcc codes name them, by the order of

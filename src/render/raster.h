@@ -34,6 +34,8 @@
 #include <span>
 #include <vector>
 
+#include "render/memory.h"
+
 #include "render/fixed.h"
 
 namespace render {
@@ -128,7 +130,7 @@ private:
     // lie in [row_first_, row_last_]; the sweep zeroes what it reads, so the
     // buffer is all zero between paths.
     std::size_t dense_limit_ = std::size_t{1} << 19;
-    std::vector<std::int64_t> dense_;
+    std::vector<std::int64_t, buffer_allocator<std::int64_t>> dense_;
     std::vector<std::int32_t> row_first_, row_last_;
     int dense_col_ = 0;
     int dense_stride_ = 0;
