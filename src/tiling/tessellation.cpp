@@ -39,9 +39,12 @@ tessellation::tessellation()
 tessellation::tessellation(const tessellation& other) : count_(other.count_)
 {
     constexpr std::size_t block = std::size_t{1} << block_bits;
+    std::size_t left = count_;  // only the tiles made: the rest of a block is never read
     for (const auto& b : other.blocks_) {
-        blocks_.push_back(std::make_unique<tile[]>(block));
-        std::copy(b.get(), b.get() + block, blocks_.back().get());
+        const std::size_t used = std::min(left, block);
+        blocks_.push_back(std::make_unique_for_overwrite<tile[]>(block));
+        std::copy(b.get(), b.get() + used, blocks_.back().get());
+        left -= used;
     }
 }
 
@@ -54,7 +57,9 @@ tessellation& tessellation::operator=(const tessellation& other)
 tile_id tessellation::add(const tile& t)
 {
     std::size_t slot = count_ & ((1u << block_bits) - 1);
-    if (slot == 0) blocks_.push_back(std::make_unique<tile[]>(std::size_t{1} << block_bits));
+    // Not zeroed: a block is about 300 KB, of which a new world uses a few
+    // pages, and every slot is written here before it is read.
+    if (slot == 0) blocks_.push_back(std::make_unique_for_overwrite<tile[]>(std::size_t{1} << block_bits));
     blocks_.back()[slot] = t;
     return static_cast<tile_id>(count_++);
 }
