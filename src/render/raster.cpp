@@ -355,8 +355,13 @@ bool rasterizer::build_dense()
     const auto rows = static_cast<std::size_t>(max_row_ - min_row_ + 1);
     if (stride * rows > dense_limit_)
         return false;
+    // New slots zero, old ones left zero by the sweep. The first growth takes
+    // 1 MiB at once (a huge page where the platform provides them, see
+    // memory.h) instead of a chain of reallocations through fresh pages as
+    // the first frame's shapes get larger.
+    constexpr std::size_t first_slots = (std::size_t{1} << 20) / sizeof(std::int64_t);
     if (dense_.size() < stride * rows)
-        dense_.resize(stride * rows, 0);  // new slots zero, old ones left zero by the sweep
+        dense_.resize(std::max(stride * rows, std::min(first_slots, dense_limit_)), 0);
     if (row_first_.size() < rows) {
         row_first_.resize(rows, INT32_MAX);
         row_last_.resize(rows, -1);
