@@ -23,6 +23,7 @@
 #include "render/canvas.h"
 #include "render/convert.h"
 #include "shell/game_settings.h"
+#include "../bench/memcpy_reference.h"
 
 namespace {
 
@@ -65,25 +66,6 @@ struct bench_game {
         return st;
     }
 };
-
-double memcpy_ms(std::size_t bytes)
-{
-    std::vector<std::uint8_t> src(bytes, 1), dst(bytes, 2);
-    std::vector<double> t;
-    for (int i = 0; i < 21; ++i) {
-        int reps = 0;
-        double start = cpu_ms(), now = start;
-        do {
-            std::memcpy(dst.data(), src.data(), bytes);
-            src[bytes / 2] ^= dst[bytes / 3];
-            ++reps;
-            now = cpu_ms();
-        } while (now - start < 2.0);
-        t.push_back((now - start) / reps);
-    }
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
-}
 
 // Instructions per frame: the same run under callgrind, which counts only between the
 // start and stop requests (the 2 minutes of play are run uninstrumented).
@@ -129,7 +111,7 @@ void bench_size(const char* self, int w, int h, int frames)
     }
     std::sort(t.begin(), t.end());
     double median = t[t.size() / 2], p99 = t[std::min(t.size() - 1, t.size() * 99 / 100)];
-    double copy = memcpy_ms(static_cast<std::size_t>(w) * h * 4);
+    double copy = bench::cached_memcpy_ms(static_cast<std::size_t>(w) * h * 4, cpu_ms);
     double ir = counted_instructions(self, w, h, 10);
     const ads::world& world = b.g.state();
     std::printf("%dx%d: %zu tiles and %zu objects drawn; %zu tiles and %zu objects in the world; hull %g%s\n", w, h,

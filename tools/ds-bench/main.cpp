@@ -18,6 +18,7 @@
 #include "ds/waves.h"
 #include "render/convert.h"
 #include "../../platform/png.h"
+#include "../bench/memcpy_reference.h"
 
 namespace {
 
@@ -86,25 +87,6 @@ struct frame_target {
     }
 };
 
-double memcpy_ms()
-{
-    std::vector<std::uint8_t> a(static_cast<std::size_t>(width) * height * 4, 1), b(a.size());
-    std::vector<double> t;
-    for (int run = 0; run < 21; ++run) {
-        int reps = 0;
-        double start = cpu_ms(), now = start;
-        do {
-            std::memcpy(b.data(), a.data(), a.size());
-            a[static_cast<std::size_t>(reps) % a.size()] ^= b[7];  // keep the copies
-            ++reps;
-            now = cpu_ms();
-        } while (now - start < 2.0);
-        t.push_back((now - start) / reps);
-    }
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
-}
-
 // `frames` frames, a tick of the simulation between them; under callgrind only the frames
 // are counted (--collect-atstart=no, toggled here).
 int counted_frames(int frames)
@@ -154,7 +136,7 @@ int main(int argc, char** argv)
     }
     scene s = heavy_scene();
     std::size_t live = live_bullets(s.w);
-    double copy = memcpy_ms();
+    double copy = bench::cached_memcpy_ms(static_cast<std::size_t>(width) * height * 4, cpu_ms);
     frame_target f;
     f.draw(s);  // warm caches and scratch buffers
     std::vector<double> frame_ms, tick_ms;
