@@ -1,6 +1,7 @@
 // Output conversion: working format to XRGB8888/XBGR8888/RGB565/BGR565,
 // any destination stride, ordered dithering for 16 bpp, four rotations.
 #include "render/convert.h"
+#include "render/fill.h"
 
 #include <algorithm>
 #include <array>
@@ -106,17 +107,6 @@ inline std::uint16_t level(std::uint32_t channel, std::uint16_t max, std::uint16
     const auto v = static_cast<std::uint16_t>(channel & 0xff);
     const auto x = static_cast<std::uint16_t>(v * max + threshold_plus_one);
     return static_cast<std::uint16_t>((std::uint32_t{x} * 257u) >> 16);
-}
-
-// Four pixels per store.
-void fill_row(std::uint32_t* p, int length, std::uint32_t rgb)
-{
-    const std::uint32_t quad[4] = {rgb, rgb, rgb, rgb};
-    int i = 0;
-    for (; i + 4 <= length; i += 4)
-        std::memcpy(p + i, quad, sizeof quad);
-    for (; i < length; ++i)
-        p[i] = rgb;
 }
 
 // `threshold` holds each pixel's threshold plus one. With `clear` each
@@ -250,7 +240,7 @@ void convert_and_clear(const image_view& src, pixel_format format, void* dst, st
     }
     convert_rows(src, format, dst, dst_stride, dither, rot, nullptr);
     for (int y = 0; y < src.height; ++y)
-        fill_row(src.row(y), src.width, rgb);
+        fill_pixels(src.row(y), src.width, rgb);
 }
 
 void unpack(const void* src, std::size_t src_stride, pixel_format format, const image_view& dst)

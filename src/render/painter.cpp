@@ -1,5 +1,6 @@
 // Painter: clears, rectangles, polygon fills and the blending of coverage runs.
 #include "render/painter.h"
+#include "render/fill.h"
 
 #include <algorithm>
 #include <cstring>
@@ -20,18 +21,6 @@ inline std::uint32_t blend(std::uint32_t dst, std::uint32_t src, std::uint32_t a
 
 // 0..255 opacity to the 0..256 weight of blend().
 inline std::uint32_t weight(std::uint32_t alpha) { return alpha + (alpha >> 7); }
-
-// Stores of four pixels at a time (one 16-byte store once compiled), the
-// clear and the interior of opaque shapes running near memory speed.
-void fill_pixels(std::uint32_t* p, int length, std::uint32_t rgb)
-{
-    const std::uint32_t quad[4] = {rgb, rgb, rgb, rgb};
-    int i = 0;
-    for (; i + 4 <= length; i += 4)
-        std::memcpy(p + i, quad, sizeof quad);
-    for (; i < length; ++i)
-        p[i] = rgb;
-}
 
 void blend_span(std::uint32_t* p, int length, std::uint32_t rgb, std::uint32_t alpha)
 {
