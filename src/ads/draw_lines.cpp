@@ -28,46 +28,72 @@ struct canvas_ref {
     const render::image_view& t;
     std::uint32_t rgb;
 
-    // a in 0..255 (255: opaque).
+    // a in 0..255 (255: opaque); mix is exact at 0 and 255.
     void plot(int x, int y, std::uint32_t a) const
     {
         if (static_cast<unsigned>(x) >= static_cast<unsigned>(t.width) ||
-            static_cast<unsigned>(y) >= static_cast<unsigned>(t.height) || a == 0)
+            static_cast<unsigned>(y) >= static_cast<unsigned>(t.height))
             return;
         std::uint32_t* px = t.row(y) + x;
-        *px = a >= 255 ? rgb : mix(*px, rgb, a);
+        *px = mix(*px, rgb, a);
+    }
+    void plot_inside(int x, int y, std::uint32_t a) const
+    {
+        std::uint32_t* px = t.row(y) + x;
+        *px = mix(*px, rgb, a);
     }
 };
+
+// floor and ceil of a finite coordinate far inside the int64 range, without a library call.
+inline std::int64_t floor_int(double v)
+{
+    auto t = static_cast<std::int64_t>(v);
+    return t - (static_cast<double>(t) > v);
+}
+inline double ceil_of(double v) { return static_cast<double>(-floor_int(-v)); }
+
+// The steps i in [from, end) of one segment, m the minor coordinate in 16.16: each splits
+// 255 between the pixel rows (or columns) m >> 16 and the next.
+template <bool steep, bool checked>
+void steps(const canvas_ref& c, int from, int end, std::int64_t m, std::int64_t dm)
+{
+    for (int i = from; i < end; ++i, m += dm) {
+        int j = static_cast<int>(m >> 16);
+        auto below = static_cast<std::uint32_t>((m & 0xFFFF) * 255 >> 16);
+        int x0 = steep ? j : i, y0 = steep ? i : j, x1 = steep ? j + 1 : i, y1 = steep ? i : j + 1;
+        if (checked) {
+            c.plot(x0, y0, 255 - below);
+            c.plot(x1, y1, below);
+        } else {
+            c.plot_inside(x0, y0, 255 - below);
+            c.plot_inside(x1, y1, below);
+        }
+    }
+}
 
 // The segment from a to b (pixel coordinates, pixel (i, j) covering [i, i+1) x [j, j+1)): at
 // each pixel centre i + 1/2 of the major axis in [a, b), the line's minor coordinate m - 1/2
 // (kept in 16.16 fixed point, stepping by the slope) splits 255 between rows floor and
-// floor + 1.
+// floor + 1. Segments that stay inside the target skip the per-pixel clipping.
 void segment(const canvas_ref& c, double ax, double ay, double bx, double by)
 {
     bool steep = std::fabs(by - ay) > std::fabs(bx - ax);
     if (steep) std::swap(ax, ay), std::swap(bx, by);
     if (ax > bx) std::swap(ax, bx), std::swap(ay, by);
     double major_end = steep ? c.t.height : c.t.width, minor_end = steep ? c.t.width : c.t.height;
-    double from = std::fmax(std::ceil(ax - 0.5), 0.0), to = std::fmin(std::ceil(bx - 0.5), major_end);
+    double from = std::fmax(ceil_of(ax - 0.5), 0.0), to = std::fmin(ceil_of(bx - 0.5), major_end);
     if (!(to > from)) return;
     double slope = (by - ay) / (bx - ax);
     double first = ay + (from + 0.5 - ax) * slope - 0.5;
-    if (!(std::fabs(first) < 4 * minor_end + 1e4)) return;  // far off the screen (or not finite)
+    double last = first + (to - 1 - from) * slope;
+    if (!(std::fabs(first) < 4 * minor_end + 1e4) || !(std::fabs(last) < 4 * minor_end + 1e4)) return;  // far off
     constexpr double one = 65536;
-    auto m = static_cast<std::int64_t>(std::floor(first * one));
-    auto dm = static_cast<std::int64_t>(std::lround(slope * one));
-    for (int i = static_cast<int>(from), end = static_cast<int>(to); i < end; ++i, m += dm) {
-        int j = static_cast<int>(m >> 16);
-        auto below = static_cast<std::uint32_t>((m & 0xFFFF) * 255 >> 16);
-        if (steep) {
-            c.plot(j, i, 255 - below);
-            c.plot(j + 1, i, below);
-        } else {
-            c.plot(i, j, 255 - below);
-            c.plot(i, j + 1, below);
-        }
-    }
+    std::int64_t m = floor_int(first * one);
+    auto dm = static_cast<std::int64_t>(slope * one + (slope < 0 ? -0.5 : 0.5));
+    int i0 = static_cast<int>(from), i1 = static_cast<int>(to);
+    bool inside = std::fmin(first, last) >= 1 && std::fmax(first, last) + 2 < minor_end;
+    if (steep) inside ? steps<true, false>(c, i0, i1, m, dm) : steps<true, true>(c, i0, i1, m, dm);
+    else inside ? steps<false, false>(c, i0, i1, m, dm) : steps<false, true>(c, i0, i1, m, dm);
 }
 
 }  // namespace

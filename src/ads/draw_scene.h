@@ -24,6 +24,16 @@ struct screen_map {
 
 screen_map screen_of(const render::image_view& t, projection model);
 
+// Scratch memory of fill_centres.
+struct fill_scratch {
+    std::vector<double> x, y, crossings;
+    std::vector<int> start, next;
+};
+
+// Fills the pixels whose centres lie inside the polygon (even-odd), opaque, clipped to the
+// target: the tiles, whose edges the anti-aliased outlines cover (draw_fill.cpp).
+void fill_centres(const render::image_view& t, std::span<const render::point> poly, std::uint32_t rgb, fill_scratch& s);
+
 struct scene {
     render::painter& p;
     const world& w;
@@ -39,6 +49,7 @@ struct scene {
     // Tile outlines, drawn over all the fills: the points of each and its colour.
     std::vector<render::point> outline_points;
     std::vector<std::pair<std::size_t, std::uint32_t>> outline_ends;
+    fill_scratch fill;
 };
 
 // Where the body point y meets the view of `v` (its mode, and the observer's time flow).

@@ -191,7 +191,7 @@ void draw_bands(scene& s, const tile_state& st, const body_lines& lines, const s
         if (band.size() < 3) continue;
         s.points.clear();
         for (const timed_point& q : band) s.points.push_back(render::pt(q.x, q.y));
-        s.p.fill_polygon(s.points, {look_at(st, (cuts[b] + cuts[b + 1]) / 2).fill, 255});
+        fill_centres(s.p.target(), s.points, look_at(st, (cuts[b] + cuts[b + 1]) / 2).fill, s.fill);
     }
 }
 
@@ -225,7 +225,7 @@ void draw_tiles(scene& s)
         s.points.clear();
         for (std::size_t k = 0; k < outline.size(); k += step) s.points.push_back(s.screen.at(cross(lines, outline[k], s.v)));
         land_colours c = look_at(st, 0);
-        s.p.fill_polygon(s.points, {c.fill, 255});
+        fill_centres(s.p.target(), s.points, c.fill, s.fill);
         remember_outline(s, c.outline);
     }
     std::size_t from = 0;

@@ -164,7 +164,7 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
 {
     const render::image_view& t = p.target();
     p.clear(0x000000);
-    scene s{p, w, v, screen_of(t, v.model), {}, {}, {}, {}, {}, {}, {}};
+    scene s{p, w, v, screen_of(t, v.model), {}, {}, {}, {}, {}, {}, {}, {}};
     const math::shift_matrix* home = tile_frame(w, eye.tile);
     if (home) {
         s.eye_inverse = math::inverse(*home * eye.frame);
