@@ -50,7 +50,7 @@ TEST(AdsViewCamera, TheShipAsAnExplicitObserverDrawsTheGamesFrame)
     render::canvas a(320, 240), b(320, 240);
     render::painter pa(a.view()), pb(b.view());
     g.draw(pa);
-    ads::draw_view(pb, g.state(), g.view(), ads::ship_observer(g.state()), {});
+    ads::draw_view(pb, g.state(), g.view(), ads::ship_observer(g.state(), g.view()), {});
     EXPECT_EQ(differing(a, b), 0u);
 }
 

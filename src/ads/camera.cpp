@@ -15,6 +15,12 @@ void camera::start(const world& w)
     active_ = true;
 }
 
+void camera::start(const world& w, const view_options& v)
+{
+    start(w);
+    eye_ = ship_observer(w, v);
+}
+
 // The moves act on the right of the camera's frame, in its own rest frame: a boost against
 // its time axis (as thrust does), a translation along its slice (L_14 / L_24 in the paper's
 // indices), or its own clock R_34.

@@ -25,8 +25,10 @@ struct camera_rules {
 
 class camera {
 public:
-    // At the ship's present event, looking as the ship does.
+    // At the ship's present event, looking as the ship does (turned as its view is, under
+    // view.auto_angle, with the view options given).
     void start(const world& w);
+    void start(const world& w, const view_options& v);
     void stop() { active_ = false; }
     bool active() const { return active_; }
 

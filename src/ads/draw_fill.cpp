@@ -21,7 +21,7 @@ namespace {
 
 // Row centres are at raw 64 j + 32 (26.6): the rows [first, end) whose centres lie in
 // [lo, hi) (raw), clamped to [0, height).
-std::pair<int, int> rows_between(std::int32_t lo, std::int32_t hi, int height)
+inline std::pair<int, int> rows_between(std::int32_t lo, std::int32_t hi, int height)
 {
     auto first_centre_from = [](std::int32_t v) { return static_cast<int>((std::int64_t{v} - 32 + 63) >> 6); };
     return {std::clamp(first_centre_from(lo), 0, height), std::clamp(first_centre_from(hi), 0, height)};
@@ -29,7 +29,7 @@ std::pair<int, int> rows_between(std::int32_t lo, std::int32_t hi, int height)
 
 // The first column whose centre i + 1/2 is at or right of x, clamped to [0, width]: x lies
 // within the 26.6 range (|x| < 2^25), so adding 2^26 makes the truncation a floor.
-int first_column_from(double x, int width)
+inline int first_column_from(double x, int width)
 {
     constexpr double offset = 67108864.0;
     double v = std::clamp(x - 0.5, -offset / 2, offset / 2);

@@ -5,6 +5,7 @@
 // An outline as a second, inset fill costs a whole extra polygon sweep per tile; a hairline
 // costs two blended pixels per pixel of length.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "ads/draw_scene.h"
@@ -24,9 +25,22 @@ inline std::uint32_t mix(std::uint32_t dst, std::uint32_t src, std::uint32_t a)
     return rb | g;
 }
 
+// Alpha a applied twice, 255 (1 - (1 - a/255)^2): one blend that gives what two give.
+constexpr std::array<std::uint8_t, 256> twice_table = [] {
+    std::array<std::uint8_t, 256> t{};
+    for (int a = 0; a < 256; ++a) t[a] = static_cast<std::uint8_t>(255 - ((255 - a) * (255 - a) + 127) / 255);
+    return t;
+}();
+constexpr std::array<std::uint8_t, 256> once_table = [] {
+    std::array<std::uint8_t, 256> t{};
+    for (int a = 0; a < 256; ++a) t[a] = static_cast<std::uint8_t>(a);
+    return t;
+}();
+
 struct canvas_ref {
     const render::image_view& t;
     std::uint32_t rgb;
+    const std::uint8_t* alpha = once_table.data();
 
     // a in 0..255 (255: opaque); mix is exact at 0 and 255.
     void plot(int x, int y, std::uint32_t a) const
@@ -35,12 +49,12 @@ struct canvas_ref {
             static_cast<unsigned>(y) >= static_cast<unsigned>(t.height))
             return;
         std::uint32_t* px = t.row(y) + x;
-        *px = mix(*px, rgb, a);
+        *px = mix(*px, rgb, alpha[a]);
     }
     void plot_inside(int x, int y, std::uint32_t a) const
     {
         std::uint32_t* px = t.row(y) + x;
-        *px = mix(*px, rgb, a);
+        *px = mix(*px, rgb, alpha[a]);
     }
 };
 
@@ -97,6 +111,66 @@ void segment(const canvas_ref& c, double ax, double ay, double bx, double by)
 }
 
 }  // namespace
+
+namespace {
+
+std::uint64_t packed(const render::point& q)
+{
+    return std::uint64_t{static_cast<std::uint32_t>(q.x.raw)} << 32 | static_cast<std::uint32_t>(q.y.raw);
+}
+
+// The slot of the segment with ends (a, b) (either order), made if new; the table holds at most
+// half as many segments as slots.
+std::uint32_t slot_for(segment_table& t, std::uint64_t a, std::uint64_t b)
+{
+    if (b < a) std::swap(a, b);
+    std::uint64_t h = (a * 0x9E3779B97F4A7C15ull) ^ (b * 0xC2B2AE3D27D4EB4Full);
+    std::size_t mask = t.slots.size() - 1;
+    for (std::size_t i = (h ^ (h >> 29)) & mask;; i = (i + 1) & mask) {
+        segment_table::slot& s = t.slots[i];
+        if (s.first < 0 || (s.a == a && s.b == b)) {
+            s.a = a, s.b = b;
+            return static_cast<std::uint32_t>(i);
+        }
+    }
+}
+
+}  // namespace
+
+void hairline_outlines(render::painter& p, const std::vector<render::point>& points,
+                       const std::vector<std::pair<std::size_t, std::uint32_t>>& ends, segment_table& table)
+{
+    std::size_t size = 64;
+    while (size < 2 * points.size()) size *= 2;
+    table.slots.assign(size, {});
+    table.slot_of.resize(points.size());
+    constexpr std::uint32_t one = 1u << 24;
+    std::size_t from = 0;
+    for (auto [end, rgb] : ends) {
+        for (std::size_t k = from; k < end; ++k) {
+            std::size_t next = k + 1 < end ? k + 1 : from;
+            std::uint32_t i = slot_for(table, packed(points[k]), packed(points[next]));
+            segment_table::slot& s = table.slots[i];
+            if (s.first < 0) s.first = static_cast<std::int32_t>(k), s.rgb_count = rgb & 0xFFFFFF;
+            else s.mixed = s.mixed || (s.rgb_count & 0xFFFFFF) != (rgb & 0xFFFFFF);
+            if (s.rgb_count < 0xFF000000u) s.rgb_count += one;
+            table.slot_of[k] = i;
+        }
+        from = end;
+    }
+    from = 0;
+    for (auto [end, rgb] : ends) {
+        canvas_ref once{p.target(), rgb & 0xFFFFFF}, twice{p.target(), rgb & 0xFFFFFF, twice_table.data()};
+        for (std::size_t k = from; k < end; ++k) {
+            const segment_table::slot& s = table.slots[table.slot_of[k]];
+            bool shared = (s.rgb_count >> 24) == 2 && !s.mixed;
+            if (shared && s.first != static_cast<std::int32_t>(k)) continue;  // drawn with the first
+            const render::point &a = points[k], &b = points[k + 1 < end ? k + 1 : from];
+            segment(shared ? twice : once, a.x.to_double(), a.y.to_double(), b.x.to_double(), b.y.to_double());
+        }
+        from = end;
+    }
+}
 
 void hairline_loop(render::painter& p, std::span<const render::point> poly, std::uint32_t rgb)
 {

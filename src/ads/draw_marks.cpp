@@ -7,6 +7,7 @@
 
 #include "ads/draw_scene.h"
 #include "ads/hud.h"
+#include "ads/view_ship.h"
 #include "math/crossing.h"
 #include "render/font.h"
 
@@ -16,23 +17,12 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr int light_rays = 120;
 
-math::vec4 at_distance(double r, double angle)
-{
-    return {{std::sinh(r) * std::cos(angle), std::sinh(r) * std::sin(angle), 0, std::cosh(r)}};
-}
-
-std::vector<math::vec4> hull_of(double r, double heading)
-{
-    return {at_distance(r, heading), at_distance(r * 0.8, heading + 2.5), at_distance(r * 0.3, heading + pi),
-            at_distance(r * 0.8, heading - 2.5)};
-}
-
 // The ship's hull with frame f (relative to the ship's tile) where it meets the view.
 void draw_hull(scene& s, const math::shift_matrix& f, double heading, std::uint32_t rgb)
 {
     body_lines lines = lines_seen(s, f);
     s.points.clear();
-    for (const math::vec4& q : hull_of(s.w.r.ship_radius(), heading)) s.points.push_back(s.screen.at(cross(lines, q, s.v)));
+    for (const math::vec4& q : ship_hull(s.w.r.scale, heading)) s.points.push_back(s.screen.at(cross(lines, q, s.v)));
     s.p.fill_polygon(s.points, {rgb, 255});
 }
 
@@ -74,7 +64,7 @@ void draw_ghosts(scene& s)
     double until = (lo + 1 < h.size() ? h[lo + 1].pt : s.w.ship_pt) - r.pt;
     if (!(t >= 0 && t <= until)) return;
     math::shift_matrix f = *near_frame(s.w, r.state.tile) * r.state.at * clock(s.w, t);
-    draw_hull(s, f, s.w.heading, 0x808080);
+    draw_hull(s, f, heading_after_record(s.w, lo, t), 0x808080);
     if (s.v.proper_times) {
         auto [x, y] = s.screen.xy(cross(lines_seen(s, f), math::ads_origin, s.v));
         draw_label(s, x, y + 0.06 * s.screen.radius, r.pt + t, 0xA0A0A0);

@@ -34,6 +34,30 @@ struct fill_scratch {
 // target: the tiles, whose edges the anti-aliased outlines cover (draw_fill.cpp).
 void fill_centres(const render::image_view& t, std::span<const render::point> poly, std::uint32_t rgb, fill_scratch& s);
 
+// The segments of the tile outlines, by their two end points: an edge two tiles of one
+// outline colour share is drawn once, twice as opaque (draw_lines.cpp).
+struct segment_table {
+    struct slot {
+        std::uint64_t a = 0, b = 0;  // the end points (x, y raw 26.6), the lesser first
+        std::int32_t first = -1;     // the first segment with these ends; -1: empty slot
+        std::uint32_t rgb_count = 0; // the first one's colour, the count in the top byte
+        bool mixed = false;          // segments of different colours share these ends
+    };
+    std::vector<slot> slots;
+    std::vector<std::uint32_t> slot_of;  // the slot of each segment
+};
+
+struct frame_scratch {
+    std::vector<render::point> points;
+    std::vector<std::size_t> tiles;
+    std::vector<std::pair<double, std::size_t>> by_distance;
+    std::vector<body_lines> near_lines;  // of each tile of world::near, as the observer sees it
+    std::vector<render::point> outline_points;
+    std::vector<std::pair<std::size_t, std::uint32_t>> outline_ends;
+    fill_scratch fill;
+    segment_table segments;
+};
+
 struct scene {
     render::painter& p;
     const world& w;
@@ -43,13 +67,15 @@ struct scene {
     // the cover, and wrapped as a matrix of R^4.
     math::shift_matrix eye_inverse;
     math::mat4 eye_wrapped;
-    std::vector<render::point> points;  // scratch
-    std::vector<std::size_t> tiles;     // world::near indices drawn this frame
+    std::vector<render::point>& points;  // scratch
+    std::vector<std::size_t>& tiles;     // world::near indices drawn this frame
+    const std::vector<body_lines>& near_lines;
     view_stats drawn;
     // Tile outlines, drawn over all the fills: the points of each and its colour.
-    std::vector<render::point> outline_points;
-    std::vector<std::pair<std::size_t, std::uint32_t>> outline_ends;
-    fill_scratch fill;
+    std::vector<render::point>& outline_points;
+    std::vector<std::pair<std::size_t, std::uint32_t>>& outline_ends;
+    fill_scratch& fill;
+    segment_table& segments;
 };
 
 // Where the body point y meets the view of `v` (its mode, and the observer's time flow).
@@ -82,6 +108,11 @@ void inset(std::vector<render::point>& poly, double cx, double cy);
 
 // A closed anti-aliased line one pixel wide through the points (draw_lines.cpp).
 void hairline_loop(render::painter& p, std::span<const render::point> poly, std::uint32_t rgb);
+// The closed outlines points[ends[i-1].first, ends[i].first) in colours ends[i].second, in
+// that order; a segment two outlines of one colour share is drawn once with the opacity of
+// two (the same pixels, at half the cost).
+void hairline_outlines(render::painter& p, const std::vector<render::point>& points,
+                       const std::vector<std::pair<std::size_t, std::uint32_t>>& ends, segment_table& table);
 
 // A path of several contours (nonzero) swept by sorted cells, for thin shapes over large boxes
 // (outlines, rings), whose dense accumulation would cost their whole box.

@@ -209,7 +209,7 @@ void draw_tiles(scene& s)
         const tiling::placed_tile& t = s.w.near[i];
         const tile_state& st = tile_at(s.w, t.tile);
         if (!st.generated) continue;  // as the reference: a tile is drawn once it is made
-        body_lines lines = lines_seen(s, t.frame);
+        const body_lines& lines = s.near_lines[i];
         slice_ray centre = cross(lines, math::ads_origin, s.v);
         auto [x, y] = s.screen.xy(centre);
         double reach = screen_reach(s.screen, centre, tile_radius);
@@ -228,18 +228,14 @@ void draw_tiles(scene& s)
         fill_centres(s.p.target(), s.points, c.fill, s.fill);
         remember_outline(s, c.outline);
     }
-    std::size_t from = 0;
-    for (auto [end, rgb] : s.outline_ends) {
-        hairline_loop(s.p, std::span(s.outline_points).subspan(from, end - from), rgb);
-        from = end;
-    }
+    hairline_outlines(s.p, s.outline_points, s.outline_ends, s.segments);
     if (!s.v.proper_times) return;
     // Labels only where they fit: on tiles at least one and a half labels high.
     double least = 1.5 * label_height(s);
     for (std::size_t i : s.tiles) {
         const tiling::placed_tile& t = s.w.near[i];
         if (!tile_at(s.w, t.tile).generated) continue;
-        slice_ray centre = cross(lines_seen(s, t.frame), math::ads_origin, s.v);
+        slice_ray centre = cross(s.near_lines[i], math::ads_origin, s.v);
         auto [x, y] = s.screen.xy(centre);
         if (screen_size(s.screen, centre, tile_radius) < least || !s.screen.visible(x, y, 0)) continue;
         draw_label(s, x, y, body_time(s, t.frame), 0xFF4040);

@@ -34,12 +34,17 @@ void rim(render::painter& p, const screen_map& m)
 
 }  // namespace
 
+scratch_holder::scratch_holder() : p_(std::make_unique<frame_scratch>()) {}
+scratch_holder::~scratch_holder() = default;
+scratch_holder::scratch_holder(const scratch_holder&) : scratch_holder() {}
+
 void read_view_settings(view_options& v, const shell::settings& s)
 {
     v.draw_per_frame = s.integer("view.draw_per_frame");
     v.draw_per_frame_equal = s.integer("view.draw_per_frame_equal");
     v.proper_times = s.flag("view.proper_times");
     v.auto_rotate = s.flag("ads.auto_rotate");
+    v.auto_angle = s.flag("view.auto_angle");
     v.time_unit = s.real("view.ads_time_unit");
     v.label_scale = s.real("view.label_scale");
     int i = 0;
@@ -57,6 +62,16 @@ view_mode next_mode(view_mode m)
 }
 
 observer ship_observer(const world& w) { return {w.ship.tile, w.ship.at, w.ship_pt}; }
+
+// A turn about the observer's own time axis changes neither its slice nor its cones (it
+// commutes with R_34 and M^t), only which way is up: by heading - pi/2 the heading becomes
+// pi/2 in the turned frame.
+observer ship_observer(const world& w, const view_options& v)
+{
+    observer o = ship_observer(w);
+    if (v.auto_angle) o.frame = o.frame * math::lift(spin_to(w.heading - pi / 2));
+    return o;
+}
 
 render::point screen_map::at(const slice_ray& r) const
 {
@@ -136,16 +151,17 @@ const std::vector<math::vec4>& tile_corners()
 
 // Nearest first by the slice distance of each tile centre from the observer (its crossing's
 // x3 is cosh of that distance), as the reference's breadth-first walk by distance does.
-std::vector<std::size_t> tiles_in_view(const world& w, const view_options& v, const observer& eye)
+void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
+                   std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines)
 {
-    std::vector<std::size_t> out;
+    out.clear();
+    lines.clear();
     const math::shift_matrix* home = tile_frame(w, eye.tile);
-    if (!home) return out;
+    if (!home) return;
     math::mat4 eye_wrapped = math::wrapped(math::inverse(*home * eye.frame));
-    std::vector<std::pair<double, std::size_t>> by_distance;
-    by_distance.reserve(w.near.size());
+    by_distance.clear();
     for (std::size_t i = 0; i < w.near.size(); ++i) {
-        body_lines b = lines_of(eye_wrapped * math::wrapped(w.near[i].frame));
+        const body_lines& b = lines.emplace_back(lines_of(eye_wrapped * math::wrapped(w.near[i].frame)));
         by_distance.push_back({std::acosh(cosh_distance(cross(b, math::ads_origin, v.mode))), i});
     }
     std::sort(by_distance.begin(), by_distance.end());
@@ -154,22 +170,38 @@ std::vector<std::size_t> tiles_in_view(const world& w, const view_options& v, co
     std::size_t n = std::min(budget, by_distance.size());
     while (n > 0 && n < by_distance.size() && n < limit && by_distance[n].first - by_distance[n - 1].first < 1e-4) ++n;
     for (std::size_t k = 0; k < n; ++k) out.push_back(by_distance[k].second);
+}
+
+std::vector<std::size_t> tiles_in_view(const world& w, const view_options& v, const observer& eye)
+{
+    std::vector<std::size_t> out;
+    std::vector<std::pair<double, std::size_t>> by_distance;
+    std::vector<body_lines> lines;
+    tiles_in_view(w, v, eye, out, by_distance, lines);
     return out;
 }
 
-std::size_t tiles_to_draw(const world& w, const view_options& v) { return tiles_in_view(w, v, ship_observer(w)).size(); }
+std::size_t tiles_to_draw(const world& w, const view_options& v) { return tiles_in_view(w, v, ship_observer(w, v)).size(); }
 
 view_stats draw_view(render::painter& p, const world& w, const view_options& v, const observer& eye,
                const view_marks& marks)
 {
     const render::image_view& t = p.target();
     p.clear(0x000000);
-    scene s{p, w, v, screen_of(t, v.model), {}, {}, {}, {}, {}, {}, {}, {}};
+    frame_scratch& f = v.scratch.get();
+    f.outline_points.clear();
+    f.outline_ends.clear();
+    scene s{p, w, v, screen_of(t, v.model), {}, {}, f.points, f.tiles, f.near_lines, {}, f.outline_points, f.outline_ends, f.fill,
+            f.segments};
     const math::shift_matrix* home = tile_frame(w, eye.tile);
     if (home) {
         s.eye_inverse = math::inverse(*home * eye.frame);
         s.eye_wrapped = math::wrapped(s.eye_inverse);
-        s.tiles = tiles_in_view(w, v, eye);
+        tiles_in_view(w, v, eye, f.tiles, f.by_distance, f.near_lines);
+    } else {
+        f.tiles.clear(), f.near_lines.clear();
+    }
+    if (home) {
         draw_tiles(s);
     }
     rim(p, s.screen);
@@ -183,7 +215,7 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
 
 void draw_world(render::painter& p, const world& w, const view_options& v)
 {
-    draw_view(p, w, v, ship_observer(w), view_marks{});
+    draw_view(p, w, v, ship_observer(w, v), view_marks{});
 }
 
 }  // namespace ads

@@ -8,6 +8,7 @@
 // same code (draw_view). Drawing never changes the simulation.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,16 +21,33 @@ namespace ads {
 
 enum class projection : std::uint8_t { poincare, klein };
 
+// Memory a view's drawing reuses from frame to frame (draw_scene.h), so that a warm frame
+// allocates nothing. It holds no state of the picture: a copy starts empty.
+struct frame_scratch;
+class scratch_holder {
+public:
+    scratch_holder();
+    ~scratch_holder();
+    scratch_holder(const scratch_holder&);
+    scratch_holder& operator=(const scratch_holder&) { return *this; }
+    frame_scratch& get() const { return *p_; }
+
+private:
+    std::unique_ptr<frame_scratch> p_;
+};
+
 struct view_options {
     projection model = projection::poincare;
     view_mode mode = view_mode::present;
     bool proper_times = false;            // view.proper_times: labels on tiles, objects, the ship
     bool auto_rotate = false;             // ads.auto_rotate: the observer's time flow is M^t
+    bool auto_angle = true;               // view.auto_angle: the ship's view turns with its heading
     double time_unit = 2 * 3.141592653589793;  // view.ads_time_unit: a label shows t / unit
     double label_scale = 0.5;             // view.label_scale: label size, 1 = the HUD's text
     std::int64_t draw_per_frame = 200, draw_per_frame_equal = 200;
     // ads.tank_*: how much one pickup gives (hull, ammo, fuel, oxygen), for the HUD's ticks.
     double tank[4] = {1, 20, 4 * 2 * 3.141592653589793, 5 * 2 * 3.141592653589793};
+    scratch_holder scratch;
 };
 
 // The view.* and ads.tank_* settings a view reads (the budgets, labels, time unit).
@@ -45,8 +63,11 @@ struct observer {
     double proper_time = 0;
 };
 
-// The ship's own view.
+// The ship's own frame at its present event.
 observer ship_observer(const world& w);
+// The ship's view: its frame, turned about its time axis under view.auto_angle so that its
+// heading points up the screen (+y2) whatever it is; the map turns instead.
+observer ship_observer(const world& w, const view_options& v);
 
 // What a view shows besides the world.
 struct view_marks {
@@ -84,6 +105,10 @@ const std::vector<math::vec4>& tile_corners();
 // draw_per_frame nearest, then ties at the last distance (within 1e-4) up to
 // draw_per_frame_equal more.
 std::vector<std::size_t> tiles_in_view(const world& w, const view_options& v, const observer& eye);
+// The same into `out`, with `by_distance` as scratch; `lines` gets the worldlines of every
+// tile of world::near as the observer sees them (lines_of of its frame), by near index.
+void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
+                   std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines);
 // How many tiles the ship's present view draws.
 std::size_t tiles_to_draw(const world& w, const view_options& v);
 

@@ -61,7 +61,7 @@ struct bench_game {
     ads::view_stats frame(render::painter& p, render::canvas& c, std::vector<std::uint8_t>& out)
     {
         for (int k = 0; k < ticks_per_frame; ++k, ++tick) g.step(scripted(tick));
-        ads::view_stats st = ads::draw_view(p, g.state(), g.view(), ads::ship_observer(g.state()), {});
+        ads::view_stats st = ads::draw_view(p, g.state(), g.view(), ads::ship_observer(g.state(), g.view()), {});
         render::convert(c.view(), render::pixel_format::xrgb8888, out.data(), static_cast<std::size_t>(c.width()) * 4, false);
         return st;
     }
