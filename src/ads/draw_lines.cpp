@@ -95,7 +95,7 @@ void segment(const canvas_ref& c, double ax, double ay, double bx, double by)
     if (steep) std::swap(ax, ay), std::swap(bx, by);
     if (ax > bx) std::swap(ax, bx), std::swap(ay, by);
     double major_end = steep ? c.t.height : c.t.width, minor_end = steep ? c.t.width : c.t.height;
-    double from = std::fmax(ceil_of(ax - 0.5), 0.0), to = std::fmin(ceil_of(bx - 0.5), major_end);
+    double from = std::max(ceil_of(ax - 0.5), 0.0), to = std::min(ceil_of(bx - 0.5), major_end);  // finite: no NaN rules
     if (!(to > from)) return;
     double slope = (by - ay) / (bx - ax);
     double first = ay + (from + 0.5 - ax) * slope - 0.5;
@@ -105,7 +105,7 @@ void segment(const canvas_ref& c, double ax, double ay, double bx, double by)
     std::int64_t m = floor_int(first * one);
     auto dm = static_cast<std::int64_t>(slope * one + (slope < 0 ? -0.5 : 0.5));
     int i0 = static_cast<int>(from), i1 = static_cast<int>(to);
-    bool inside = std::fmin(first, last) >= 1 && std::fmax(first, last) + 2 < minor_end;
+    bool inside = std::min(first, last) >= 1 && std::max(first, last) + 2 < minor_end;
     if (steep) inside ? steps<true, false>(c, i0, i1, m, dm) : steps<true, true>(c, i0, i1, m, dm);
     else inside ? steps<false, false>(c, i0, i1, m, dm) : steps<false, true>(c, i0, i1, m, dm);
 }
