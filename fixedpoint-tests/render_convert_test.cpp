@@ -223,6 +223,16 @@ TEST(RenderConvert, SixteenBitLevelsMatchTheFormulaForEveryValue)
             // Rotated twice by 180 degrees through the other path must agree too.
             std::vector<std::uint8_t> turned(out.size());
             render::convert(c.view(), f, turned.data(), static_cast<std::size_t>(w * 2), dither, rotation::r180);
+            // Windows 8 pixels wide (on x % 4 == 0, keeping the Bayer phase) take the narrowest
+            // vector loop, which wide rows leave to their last few pixels: the same bytes.
+            for (int x0 = 0; x0 + 8 <= w; x0 += 8) {
+                const render::image_view window{c.row(0) + x0, 8, h, c.view().stride};
+                std::vector<std::uint8_t> narrow(16 * h);
+                render::convert(window, f, narrow.data(), 16, dither);
+                for (int y = 0; y < h; ++y)
+                    ASSERT_EQ(std::memcmp(narrow.data() + 16 * y, out.data() + static_cast<std::size_t>(w * 2 * y + 2 * x0), 16), 0)
+                        << render::format_name(f) << " dither " << dither << " window at " << x0 << "," << y;
+            }
             for (int y = 0; y < h; ++y) {
                 for (int x = 0; x < w; ++x) {
                     const std::uint32_t px = c.row(y)[x];

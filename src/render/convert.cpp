@@ -1,6 +1,7 @@
 // Output conversion: working format to XRGB8888/XBGR8888/RGB565/BGR565,
 // any destination stride, ordered dithering for 16 bpp, four rotations.
 #include "render/convert.h"
+#include "render/convert_565.h"
 #include "render/fill.h"
 
 #include <algorithm>
@@ -92,47 +93,6 @@ void row_565(const std::uint32_t* s, std::ptrdiff_t along, int width, std::uint8
     }
 }
 
-// The unrotated 16-bit row, written so the compiler vectorises it: the
-// same quantisation as the tables, with the threshold of each pixel read
-// from a row of the Bayer pattern and x / 255 computed without division.
-constexpr int chunk = 512;
-
-// All intermediate values are below 2^16, so 16-bit lanes suffice (eight
-// pixels per 128-bit vector on x86 and on the Pi's NEON).
-// floor(x / 255) = ((x + 1) * 257) >> 16 exactly for every x < 65535 (checked
-// for all of them in the tests): the +1 is folded into the threshold row,
-// leaving one multiply-low, one add and one multiply-high per channel.
-inline std::uint16_t level(std::uint32_t channel, std::uint16_t max, std::uint16_t threshold_plus_one)
-{
-    const auto v = static_cast<std::uint16_t>(channel & 0xff);
-    const auto x = static_cast<std::uint16_t>(v * max + threshold_plus_one);
-    return static_cast<std::uint16_t>((std::uint32_t{x} * 257u) >> 16);
-}
-
-// `threshold` holds each pixel's threshold plus one. With `clear` each
-// source pixel is set to rgb in the same loop that reads it.
-template <bool red_high, bool clear>
-void row_565_straight(std::uint32_t* s, int width, std::uint8_t* d, const std::uint16_t* threshold, std::uint32_t rgb)
-{
-    std::uint16_t out[chunk];
-    for (int x0 = 0; x0 < width; x0 += chunk) {
-        const int n = std::min(chunk, width - x0);
-        std::uint32_t* in = s + x0;
-        for (int i = 0; i < n; ++i) {
-            // The pixel's two 16-bit halves (one deinterleave for all three
-            // channels): 0x00RR and 0xGGBB.
-            const std::uint32_t c = in[i];
-            if constexpr (clear)
-                in[i] = rgb;
-            const auto high = static_cast<std::uint16_t>(c >> 16), low = static_cast<std::uint16_t>(c);
-            const std::uint16_t t = threshold[i];
-            const std::uint16_t r = level(high, 31, t), g = level(low >> 8, 63, t), b = level(low, 31, t);
-            out[i] = static_cast<std::uint16_t>(red_high ? (r << 11 | g << 5 | b) : (b << 11 | g << 5 | r));
-        }
-        std::memcpy(d + 2 * x0, out, static_cast<std::size_t>(n) * 2);
-    }
-}
-
 // A copy and a clear in one loop of 16-byte loads and stores: one pass at
 // the speed of a memcpy of the row (a memcpy and then a fill of the row take
 // nearly twice as long).
@@ -178,12 +138,12 @@ void convert_rows(const image_view& src, pixel_format format, void* dst, std::si
     const int height = quarter ? src.width : src.height;
     const walk w = make_walk(src, rot);
     auto* out = static_cast<std::uint8_t*>(dst);
-    // Per-pixel thresholds (plus one, see level) of the four Bayer rows, and
+    // Thresholds (plus one, see convert_565.cpp) of the four Bayer rows, and
     // the rounding one.
-    std::uint16_t thresholds[5][chunk];
-    for (int i = 0; i < chunk; ++i) {
+    std::uint16_t thresholds[5][4];
+    for (int i = 0; i < 4; ++i) {
         for (int k = 0; k < 4; ++k)
-            thresholds[k][i] = static_cast<std::uint16_t>(16 * bayer4[k][i & 3] + 8 + 1);
+            thresholds[k][i] = static_cast<std::uint16_t>(16 * bayer4[k][i] + 8 + 1);
         thresholds[4][i] = 127 + 1;
     }
     for (int y = 0; y < height; ++y) {
@@ -205,14 +165,8 @@ void convert_rows(const image_view& src, pixel_format format, void* dst, std::si
         }
         case pixel_format::rgb565:
         case pixel_format::bgr565:
-            if (w.along == 1 && format == pixel_format::rgb565 && clear)
-                row_565_straight<true, true>(s, width, d, threshold, *clear);
-            else if (w.along == 1 && format == pixel_format::rgb565)
-                row_565_straight<true, false>(s, width, d, threshold, 0);
-            else if (w.along == 1 && clear)
-                row_565_straight<false, true>(s, width, d, threshold, *clear);
-            else if (w.along == 1)
-                row_565_straight<false, false>(s, width, d, threshold, 0);
+            if (w.along == 1)
+                detail::row_565(s, width, d, threshold, format == pixel_format::rgb565, clear);
             else
                 row_565(s, w.along, width, d, format == pixel_format::rgb565, dither ? bayer4[y & 3] : nullptr);
             break;
