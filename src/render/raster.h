@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "render/memory.h"
@@ -107,8 +108,12 @@ private:
     void sweep_sorted(fill_rule rule, Sink& sink);
     template <fill_rule rule, class Sink>
     void sweep_dense_rows(Sink& sink);
+    // The dense rows to a row sink (sweep_spans's kind); sweep hands them
+    // to its run sink through runs_of_rows.
     template <class Sink>
     void sweep_dense(fill_rule rule, Sink& sink);
+    template <class RunSink>
+    struct runs_of_rows;
     static std::int32_t coverage(std::int64_t v, fill_rule rule);
 
     int width_ = 0;
@@ -157,12 +162,31 @@ void rasterizer::sweep(fill_rule rule, Sink&& sink)
     if (edges_.empty())
         return;
     if (build_dense()) {
-        sweep_dense(rule, sink);
+        runs_of_rows<std::remove_reference_t<Sink>> rows{sink};
+        sweep_dense(rule, rows);
         return;
     }
     build_sorted_cells();
     sweep_sorted(rule, sink);
 }
+
+// Single pixels of zero coverage are dropped; runs are passed on.
+template <class RunSink>
+struct rasterizer::runs_of_rows {
+    RunSink& sink;
+
+    struct line {
+        RunSink& sink;
+        int y;
+        void pixel(int x, std::int32_t coverage) const
+        {
+            if (coverage)
+                sink(y, x, 1, coverage);
+        }
+        void run(int x, int length, std::int32_t coverage) const { sink(y, x, length, coverage); }
+    };
+    line row(int y) const { return {sink, y}; }
+};
 
 template <class Sink>
 void rasterizer::sweep_spans(fill_rule rule, Sink&& sink)
@@ -170,15 +194,21 @@ void rasterizer::sweep_spans(fill_rule rule, Sink&& sink)
     if (edges_.empty())
         return;
     if (build_dense()) {
-        if (rule == fill_rule::nonzero)
-            sweep_dense_rows<fill_rule::nonzero>(sink);
-        else
-            sweep_dense_rows<fill_rule::even_odd>(sink);
+        sweep_dense(rule, sink);
         return;
     }
     build_sorted_cells();
     auto runs = [&sink](int y, int x, int length, std::int32_t cov) { sink.row(y).run(x, length, cov); };
     sweep_sorted(rule, runs);
+}
+
+template <class Sink>
+void rasterizer::sweep_dense(fill_rule rule, Sink& sink)
+{
+    if (rule == fill_rule::nonzero)
+        sweep_dense_rows<fill_rule::nonzero>(sink);
+    else
+        sweep_dense_rows<fill_rule::even_odd>(sink);
 }
 
 // A row's prefix sums: a slot followed by zero slots starts a run of one
@@ -216,37 +246,6 @@ void rasterizer::sweep_dense_rows(Sink& sink)
         const std::int32_t tail = coverage(v, rule);
         if (tail && px < width_)
             line.run(px, width_ - px, tail);
-    }
-}
-
-// Runs of equal prefix sum: a run goes on while the next slot adds nothing;
-// the last run of a row reaches the right border (the slots past it are 0).
-template <class Sink>
-void rasterizer::sweep_dense(fill_rule rule, Sink& sink)
-{
-    for (int y = min_row_; y <= max_row_; ++y) {
-        const auto r = static_cast<std::size_t>(y - min_row_);
-        const int first = row_first_[r], last = row_last_[r];
-        if (first > last)
-            continue;
-        row_first_[r] = INT32_MAX;
-        row_last_[r] = -1;
-        std::int64_t* slots = dense_.data() + r * static_cast<std::size_t>(dense_stride_);
-        std::int64_t v = 0;
-        int x = first;
-        while (x <= last) {
-            v += slots[x];
-            slots[x] = 0;
-            int next = x + 1;
-            while (next <= last && slots[next] == 0)
-                ++next;
-            const int px = dense_col_ + x;
-            const int length = next > last ? width_ - px : next - x;
-            const std::int32_t cov = coverage(v, rule);
-            if (cov && length > 0)
-                sink(y, px, length, cov);
-            x = next;
-        }
     }
 }
 

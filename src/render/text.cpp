@@ -1,6 +1,7 @@
-// Bitmap text: each glyph row is its byte mask (font.h), widened for integer
-// scales, drawn by painter::fill_mask on every row it covers, clipped to the
-// canvas.
+// Bitmap text: at scale 1 the rows of consecutive glyphs are joined into
+// rows of bits (painter::fill_bits); at larger scales each glyph row is its
+// byte mask, widened, drawn by painter::fill_mask on every row it covers;
+// clipped to the canvas.
 #include <algorithm>
 #include <cstdint>
 
@@ -81,8 +82,75 @@ void draw_glyph(painter& p, const font& f, int glyph, int x, int y, colour c, in
     }
 }
 
-}  // namespace
+// Glyphs at scale 1 lying wholly within the canvas's columns, side by side
+// from x: each font row of all of them is one row of bits (up to 64 pixels
+// per painter::fill_bits call) instead of a call per glyph and row. Glyphs
+// never overlap (the advance is the width), so the pixels are those of
+// draw_glyph one glyph after another.
+class glyph_run {
+public:
+    glyph_run(painter& p, const font& f, colour c) : p_(p), f_(f), c_(c) {}
 
+    bool empty() const { return count_ == 0; }
+    bool full() const { return count_ == max_glyphs; }
+    void start(int x, int y)
+    {
+        x_ = x;
+        y_ = y;
+    }
+    void add(int glyph) { glyphs_[count_++] = f_.glyph(glyph); }
+
+    void draw()
+    {
+        const int w = f_.width(), stride = f_.row_bytes(), height = p_.target().height;
+        const std::uint64_t keep = ~std::uint64_t{0} << (64 - w);
+        const int top = std::max(0, -y_), bottom = std::min(f_.height(), height - y_);
+        for (int row = top; row < bottom; ++row) {
+            std::uint64_t bits = 0;
+            int x = x_, length = 0;
+            for (int i = 0; i < count_; ++i) {
+                if (length + w > 64) {
+                    flush(x, row, bits, length);
+                    x += length;
+                    bits = 0;
+                    length = 0;
+                }
+                bits |= (bits_of(glyphs_[i] + row * stride, stride) & keep) >> length;
+                length += w;
+            }
+            flush(x, row, bits, length);
+        }
+        count_ = 0;
+    }
+
+private:
+    static constexpr int max_glyphs = 64;
+
+    // row_bits, with the usual widths (up to 16 pixels) unrolled.
+    static std::uint64_t bits_of(const std::uint8_t* row, int bytes)
+    {
+        if (bytes == 1)
+            return std::uint64_t{row[0]} << 56;
+        if (bytes == 2)
+            return std::uint64_t{row[0]} << 56 | std::uint64_t{row[1]} << 48;
+        return row_bits(row, bytes);
+    }
+
+    void flush(int x, int row, std::uint64_t bits, int length)
+    {
+        if (bits)
+            p_.fill_bits(x, y_ + row, bits, length, c_);
+    }
+
+    painter& p_;
+    const font& f_;
+    colour c_;
+    int x_ = 0, y_ = 0;
+    int count_ = 0;
+    const std::uint8_t* glyphs_[max_glyphs];
+};
+
+}  // namespace
 
 int draw_text(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale)
 {
@@ -90,18 +158,34 @@ int draw_text(painter& p, const font& f, int x, int y, std::string_view text, co
     const int advance = f.width() * scale, line_height = f.height() * scale;
     const image_view& t = p.target();
     int pen = x, widest = 0;
+    glyph_run run(p, f, c);
     for (std::size_t i = 0; i < text.size();) {
         const char32_t ch = decode(text, i);
         if (ch == '\n') {
+            run.draw();
             widest = std::max(widest, pen - x);
             pen = x;
             y += line_height;
             continue;
         }
-        if (c.alpha && pen < t.width && pen + advance > 0 && y < t.height && y + line_height > 0)
-            draw_glyph(p, f, f.glyph_index(ch), pen, y, c, scale);
+        if (c.alpha && pen < t.width && pen + advance > 0 && y < t.height && y + line_height > 0) {
+            const int glyph = f.glyph_index(ch);
+            if (scale == 1 && pen >= 0 && pen + advance <= t.width) {
+                if (run.empty())
+                    run.start(pen, y);
+                run.add(glyph);
+                if (run.full())
+                    run.draw();
+            } else {
+                run.draw();
+                draw_glyph(p, f, glyph, pen, y, c, scale);
+            }
+        } else {
+            run.draw();
+        }
         pen += advance;
     }
+    run.draw();
     return std::max(widest, pen - x);
 }
 
