@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "../platform/font_file.h"
@@ -193,6 +194,42 @@ TEST(RenderFont, TextIsDrawnBitForBitAtIntegerScales)
             }
         }
     }
+}
+
+// A line of glyphs is drawn as joined rows of bits (up to six glyphs per
+// 64-bit row): every set bit of every glyph, clipped on all four sides, is
+// the colour and nothing else is touched; translucent, it is the same as
+// drawing the glyphs one call each.
+TEST(RenderFont, LinesOfGlyphsMatchTheirGlyphsBitForBit)
+{
+    const render::font& f = render::builtin_font();
+    const std::string text = "Relative Hell, proper time 12:34 ok";
+    const int ox = -7, oy = -5, w = 250, h = 12;  // cut left, top, bottom and right
+    render::canvas c(w, h);
+    render::painter p(c.view());
+    p.clear(0x000000);
+    render::draw_text(p, f, ox, oy, text, {0x40e0ff, 255}, 1);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const int gx = x - ox, gy = y - oy, k = gx / f.width(), bx = gx % f.width();
+            bool on = false;
+            if (k < static_cast<int>(text.size())) {
+                const std::uint8_t* g = f.glyph(f.glyph_index(static_cast<unsigned char>(text[static_cast<std::size_t>(k)])));
+                on = g[gy * f.row_bytes() + bx / 8] & (0x80 >> (bx % 8));
+            }
+            ASSERT_EQ(c.row(y)[x], on ? 0x40e0ffu : 0u) << "at " << x << "," << y;
+        }
+    }
+    render::canvas one_by_one(w, h);
+    render::painter q(one_by_one.view());
+    p.clear(0x203040);
+    q.clear(0x203040);
+    render::draw_text(p, f, ox, oy, text, {0xffcc00, 150}, 1);
+    for (std::size_t k = 0; k < text.size(); ++k)
+        render::draw_text(q, f, ox + static_cast<int>(k) * f.width(), oy, text.substr(k, 1), {0xffcc00, 150}, 1);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            ASSERT_EQ(c.row(y)[x], one_by_one.row(y)[x]) << "at " << x << "," << y;
 }
 
 TEST(RenderFont, TextExtentCountsCodePointsAndLines)
