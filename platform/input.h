@@ -13,6 +13,7 @@ namespace platform {
 
 struct input_options {
     std::string config_dir;  // holds relhell.conf (after /etc/relhell.conf) and gamecontrollerdb.txt; empty: $XDG_CONFIG_HOME/relhell or ~/.config/relhell
+    std::string config_file; // `--config FILE`: read instead of config_dir's relhell.conf, as the settings do
     bool use_hid = true;     // false: no hidapi/libusb at all
     bool hid_only = false;   // `--input hid`: pads through hidapi even where evdev sees them
 };

@@ -30,6 +30,13 @@ std::string config_dir(const input_options& o)
     return ".";
 }
 
+// The user's file: `--config FILE` when given (the settings read the same
+// one, shell/startup.h), else relhell.conf in the configuration directory.
+std::string user_file(const input_options& o)
+{
+    return o.config_file.empty() ? config_dir(o) + "/relhell.conf" : o.config_file;
+}
+
 // 0: absent, 1: read, -1: present but unreadable.
 int read_file(const std::string& path, std::string& text)
 {
@@ -52,7 +59,7 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
     std::vector<std::string> errors;
     // The shell's configuration file(s), whose [input] [keys] [pad] [gpio]
     // sections are ours: the system's first, then the user's over it.
-    for (const std::string& ini : {std::string("/etc/relhell.conf"), dir + "/relhell.conf"}) {
+    for (const std::string& ini : {std::string("/etc/relhell.conf"), user_file(o)}) {
         int got = read_file(ini, text);
         if (got < 0) {
             std::fprintf(log, "input: %s: cannot read\n", ini.c_str());
@@ -141,9 +148,9 @@ int list_inputs(std::FILE* out, const input_options& options)
 {
     input_context c;
     load(c, options, stderr);
-    std::fprintf(out, "configuration: /etc/relhell.conf, %s/relhell.conf, GameControllerDB: %zu mappings (built-in, %s/gamecontrollerdb.txt, "
+    std::fprintf(out, "configuration: /etc/relhell.conf, %s, GameControllerDB: %zu mappings (built-in, %s/gamecontrollerdb.txt, "
                       "SDL_GAMECONTROLLERCONFIG)\n",
-                 config_dir(options).c_str(), c.db.size(), config_dir(options).c_str());
+                 user_file(options).c_str(), c.db.size(), config_dir(options).c_str());
     evdev_list(out, c);
     hid_list(out, c);
     usb_list(out, c);

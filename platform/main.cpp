@@ -282,7 +282,9 @@ int main(int argc, char** argv)
     o.dump_every = std::max(1, o.dump_every);
     if (o.help) return std::fputs(program_usage(), stdout), std::fputs(platform::usage_text(), stdout), 0;
     if (o.version) return std::printf("%s %s\n", rh::program_name, rh::version), 0;
-    if (p.list_inputs) return platform::list_inputs(stdout, {});
+    platform::input_options inputs;
+    inputs.config_file = so.config_file;  // the input mapping reads the same file as the settings
+    if (p.list_inputs) return platform::list_inputs(stdout, inputs);
 
     shell::settings settings;
     shell::define_game_settings(settings);
@@ -313,13 +315,13 @@ int main(int argc, char** argv)
     bool on_screen = out.kind == platform::output_kind::term;
     if (!on_screen) std::fprintf(stderr, "relhell: %s\n", banner.c_str());
     int status = 0;
+    // The null and dump sinks run in lockstep without input: such a run opens
+    // no input device (no evdev, hotplug watch, hidraw, USB or GPIO).
+    bool devices = !platform::is_headless(out.kind);
+    if (devices) platform::input_open(inputs, stderr);
     if (p.demo) {
-        bool devices = !platform::is_headless(out.kind);  // reproducible frames read no device
-        if (devices) platform::input_open({}, stderr);
         run_demo(o, out);
-        if (devices) platform::input_close();
     } else {
-        platform::input_open({}, stderr);
         app::app_options ao;
         ao.kiosk = so.kiosk;
         ao.seed = so.seed;
@@ -331,7 +333,7 @@ int main(int argc, char** argv)
         shell::game_factory games = app::built_in_games();
         if (std::string e; !platform::with_ds_texture(games, e)) {
             out.sink.reset();
-            platform::input_close();
+            if (devices) platform::input_close();
             return std::fprintf(stderr, "relhell: %s\n", e.c_str()), 2;
         }
         app::application a(settings, host::system_files(), std::move(games), ao);
@@ -339,14 +341,14 @@ int main(int argc, char** argv)
         if (replay) {
             if (std::string e = a.watch(*replay, so.replay_file); !e.empty()) {
                 out.sink.reset();
-                platform::input_close();
+                if (devices) platform::input_close();
                 return std::fprintf(stderr, "relhell: %s\n", e.c_str()), 2;
             }
         }
         status = run_game(o, out, a, static_cast<int>(settings.integer("game.tick_rate")), trace);
-        platform::input_close();
         print_messages(a);
     }
+    if (devices) platform::input_close();
     out.sink.reset();
     if (trace) std::fclose(trace);
     if (on_screen) std::fprintf(stderr, "relhell: %s\n", banner.c_str());

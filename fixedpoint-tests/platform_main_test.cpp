@@ -1,0 +1,85 @@
+// build/relhell's platform glue as a user runs it: the input mapping comes
+// from the same configuration file as the settings (--config FILE too), and
+// a run on a sink that shows nothing (null, png, raw) opens no input device.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+std::string relhell()
+{
+    char self[PATH_MAX] = {};
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    std::string path(self, n > 0 ? static_cast<std::size_t>(n) : 0);
+    return path.substr(0, path.rfind('/') + 1) + "relhell";
+}
+
+struct result {
+    int status = -1;
+    std::string out;
+};
+
+result run(const std::string& args)
+{
+    result r;
+    std::string command = "XDG_CONFIG_HOME=/nonexistent XDG_DATA_HOME=/tmp/relhell-platform-test-data " + relhell() +
+                          " " + args + " </dev/null 2>&1";
+    FILE* p = popen(command.c_str(), "r");
+    if (p == nullptr) return r;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+    int raw = pclose(p);
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return r;
+}
+
+// A configuration file with a binding and a bad line in the input's own
+// sections: the binding shows in --list-inputs, the bad line is reported by
+// whoever reads the input mapping.
+std::string write_config(const char* name)
+{
+    std::string path = "/tmp/relhell-platform-" + std::to_string(getpid()) + name;
+    std::ofstream(path) << "[ads]\naccel = 4\n[keys]\nfire = x\nview = nosuchkey\n";
+    return path;
+}
+
+}  // namespace
+
+TEST(PlatformMain, ListInputsReadsTheBindingsOfConfigFile)
+{
+    std::string conf = write_config("-list.conf");
+    result r = run("--list-inputs --config " + conf);
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("configuration: /etc/relhell.conf, " + conf), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" x=fire"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(conf + ":5:"), std::string::npos) << r.out;  // the bad key name, with file and line
+    std::remove(conf.c_str());
+}
+
+TEST(PlatformMain, NullAndDumpRunsOpenNoInputDevice)
+{
+    std::string conf = write_config("-null.conf");
+    char dir[] = "/tmp/relhell-platform-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    std::string d(dir);
+    for (const std::string& sink : {std::string("--output null"), "--output png --dump-dir " + d, "--output raw --dump-dir " + d}) {
+        for (const char* mode : {"", " --demo"}) {
+            result r = run(sink + mode + " --frames 2 --size 32x24 --config " + conf);
+            EXPECT_EQ(r.status, 0) << sink << mode << ": " << r.out;
+            // The input layer would report the bad [keys] line and every source
+            // it opens or fails to open (evdev, hid, usb, gpio).
+            for (const char* source : {"input:", "evdev:", "hid", "usb", "gpio"})
+                EXPECT_EQ(r.out.find(source), std::string::npos) << sink << mode << ": " << r.out;
+        }
+    }
+    std::system(("rm -rf '" + std::string(dir) + "'").c_str());
+    std::remove(conf.c_str());
+}
