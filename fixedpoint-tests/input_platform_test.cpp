@@ -69,6 +69,45 @@ TEST(InputPlatform, EvdevDrainReadsARecordedStreamFromAPipe)
     EXPECT_EQ(d.joystick().axes[0], 32767);
 }
 
+// A pad's press and release that both arrive between two ticks (two SYN
+// frames) still give the action for one tick, as a keyboard tap does: the
+// cross button (fire) and a d-pad tap (thrust_up), then nothing.
+TEST(InputPlatform, EvdevPadTapWithinOneTickIsSeenForOneTick)
+{
+    input::evdev_caps caps;
+    for (int k = 0x130; k <= 0x13e; ++k) caps.keys[k] = true;
+    for (int a : {0, 1, 0x10, 0x11}) {
+        caps.abs[a] = true;
+        caps.ranges[a] = a >= 0x10 ? input::axis_range{-1, 1, 0, 0} : input::axis_range{0, 255, 0, 0};
+    }
+    input::evdev_decoder d(caps);
+    input::joystick_numbering numbering(caps);
+    input::pad_mapping mapping = input::mapping_from_kernel_codes(numbering.button_of_key, input::ev::key_count,
+                                                                  numbering.axis_of_abs, input::ev::abs_count, numbering.hats);
+    input::hub hub(input::default_config().map);
+    hub.pad_added(7, "stand-in pad");
+    const std::vector<iv::event> taps = {
+        {2, 0, 3, 0x00, 128}, {2, 0, 3, 0x01, 128}, {2, 0, 0, 0, 0},
+        {2, 1000, 1, 0x130, 1}, {2, 1000, 0, 0, 0}, {2, 3000, 1, 0x130, 0}, {2, 3000, 0, 0, 0},
+        {2, 4000, 3, 0x11, -1}, {2, 4000, 0, 0, 0}, {2, 6000, 3, 0x11, 0}, {2, 6000, 0, 0, 0},
+    };
+    iv::bytes stream = iv::encode_events(taps, host_record);
+    int fds[2];
+    ASSERT_EQ(pipe(fds), 0);
+    ASSERT_EQ(write(fds[1], stream.data(), stream.size()), static_cast<ssize_t>(stream.size()));
+    close(fds[1]);
+    std::vector<std::uint8_t> pending;
+    EXPECT_FALSE(platform::evdev_read_pad(fds[0], d, pending, mapping, 7, hub, nullptr));  // the pipe ended
+    close(fds[0]);
+    EXPECT_FALSE(d.joystick().button(0));  // released again before the tick
+    input::tick_command tick = hub.take().player[0];
+    EXPECT_TRUE(tick.held(input::action::fire));
+    EXPECT_TRUE(tick.held(input::action::thrust_up));
+    input::tick_command next = hub.take().player[0];
+    EXPECT_FALSE(next.held(input::action::fire));
+    EXPECT_FALSE(next.held(input::action::thrust_up));
+}
+
 TEST(InputPlatform, HidrawDescriptorComesFromSysfs)
 {
     std::filesystem::path root = temp_dir("-sysfs");

@@ -186,6 +186,12 @@ void hotplug(input_context& c)
 
 bool evdev_drain(int fd, input::evdev_decoder& d, std::vector<std::uint8_t>& pending, std::FILE* log)
 {
+    return evdev_drain(fd, d, pending, log, {});
+}
+
+bool evdev_drain(int fd, input::evdev_decoder& d, std::vector<std::uint8_t>& pending, std::FILE* log,
+                 const std::function<void()>& on_frame)
+{
     std::uint8_t buffer[64 * sizeof(input_event)];
     std::vector<input::raw_event> events;
     std::string error;
@@ -197,10 +203,24 @@ bool evdev_drain(int fd, input::evdev_decoder& d, std::vector<std::uint8_t>& pen
         events.clear();
         std::size_t used = input::decode_events(pending, host_layout, events);
         pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(used));
-        for (const input::raw_event& e : events)
+        for (const input::raw_event& e : events) {
+            std::uint64_t frames = d.frames();
             if (!d.feed(e, error) && log) std::fprintf(log, "%s\n", error.c_str());
+            if (on_frame && d.frames() != frames) on_frame();
+        }
         if (d.needs_resync()) return true;  // the caller reads the device's state
     }
+}
+
+bool evdev_read_pad(int fd, input::evdev_decoder& d, std::vector<std::uint8_t>& pending, const input::pad_mapping& m,
+                    std::uint32_t pad_id, input::hub& hub, std::FILE* log)
+{
+    // The hub marks a button pressed when one state has it and the one before
+    // did not, so every frame's state goes in, not only the last one's.
+    auto report = [&] { hub.pad_state(pad_id, input::apply_mapping(m, d.joystick())); };
+    bool alive = evdev_drain(fd, d, pending, log, report);
+    report();
+    return alive;
 }
 
 bool evdev_open(input_context& c)
@@ -221,14 +241,18 @@ void evdev_poll(input_context& c)
     std::uint32_t held = 0, pressed = 0;
     for (std::size_t i = 0; i < nodes.size();) {
         node& n = *nodes[i];
-        if (!evdev_drain(n.fd, *n.decoder, n.pending, c.log)) {
+        bool pad = n.kind == input::device_class::gamepad;
+        bool alive = pad ? evdev_read_pad(n.fd, *n.decoder, n.pending, n.mapping, n.pad_id, *c.hub, c.log)
+                         : evdev_drain(n.fd, *n.decoder, n.pending, c.log);
+        if (!alive) {
             remove_node(c, i);
             continue;
         }
-        if (n.decoder->needs_resync()) resync(n);
-        if (n.kind == input::device_class::gamepad) {
-            c.hub->pad_state(n.pad_id, input::apply_mapping(n.mapping, n.decoder->joystick()));
-        } else {
+        if (n.decoder->needs_resync()) {
+            resync(n);
+            if (pad) c.hub->pad_state(n.pad_id, input::apply_mapping(n.mapping, n.decoder->joystick()));
+        }
+        if (!pad) {
             held |= input::actions_from_keys(n.decoder->keys(), c.config.map);
             pressed |= input::actions_from_keys(n.decoder->take_pressed(), c.config.map);
         }

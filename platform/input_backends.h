@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <set>
 #include <span>
 #include <string>
@@ -53,6 +54,18 @@ void evdev_list(std::FILE* out, input_context& c);
 // returns false when the device is gone. Shared with the tests, which feed
 // it a pipe carrying a recorded stream.
 bool evdev_drain(int fd, input::evdev_decoder& d, std::vector<std::uint8_t>& pending, std::FILE* log);
+// The same, calling on_frame() after every complete frame (SYN_REPORT), so a
+// reader can see each state the device went through, not only the last.
+bool evdev_drain(int fd, input::evdev_decoder& d, std::vector<std::uint8_t>& pending, std::FILE* log,
+                 const std::function<void()>& on_frame);
+
+// A gamepad node's events since the last tick into the hub (pad_id's state,
+// mapped by `m`), frame by frame, so that a press and its release between two
+// ticks still count as a press (the hub latches it for one tick); returns
+// false when the device is gone. Shared with the
+// tests, which feed it a pipe.
+bool evdev_read_pad(int fd, input::evdev_decoder& d, std::vector<std::uint8_t>& pending, const input::pad_mapping& m,
+                    std::uint32_t pad_id, input::hub& hub, std::FILE* log);
 
 bool hid_open(input_context& c);
 void hid_poll(input_context& c, std::int64_t now_ns);
