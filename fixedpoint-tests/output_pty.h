@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <mutex>
@@ -48,6 +49,10 @@ public:
         reader = std::thread([this] {
             char buf[4096];
             while (running) {
+                if (held) {
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                    continue;
+                }
                 pollfd p{master, POLLIN, 0};
                 if (poll(&p, 1, 10) <= 0)
                     continue;
@@ -65,29 +70,55 @@ public:
         if (reader.joinable())
             reader.join();
     }
-    // Everything read so far, once nothing more arrived for 20 ms.
+    // Everything written on the terminal side before this call. A marker is
+    // written after it on the same side, and everything before the marker is
+    // returned: no quiet period is guessed, so a reader held up on a loaded
+    // machine only makes this wait longer (at most 60 s, for a broken test).
     std::string take()
     {
-        std::size_t seen = static_cast<std::size_t>(-1);
-        for (int i = 0; i < 500; ++i) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            std::lock_guard<std::mutex> lock(mutex);
-            if (data.size() == seen)
-                break;
-            seen = data.size();
+        static constexpr char marker[] = "\x1b]relhell-test-mark\x07";
+        std::string out;
+        if (!running || !write_all(slave, marker, sizeof marker - 1))
+            return out;
+        for (int i = 0; i < 60000; ++i) {
+            {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (std::size_t at = data.find(marker); at != std::string::npos) {
+                    out = data.substr(0, at);
+                    data.erase(0, at + sizeof marker - 1);
+                    return out;
+                }
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
         std::lock_guard<std::mutex> lock(mutex);
-        std::string out;
         out.swap(data);
         return out;
     }
+    // While held, the reader reads nothing (a stand-in for a starved thread).
+    void hold_reader(bool on) { held = on; }
 
     bool ok = false;
     int master = -1;
     int slave = -1;
 
 private:
+    static bool write_all(int fd, const char* p, std::size_t n)
+    {
+        while (n > 0) {
+            ssize_t w = write(fd, p, n);
+            if (w < 0 && errno == EINTR)
+                continue;
+            if (w <= 0)
+                return false;
+            p += w;
+            n -= static_cast<std::size_t>(w);
+        }
+        return true;
+    }
+
     std::atomic<bool> running{false};
+    std::atomic<bool> held{false};
     std::thread reader;
     std::mutex mutex;
     std::string data;

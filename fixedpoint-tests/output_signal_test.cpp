@@ -87,7 +87,7 @@ outcome run_child(ending how, int sig)
             kill(pid, sig);
     }
     close(ready[0]);
-    for (int i = 0; i < 300 && !r.finished; ++i) {  // 3 s at most
+    for (int i = 0; i < 3000 && !r.finished; ++i) {  // 30 s at most: a loaded machine is slow, not broken
         r.finished = waitpid(pid, &r.status, WNOHANG) == pid;
         if (!r.finished)
             usleep(10000);

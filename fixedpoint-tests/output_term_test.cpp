@@ -87,6 +87,32 @@ TEST(OutputTerm, TruecolorFrameDecodesToItsPixelsThenOnlyChangesAreSent)
     EXPECT_EQ(p.take(), "");
 }
 
+// The bytes of a frame are all taken, however late the reading side gets to
+// them (a test machine under load): the reader is held up while the frame is
+// written and for 100 ms after.
+TEST(OutputTerm, FrameIsTakenWholeWhenTheReaderIsHeldUp)
+{
+    pty_pair p(23, 9);
+    ASSERT_TRUE(p.ok);
+    p.start_reading();
+    auto sink = open_on(p, term::color_mode::truecolor);
+    ASSERT_NE(sink, nullptr);
+    p.take();
+    render::canvas frame = random_frame(23, 18, 11);
+    p.hold_reader(true);
+    std::thread release([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        p.hold_reader(false);
+    });
+    sink->present(frame.view());
+    std::string sent = p.take();
+    release.join();
+    decoded_screen screen(23, 9);
+    screen.feed(sent);
+    expect_shows(screen, frame, same);
+    EXPECT_EQ(screen.glyphs, 23 * 9);
+}
+
 TEST(OutputTerm, Palette256UsesNearestXtermColours)
 {
     pty_pair p(16, 6);
@@ -166,6 +192,19 @@ TEST(OutputTerm, CloseRestoresTermiosAndScreen)
     EXPECT_NE(closed.find("\x1b[?1049l"), std::string::npos);
 }
 
+// Reads `want` keyboard bytes through the sink, waiting for them to cross
+// the pty (10 s at most, for a broken test) instead of guessing a delay.
+std::size_t read_keys(platform::term_sink& sink, const pty_pair& p, std::uint8_t* bytes, std::size_t want)
+{
+    std::size_t got = 0;
+    for (int i = 0; i < 100 && got < want; ++i) {
+        pollfd ready{p.slave, POLLIN, 0};
+        if (poll(&ready, 1, 100) > 0)
+            got += sink.read_keyboard(bytes + got, want - got);
+    }
+    return got;
+}
+
 // The sink hands the raw bytes to the input layer's terminal decoder.
 TEST(OutputTerm, KeysFromThePtyReachTheInputDecoder)
 {
@@ -174,18 +213,16 @@ TEST(OutputTerm, KeysFromThePtyReachTheInputDecoder)
     auto sink = open_on(p, term::color_mode::truecolor);
     ASSERT_NE(sink, nullptr);
     ASSERT_EQ(write(p.master, "\x1b[A ", 4), 4);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
     input::term_decoder d;
     std::uint8_t bytes[64];
-    std::size_t n = sink->read_keyboard(bytes, sizeof bytes);
+    std::size_t n = read_keys(*sink, p, bytes, 4);
     d.feed({bytes, n}, 1'000'000'000);
     auto held = d.held(1'000'000'000);
     EXPECT_TRUE(held[input::ev::key_up]);
     EXPECT_TRUE(held[input::ev::key_space]);
     EXPECT_FALSE(held[input::ev::key_left]);
     ASSERT_EQ(write(p.master, "\x03", 1), 1);  // Ctrl-C is a key in raw mode, not SIGINT
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    n = sink->read_keyboard(bytes, sizeof bytes);
+    n = read_keys(*sink, p, bytes, 1);
     d.feed({bytes, n}, 1'010'000'000);
     EXPECT_TRUE(d.interrupted());
 }
