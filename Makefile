@@ -295,5 +295,6 @@ $(BUILD)/relhell-ads-bench: $(call obj,$(ads_bench_src)) $(platform_lib) $(core_
 bench: bench-shell
 bench-shell: $(BUILD)/shell-bench $(BUILD)/relhell
 	@$(BUILD)/shell-bench --relhell $(BUILD)/relhell
+$(BUILD)/obj/tools/shell-bench/present.o: CPPFLAGS += -Iplatform
 $(BUILD)/shell-bench: $(call obj,$(wildcard tools/shell-bench/*.cpp)) $(platform_lib) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)

@@ -86,6 +86,30 @@ void check_all(bool kiosk_extra, int w, int h)
     EXPECT_GT(g.drawn(), static_cast<long>(w) * h / 400) << "service at " << w << "x" << h;
 }
 
+// Every screen drawn on a canvas the sink left cleared to the frame
+// background (draw(p, true): no clear of its own) is the screen drawn on a
+// canvas holding the last frame.
+TEST(AppDraw, OnACanvasClearedBehindThePresentEveryScreenIsTheSame)
+{
+    for (const screen_case& c : cases()) {
+        app_fixture f;
+        c.reach(f);
+        render::canvas dirty(160, 120), cleared(160, 120);
+        for (int y = 0; y < 120; ++y)
+            for (int x = 0; x < 160; ++x) {
+                dirty.row(y)[x] = static_cast<std::uint32_t>(x * 7919 + y * 104729) & 0xffffff;
+                cleared.row(y)[x] = app::application::frame_background();
+            }
+        render::painter pd(dirty.view()), pc(cleared.view());
+        f.app->draw(pd);
+        f.app->draw(pc, true);
+        long differ = 0;
+        for (int y = 0; y < 120; ++y)
+            for (int x = 0; x < 160; ++x) differ += dirty.row(y)[x] != cleared.row(y)[x];
+        EXPECT_EQ(differ, 0) << c.name;
+    }
+}
+
 TEST(AppDraw, EveryScreenAt320x240) { check_all(true, 320, 240); }
 TEST(AppDraw, EveryScreenAt1920x1080) { check_all(true, 1920, 1080); }
 TEST(AppDraw, EveryScreenInAFortyLineTerminal) { check_all(false, 120, 80); }

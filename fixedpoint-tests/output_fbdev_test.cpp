@@ -181,6 +181,35 @@ TEST_P(OutputFbdevLayout, BytesExactlyRightAndNothingElseTouched)
     expect_screen(file.bytes(), g, c.format, g.yoffset, test_colour);
 }
 
+// present_and_clear: the same bytes on the screen as present(), and the
+// frame left holding the clear colour for the next one.
+TEST_P(OutputFbdevLayout, PresentAndClearShowsTheSameBytesAndClearsTheFrame)
+{
+    const layout_case& c = GetParam();
+    platform::fb_geometry g = geometry(c.bpp, c.r, c.g, c.b);
+    for (int turn = 0; turn < 4; ++turn) {
+        fb_file file(g.smem_len);
+        platform::fb_options o = quiet_options();
+        o.rotate = static_cast<render::rotation>(turn);
+        auto plain = open_on(file, g, o);
+        ASSERT_NE(plain, nullptr);
+        host::video_mode m = plain->mode();
+        render::canvas frame = test_frame(m.width, m.height);
+        plain->present(frame.view());
+        std::vector<unsigned char> expected = file.bytes();
+        plain.reset();
+        fb_file fused_file(g.smem_len);
+        auto fused = open_on(fused_file, g, o);
+        ASSERT_NE(fused, nullptr);
+        fused->present_and_clear(frame.view(), 0x123456);
+        EXPECT_EQ(fused_file.bytes(), expected) << c.name << " rotation " << turn;
+        int left = 0;
+        for (int y = 0; y < m.height; ++y)
+            for (int x = 0; x < m.width; ++x) left += frame.row(y)[x] != 0x123456;
+        EXPECT_EQ(left, 0) << c.name << " rotation " << turn;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(OutputFbdev, OutputFbdevLayout,
                          ::testing::Values(layout_case{"rgb565", 16, {11, 5}, {5, 6}, {0, 5}, render::pixel_format::rgb565},
                                            layout_case{"bgr565", 16, {0, 5}, {5, 6}, {11, 5}, render::pixel_format::bgr565},
@@ -236,6 +265,15 @@ TEST(OutputFbdev, PanThatFailsFallsBackToCopyingIntoTheShownPage)
     expect_screen(mem, g, render::pixel_format::xrgb8888, 0, test_colour);
     sink->present(frame.view());  // later frames copy directly
     mem = file.bytes();
+    std::fill(mem.begin() + g.yres * g.line_length, mem.end(), untouched);
+    expect_screen(mem, g, render::pixel_format::xrgb8888, 0, test_colour);
+    // A fused present when the pan fails shows the frame too (it is cleared
+    // by the conversion into the hidden page, which is then copied).
+    fb_file fused_file(g.smem_len);
+    auto fused = open_on(fused_file, g, quiet_options());
+    ASSERT_NE(fused, nullptr);
+    fused->present_and_clear(frame.view(), 0);
+    mem = fused_file.bytes();
     std::fill(mem.begin() + g.yres * g.line_length, mem.end(), untouched);
     expect_screen(mem, g, render::pixel_format::xrgb8888, 0, test_colour);
 }

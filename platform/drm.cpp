@@ -20,6 +20,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "headless.h"
 #include "host/system.h"
@@ -181,14 +182,28 @@ public:
         return text;
     }
 
-    void present(const render::image_view& frame) override
+    void present(const render::image_view& frame) override { show(frame, std::nullopt); }
+
+    void present_and_clear(const render::image_view& frame, std::uint32_t clear_rgb) override { show(frame, clear_rgb); }
+
+private:
+    // With `clear`, the frame is cleared row by row behind the conversion
+    // (render::convert_and_clear: one pass over the canvas).
+    void show(const render::image_view& frame, std::optional<std::uint32_t> clear)
     {
-        if (frame.width != mode_.width || frame.height != mode_.height || (vt_ != nullptr && !vt_->active()))
+        if (frame.width != mode_.width || frame.height != mode_.height || (vt_ != nullptr && !vt_->active())) {
+            for (int y = 0; clear && y < frame.height; ++y)
+                render::fill_pixels(frame.row(y), frame.width, *clear);
             return;
+        }
         wait_flip();  // the back buffer is free once the last flip happened
         int back = 1 - front_;
-        render::convert(frame, render::pixel_format::xrgb8888, buffers_[back].pixels, buffers_[back].pitch, false,
-                        o_.rotate);
+        if (clear)
+            render::convert_and_clear(frame, render::pixel_format::xrgb8888, buffers_[back].pixels,
+                                      buffers_[back].pitch, false, *clear, o_.rotate);
+        else
+            render::convert(frame, render::pixel_format::xrgb8888, buffers_[back].pixels, buffers_[back].pitch, false,
+                            o_.rotate);
         if (flips_ && drmModePageFlip(fd_, out_.crtc, buffers_[back].fb_id, DRM_MODE_PAGE_FLIP_EVENT, this) == 0) {
             flip_pending_ = true;
         } else {

@@ -17,6 +17,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #include "headless.h"
@@ -162,11 +163,21 @@ public:
                ", vsync " + vsync + " " + period + ", rotation " + std::to_string(90 * static_cast<int>(o_.rotate));
     }
 
-    void present(const render::image_view& frame) override
+    void present(const render::image_view& frame) override { present_frame_and_clear(frame, std::nullopt); }
+
+    void present_and_clear(const render::image_view& frame, std::uint32_t clear_rgb) override
     {
-        if (frame.width != mode_.width || frame.height != mode_.height || (vt_ != nullptr && !vt_->active()))
+        present_frame_and_clear(frame, clear_rgb);
+    }
+
+private:
+    void present_frame_and_clear(const render::image_view& frame, std::optional<std::uint32_t> clear)
+    {
+        if (frame.width != mode_.width || frame.height != mode_.height || (vt_ != nullptr && !vt_->active())) {
+            if (clear) fill_frame(frame, *clear);  // nothing shown, but the next frame starts cleared all the same
             return;
-        present_frame(frame);
+        }
+        present_frame(frame, clear);
         if (!o_.readback_dir.empty() && frames_ % o_.readback_every == 0) {
             std::string error;
             if ((frames_ == 0 && !start_readback(o_.readback_dir, banner(), error)) ||
@@ -177,24 +188,43 @@ public:
         ++frames_;
     }
 
-private:
-    void present_frame(const render::image_view& frame)
+    static void fill_frame(const render::image_view& frame, std::uint32_t rgb)
     {
+        for (int y = 0; y < frame.height; ++y)
+            render::fill_pixels(frame.row(y), frame.width, rgb);
+    }
+
+    // The last copy of the frame, into dst; with `clear`, the frame is
+    // cleared row by row behind the conversion (one pass over the canvas).
+    void convert_into(const render::image_view& frame, unsigned char* dst, std::size_t stride,
+                      std::optional<std::uint32_t> clear) const
+    {
+        if (clear)
+            render::convert_and_clear(frame, format_, dst, stride, o_.dither, *clear, o_.rotate);
+        else
+            render::convert(frame, format_, dst, stride, o_.dither, o_.rotate);
+    }
+
+    void present_frame(const render::image_view& frame, std::optional<std::uint32_t> clear)
+    {
+        std::size_t row_bytes = static_cast<std::size_t>(g_.xres) * bytes_;
         if (flipping_) {
             int hidden_y = shown_y_ >= g_.yres ? 0 : g_.yres;
-            render::convert(frame, format_, at(hidden_y), static_cast<std::size_t>(g_.line_length), o_.dither,
-                            o_.rotate);
+            convert_into(frame, at(hidden_y), static_cast<std::size_t>(g_.line_length), clear);
             wait_for_frame();
             if (pan_to(hidden_y))
                 return;
-            // The driver would not pan: show the picture by copying from now on.
+            // The driver would not pan: show the picture by copying from now on,
+            // starting with this one, already converted in the hidden page.
             std::fprintf(stderr, "relhell: fb: FBIOPAN_DISPLAY on %s failed: %s; copying frames instead\n",
                          o_.device.c_str(), std::strerror(errno));
             flipping_ = false;
-            back_.resize(static_cast<std::size_t>(g_.xres) * bytes_ * static_cast<std::size_t>(g_.yres));
+            back_.resize(row_bytes * static_cast<std::size_t>(g_.yres));
+            for (int y = 0; y < g_.yres; ++y)
+                std::memcpy(at(shown_y_ + y), at(hidden_y + y), row_bytes);
+            return;
         }
-        std::size_t row_bytes = static_cast<std::size_t>(g_.xres) * bytes_;
-        render::convert(frame, format_, back_.data(), row_bytes, o_.dither, o_.rotate);
+        convert_into(frame, back_.data(), row_bytes, clear);
         wait_for_frame();
         for (int y = 0; y < g_.yres; ++y)
             std::memcpy(at(shown_y_ + y), back_.data() + static_cast<std::size_t>(y) * row_bytes, row_bytes);

@@ -166,13 +166,16 @@ int run_game(const platform::options& o, platform::opened_output& out, app::appl
              std::FILE* trace)
 {
     render::canvas canvas;
+    bool cleared = false;  // the canvas holds the frame background (cleared behind the last present)
     auto draw = [&] {
         if (!out.sink->visible()) return;
         host::video_mode mode = out.sink->mode();
-        if (canvas.width() != mode.width || canvas.height() != mode.height) canvas = render::canvas(mode.width, mode.height);
+        if (canvas.width() != mode.width || canvas.height() != mode.height)
+            canvas = render::canvas(mode.width, mode.height), cleared = false;
         render::painter p(canvas.view());
-        a.draw(p);
-        out.sink->present(canvas.view());
+        a.draw(p, cleared);
+        out.sink->present_and_clear(canvas.view(), app::application::frame_background());
+        cleared = true;
     };
     if (platform::is_headless(out.kind)) {
         long long frames = o.frames >= 0 ? o.frames : headless_default_frames;

@@ -65,7 +65,11 @@ public:
     // at its first differing hash, paused there; back leaves it (and, when
     // quit_after, the program).
     std::string watch(const shell::replay& r, std::string name, bool quit_after = true);
-    void draw(render::painter& p) const;
+    // Draws the frame. Every frame starts from frame_background(); with
+    // `cleared` the canvas already holds it (the sink cleared it behind its
+    // last copy, host::frame_sink::present_and_clear) and is not cleared again.
+    void draw(render::painter& p, bool cleared = false) const;
+    static std::uint32_t frame_background();
 
     bool quit() const { return quit_; }
     // A replay shown by watch() differed from its recorded hashes.

@@ -256,9 +256,11 @@ void draw_game_frame(render::painter& p, const shell::game& g)
     draw_game(l, g);
 }
 
-void application::draw(render::painter& p) const
+std::uint32_t application::frame_background() { return palette::background; }
+
+void application::draw(render::painter& p, bool cleared) const
 {
-    p.clear(palette::background);
+    if (!cleared) p.clear(palette::background);
     layout l(p);
     int rate = tick_rate_;
     bool attract = kiosk_ && kiosk_->screen() == shell::kiosk_screen::attract;

@@ -17,9 +17,12 @@
 //   game should not pace itself a second time (see paced()).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
+
 #include "render/canvas.h"
+#include "render/fill.h"
 
 namespace host {
 
@@ -43,6 +46,17 @@ public:
 
     // Takes one finished frame of mode() size. May block until vertical sync.
     virtual void present(const render::image_view& frame) = 0;
+
+    // present(), then every pixel of `frame` set to clear_rgb, for a game
+    // whose next frame starts from that colour. A sink whose last copy
+    // converts (fb, DRM) clears each row right after converting it, while it
+    // is still in the cache (render::convert_and_clear); the others present,
+    // then clear.
+    virtual void present_and_clear(const render::image_view& frame, std::uint32_t clear_rgb)
+    {
+        present(frame);
+        for (int y = 0; y < frame.height; ++y) render::fill_pixels(frame.row(y), frame.width, clear_rgb);
+    }
 
     // True when present() itself waits for the display (vsync or page flip),
     // so the game loop must not add its own frame timer.

@@ -4,7 +4,7 @@
 // of starting /bin/true, measured here), and the peak memory of a 10-minute
 // game drawn at 1280x720 (against the same child run for no tick at all).
 //
-//   relhell-shell-bench [--relhell PATH] [--minutes N] [--runs N] [--startup-only]
+//   relhell-shell-bench [--relhell PATH] [--minutes N] [--runs N] [--startup-only | --present-only]
 //   relhell-shell-bench --child GAME TICKS WxH DRAW_EVERY slow|default   (the measured child)
 #include <algorithm>
 #include <cstdio>
@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "present.h"
 #include "app/frame.h"
 #include "app/games.h"
 #include "render/painter.h"
@@ -279,8 +280,9 @@ int main(int argc, char** argv)
                      std::strcmp(argv[6], "slow") == 0);
     std::string relhell = "build/relhell";
     int minutes = 60, runs = 9;
-    bool startup_only = false;
+    bool startup_only = false, present_only = false;
     if (argc > 1 && std::strcmp(argv[argc - 1], "--startup-only") == 0) startup_only = true, --argc;
+    else if (argc > 1 && std::strcmp(argv[argc - 1], "--present-only") == 0) present_only = true, --argc;
     for (int i = 1; i + 1 < argc; i += 2) {
         std::string a = argv[i];
         if (a == "--relhell") relhell = argv[i + 1];
@@ -291,6 +293,11 @@ int main(int argc, char** argv)
     if (startup_only) {
         std::printf("start-up of %s to its first presented frame (median of %d runs):\n", relhell.c_str(), runs);
         startup(relhell, runs);
+        return 0;
+    }
+    if (present_only) {
+        std::printf("present (thread CPU time per frame, median of 15 runs of 20 frames):\n");
+        shell_bench::present_cost(1280, 720);
         return 0;
     }
     std::printf("shell benchmark\n");
@@ -304,5 +311,7 @@ int main(int argc, char** argv)
     startup(relhell, runs);
     std::printf("peak memory (ru_maxrss of a child process, the game recorded as it is played):\n");
     peak_memory("/proc/self/exe");
+    std::printf("present (thread CPU time per frame, median of 15 runs of 20 frames):\n");
+    shell_bench::present_cost(1280, 720);
     return 0;
 }
