@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "input/action_map.h"
 #include "input/term_keys.h"
 #include "output_pty.h"
 #include "../platform/term.h"
@@ -225,6 +226,53 @@ TEST(OutputTerm, KeysFromThePtyReachTheInputDecoder)
     n = read_keys(*sink, p, bytes, 1);
     d.feed({bytes, n}, 1'010'000'000);
     EXPECT_TRUE(d.interrupted());
+}
+
+}  // namespace
+
+namespace {
+
+// The sink asks for the kitty keyboard protocol and focus reports, and
+// takes both back on close; with kitty_keys off (--legacy-keys) it asks for
+// neither. Keys a kitty terminal sends (its answer, a press, a release) reach
+// the decoder as a held key and its release.
+TEST(OutputTerm, AsksForTheKittyKeyboardProtocolAndPopsItOnClose)
+{
+    const std::string push = "\x1b[>11u\x1b[?u\x1b[?1004h", pop = "\x1b[?1004l\x1b[<u";
+    {
+        pty_pair p(10, 4);
+        ASSERT_TRUE(p.ok);
+        p.start_reading();
+        auto sink = open_on(p, term::color_mode::truecolor);
+        ASSERT_NE(sink, nullptr);
+        EXPECT_NE(p.take().find(push), std::string::npos);
+        ASSERT_EQ(write(p.master, "\x1b[?11u\x1b[119u", 12), 12);
+        input::term_decoder d;
+        std::uint8_t bytes[64];
+        d.feed({bytes, read_keys(*sink, p, bytes, 12)}, 0);
+        EXPECT_TRUE(d.reports_releases());
+        EXPECT_TRUE(d.held(10'000'000'000)[input::key_of_name("w")]);  // no repeat needed
+        ASSERT_EQ(write(p.master, "\x1b[119;1:3u", 10), 10);
+        d.feed({bytes, read_keys(*sink, p, bytes, 10)}, 10'000'000'000);
+        EXPECT_FALSE(d.held(10'000'000'000)[input::key_of_name("w")]);
+        sink.reset();
+        EXPECT_NE(p.take().find(pop), std::string::npos);
+    }
+    pty_pair p(10, 4);
+    ASSERT_TRUE(p.ok);
+    p.start_reading();
+    platform::term_options o;
+    o.out_fd = o.in_fd = p.slave;
+    o.kitty_keys = false;
+    std::string error;
+    auto sink = platform::open_term(o, error);
+    ASSERT_NE(sink, nullptr) << error;
+    std::string opened = p.take();
+    sink.reset();
+    std::string closed = p.take();
+    EXPECT_EQ(opened.find("\x1b[>"), std::string::npos);
+    EXPECT_EQ(closed.find("\x1b[<u"), std::string::npos);
+    EXPECT_NE(closed.find("\x1b[?1049l"), std::string::npos);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ bool open_one(output_kind kind, const options& o, opened_output& out, std::strin
     case output_kind::term: {
         term_options t;
         t.colors = o.colors_given ? o.colors : detect_colors();
+        t.kitty_keys = o.kitty_keys;
         std::unique_ptr<term_sink> sink = open_term(t, error);
         out.keyboard = sink.get();
         out.sink = std::move(sink);

@@ -123,6 +123,8 @@ bool parse_options(int argc, const char* const* argv, options& o, std::string& e
             o.vsync = false;
         else if (arg == "--no-console")
             o.console = false;
+        else if (arg == "--legacy-keys")
+            o.kitty_keys = false;
         else if (arg == "--hash")
             o.print_hashes = true;
         else {
@@ -144,6 +146,7 @@ const char* usage_text()
            "  --no-dither         no ordered dithering on 16-bit screens\n"
            "  --no-vsync          frame timer instead of FBIO_WAITFORVSYNC\n"
            "  --no-console        leave the VT alone (no graphics mode, keyboard stays on)\n"
+           "  --legacy-keys       terminal: do not ask for the kitty keyboard protocol (key releases)\n"
            "  --colors 24|256     terminal colours (default: from COLORTERM)\n"
            "  --fps N             frame rate of the terminal and dumps (default 30 / 60)\n"
            "headless and test runs:\n"

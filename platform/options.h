@@ -21,6 +21,7 @@ struct options {
     bool dither = true;
     bool vsync = true;
     bool console = true;             // take over the VT (graphics mode, keyboard off)
+    bool kitty_keys = true;          // terminal: ask for the kitty keyboard protocol (--legacy-keys: no)
     long long frames = -1;           // stop after this many frames; -1: run until quit
     std::uint32_t seed = 1;
     int width = 640;                 // picture size of png/raw/null

@@ -25,8 +25,14 @@ namespace platform {
 namespace {
 
 constexpr char enter_screen[] = "\x1b[?1049h\x1b[?25l\x1b[?7l\x1b[0m\x1b[2J";
-constexpr char kitty_push[] = "\x1b[>11u";  // disambiguate | event types | all keys as codes
-constexpr char leave_screen[] = "\x1b[<u\x1b[0m\x1b[?7h\x1b[?25h\x1b[?1049l";
+// The kitty keyboard protocol: push flags disambiguate | event types | all
+// keys as codes, ask which flags took (the answer CSI ? 11 u tells the input
+// decoder that releases will come; a terminal without the protocol ignores
+// both and keeps the legacy encoding), and focus reports (a key whose release
+// goes to another window is let go). Popped again on every way out.
+constexpr char kitty_push[] = "\x1b[>11u\x1b[?u\x1b[?1004h";
+constexpr char kitty_pop[] = "\x1b[?1004l\x1b[<u";
+constexpr char leave_screen[] = "\x1b[0m\x1b[?7h\x1b[?25h\x1b[?1049l";
 
 // What the undo action needs, kept outside the sink object so a signal
 // handler can use it whatever state the sink is in.
@@ -34,6 +40,7 @@ struct saved_terminal {
     int in_fd = -1;
     int out_fd = -1;
     bool have_termios = false;
+    bool kitty = false;  // the keyboard protocol was pushed
     termios original{};
 };
 saved_terminal saved;
@@ -47,7 +54,8 @@ void on_winch(int) { window_changed.store(true); }
 void undo_terminal(void*)
 {
     if (saved.out_fd >= 0) {
-        ssize_t ignored = write(saved.out_fd, leave_screen, sizeof leave_screen - 1);
+        ssize_t ignored = saved.kitty ? write(saved.out_fd, kitty_pop, sizeof kitty_pop - 1) : 0;
+        ignored = write(saved.out_fd, leave_screen, sizeof leave_screen - 1);
         (void)ignored;
     }
     if (saved.have_termios)
@@ -90,7 +98,8 @@ public:
             tcsetattr(o.in_fd, TCSANOW, &raw);
         }
         std::string hello = enter_screen;
-        if (o.kitty_keys && saved.have_termios)
+        saved.kitty = o.kitty_keys && saved.have_termios;
+        if (saved.kitty)
             hello += kitty_push;
         write_all(o.out_fd, hello.data(), hello.size());
 

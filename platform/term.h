@@ -15,7 +15,7 @@ struct term_options {
     int out_fd = 1;              // the terminal drawn on
     int in_fd = 0;               // its keyboard; -1 for none
     term::color_mode colors = term::color_mode::truecolor;
-    bool kitty_keys = false;     // ask for key release events (CSI > 3 u); the input layer reads the legacy encoding
+    bool kitty_keys = true;      // ask for the kitty keyboard protocol (key releases); the legacy encoding still works
 };
 
 // The colours this terminal says it has: 24-bit when COLORTERM is

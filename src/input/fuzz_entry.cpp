@@ -202,7 +202,8 @@ bool run_debounce(std::span<const std::uint8_t> b)
 }
 
 // Feeds reads split at 0xff bytes 10 ms apart; a key seen must be held
-// right after and released once the hold time has passed.
+// right after (unless a kitty release or a focus loss came in the same
+// read), and released once the hold time has passed after a focus loss.
 bool run_term(std::span<const std::uint8_t> b)
 {
     term_decoder d;
@@ -210,13 +211,20 @@ bool run_term(std::span<const std::uint8_t> b)
     std::size_t start = 0;
     for (std::size_t i = 0; i <= b.size(); ++i) {
         if (i < b.size() && b[i] != 0xff) continue;
+        std::uint64_t let_go = d.let_go();
         d.feed(b.subspan(start, i - start), t);
-        check((d.take_pressed() & ~d.held(t)).none());
+        std::bitset<ev::key_count> pressed = d.take_pressed();
+        if (d.let_go() == let_go) check((pressed & ~d.held(t)).none());
         t += 10'000'000;
         start = i + 1;
     }
+    bool clean = d.unknown() == 0 && d.held(t - 10'000'000).any();
+    // Twice: the first may only end a sequence the stream left open.
+    const std::uint8_t focus_out[] = {0x1b, '[', 'O'};
+    d.feed(focus_out, t);
+    d.feed(focus_out, t);
     check(d.held(t + 1'000'000'000).none());
-    return d.unknown() == 0 && d.held(t - 10'000'000).any();
+    return clean;
 }
 
 }  // namespace
