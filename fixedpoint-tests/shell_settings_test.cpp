@@ -244,6 +244,9 @@ TEST(ShellConfig, XdgPathsAndDataDirectory)
     EXPECT_EQ(shell::data_dir({"/home/p", "", "/data"}, ""), "/data/relhell");
     EXPECT_EQ(shell::data_dir({"/home/p", "", ""}, ""), "/home/p/.local/share/relhell");
     EXPECT_EQ(shell::data_dir({"/home/p", "", "/data"}, "/srv/scores"), "/srv/scores");
+    // The XDG Base Directory rule: a relative path in these variables is invalid and ignored.
+    EXPECT_EQ(shell::user_config_file({"/home/p", "cfg", ""}), "/home/p/.config/relhell/relhell.conf");
+    EXPECT_EQ(shell::data_dir({"/home/p", "", "data"}, ""), "/home/p/.local/share/relhell");
 }
 
 TEST(ShellConfig, UnreadableFileIsReportedAndTheRestStillLoads)

@@ -25,7 +25,8 @@ std::int64_t terminal_now_ns = 0;
 std::string config_dir(const input_options& o)
 {
     if (!o.config_dir.empty()) return o.config_dir;
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::string(xdg) + "/relhell";
+    // As the settings do (shell/config.h): a relative XDG_CONFIG_HOME is ignored.
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg == '/') return std::string(xdg) + "/relhell";
     if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.config/relhell";
     return ".";
 }

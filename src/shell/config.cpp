@@ -133,9 +133,13 @@ std::string format_ini(const settings& s)
     return out;
 }
 
+// The XDG Base Directory rule: a relative path in XDG_CONFIG_HOME or
+// XDG_DATA_HOME is invalid, and the default under HOME applies.
+static bool absolute(const std::string& path) { return !path.empty() && path.front() == '/'; }
+
 std::string user_config_file(const environment& env)
 {
-    if (!env.xdg_config_home.empty()) return env.xdg_config_home + "/relhell/relhell.conf";
+    if (absolute(env.xdg_config_home)) return env.xdg_config_home + "/relhell/relhell.conf";
     if (!env.home.empty()) return env.home + "/.config/relhell/relhell.conf";
     return {};
 }
@@ -143,7 +147,7 @@ std::string user_config_file(const environment& env)
 std::string data_dir(const environment& env, std::string_view data_dir_option)
 {
     if (!data_dir_option.empty()) return std::string(data_dir_option);
-    if (!env.xdg_data_home.empty()) return env.xdg_data_home + "/relhell";
+    if (absolute(env.xdg_data_home)) return env.xdg_data_home + "/relhell";
     if (!env.home.empty()) return env.home + "/.local/share/relhell";
     return {};
 }
