@@ -143,7 +143,7 @@ TEST(InputPlatform, ListInputsNamesEverySourceAndThePinMap)
     EXPECT_NE(text.find("libgpiod (GPIO chips):"), std::string::npos) << text;
     EXPECT_NE(text.find("pin map on gpiochip0, debounce 5 ms, active-low, bias pull-up:"), std::string::npos) << text;
     EXPECT_NE(text.find("line 17 -> "), std::string::npos) << text;
-    EXPECT_NE(text.find(": fire\n"), std::string::npos) << text;
+    EXPECT_NE(text.find(": fire, menu_ok\n"), std::string::npos) << text;  // fire is also ok on an arcade panel
     EXPECT_NE(text.find("label COIN1"), std::string::npos) << text;
     EXPECT_NE(text.find(" j=fire"), std::string::npos) << text;
     EXPECT_EQ(text.find(" space=fire"), std::string::npos) << text;

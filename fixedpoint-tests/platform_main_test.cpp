@@ -64,6 +64,28 @@ TEST(PlatformMain, ListInputsReadsTheBindingsOfConfigFile)
     std::remove(conf.c_str());
 }
 
+// An arcade panel bound as README's example binds it (directions, fire,
+// start, coin) works the menus as a pad does; a [gpio] section that binds
+// menu actions itself keeps exactly those.
+TEST(PlatformMain, ArcadeLinesWorkTheMenusUnlessTheConfigurationBindsThem)
+{
+    std::string conf = "/tmp/relhell-platform-" + std::to_string(getpid()) + "-gpio.conf";
+    std::ofstream(conf) << "[gpio]\nthrust_up = 17\nthrust_left = 22\nfire = 24\nview = 26\nstart = 25\ncoin = 5\n";
+    result r = run("--list-inputs --config " + conf);
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("line 17 -> chip not found: thrust_up, menu_up\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("line 22 -> chip not found: thrust_left, menu_left\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("line 24 -> chip not found: fire, menu_ok\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("line 26 -> chip not found: view, menu_back\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("line 25 -> chip not found: start\n"), std::string::npos) << r.out;
+    std::ofstream(conf) << "[gpio]\nthrust_up = 17\nfire = 24\nmenu_ok = 23\n";
+    r = run("--list-inputs --config " + conf);
+    EXPECT_NE(r.out.find("line 17 -> chip not found: thrust_up\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("line 24 -> chip not found: fire\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("line 23 -> chip not found: menu_ok\n"), std::string::npos) << r.out;
+    std::remove(conf.c_str());
+}
+
 TEST(PlatformMain, NullAndDumpRunsOpenNoInputDevice)
 {
     std::string conf = write_config("-null.conf");

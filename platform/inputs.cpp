@@ -49,6 +49,25 @@ int read_file(const std::string& path, std::string& text)
     return in.bad() ? -1 : 1;
 }
 
+// Arcade panels: a [gpio] section that binds no menu action gets the menus
+// as a pad has them (README, "In the menus"): the stick's directions move
+// the cursor, a line bound to fire is also ok, one bound to view also back.
+void arcade_menu_moves(input::pin_map& gpio)
+{
+    using input::action;
+    using input::bit;
+    const std::uint32_t menu = bit(action::menu_up) | bit(action::menu_down) | bit(action::menu_left) |
+                               bit(action::menu_right) | bit(action::menu_ok) | bit(action::menu_back);
+    for (const input::gpio_pin& pin : gpio.pins)
+        if (pin.actions & menu) return;  // the owner chose the menu lines
+    const std::pair<action, action> also[] = {{action::thrust_up, action::menu_up},     {action::thrust_down, action::menu_down},
+                                              {action::thrust_left, action::menu_left}, {action::thrust_right, action::menu_right},
+                                              {action::fire, action::menu_ok},          {action::view, action::menu_back}};
+    for (input::gpio_pin& pin : gpio.pins)
+        for (auto [game, menu_key] : also)
+            if (pin.actions & bit(game)) pin.actions |= bit(menu_key);
+}
+
 bool load(input_context& c, const input_options& o, std::FILE* log)
 {
     c.log = log;
@@ -74,6 +93,7 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
     if (read_file(db, text) > 0) c.db.add_text(text, db, errors);
     if (const char* env = std::getenv("SDL_GAMECONTROLLERCONFIG")) c.db.add_text(env, "SDL_GAMECONTROLLERCONFIG", errors);
     for (const std::string& e : errors) std::fprintf(log, "input: %s\n", e.c_str());
+    arcade_menu_moves(c.config.gpio);
     // [input] hid narrows what the command line allows.
     if (c.config.hid == input::input_config::hid_mode::off) c.use_hid = false;
     if (c.config.hid == input::input_config::hid_mode::only) c.hid_only = c.use_hid;
