@@ -98,6 +98,16 @@ TEST(ShellFlow, KioskOffersNeitherQuitNorSettings)
     for (int i = 0; i < 20; ++i) EXPECT_NE(f.press(menu_key::ok), flow_event::quit);
 }
 
+// The help names every control of play (README, "In the game") with its key.
+TEST(ShellFlow, HelpPagesNameEveryControl)
+{
+    std::string all;
+    for (const auto& p : shell::help_pages()) all += std::string(p.text) + " ";
+    for (const char* control : {"Thrust: arrows", "Fire: Space", "Rotate: Q", "View (V", "Projection (Tab", "Pause (P",
+                                "Review", "back is Esc"})
+        EXPECT_NE(all.find(control), std::string::npos) << control;
+}
+
 TEST(ShellFlow, HelpPagesExplainEachSpacetime)
 {
     const auto& pages = shell::help_pages();

@@ -140,9 +140,14 @@ const std::vector<help_page>& help_pages()
 {
     static const std::vector<help_page> pages = {
         {"Controls",
-         "Stick or arrows: thrust in that direction. Fire: shoot. Pause: stop the game and move the camera "
-         "through spacetime. View: switch between the present slice, the past light cone and the future. "
-         "Back: this menu."},
+         "Thrust: arrows or WASD, the d-pad or the left stick. Fire: Space or Ctrl, a pad's A. Rotate: Q "
+         "and E, the shoulder buttons."},
+        {"Views",
+         "View (V, a pad's B): present slice, past and future light cone, spacetime, dual view. Projection "
+         "(Tab, a pad's X): the AdS disk, the dS paused camera."},
+        {"Pause and menus",
+         "Pause (P, Esc, Start): the pause menu. Review replays the game so far. Menus: ok is Enter, A or "
+         "fire; back is Esc or B."},
         {"Anti-de Sitter space",
          "The world turns once around you every 2 pi of your proper time, and whatever you throw comes back. "
          "Shoot the rocks, collect the resources they hold, find treasure. Your clock and every object's "
