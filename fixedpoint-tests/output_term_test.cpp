@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "input/action_map.h"
 #include "input/term_keys.h"
 #include "output_pty.h"
 #include "../platform/term.h"
@@ -85,6 +86,32 @@ TEST(OutputTerm, TruecolorFrameDecodesToItsPixelsThenOnlyChangesAreSent)
     // An unchanged frame sends nothing at all.
     sink->present(frame.view());
     EXPECT_EQ(p.take(), "");
+}
+
+// The bytes of a frame are all taken, however late the reading side gets to
+// them (a test machine under load): the reader is held up while the frame is
+// written and for 100 ms after.
+TEST(OutputTerm, FrameIsTakenWholeWhenTheReaderIsHeldUp)
+{
+    pty_pair p(23, 9);
+    ASSERT_TRUE(p.ok);
+    p.start_reading();
+    auto sink = open_on(p, term::color_mode::truecolor);
+    ASSERT_NE(sink, nullptr);
+    p.take();
+    render::canvas frame = random_frame(23, 18, 11);
+    p.hold_reader(true);
+    std::thread release([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        p.hold_reader(false);
+    });
+    sink->present(frame.view());
+    std::string sent = p.take();
+    release.join();
+    decoded_screen screen(23, 9);
+    screen.feed(sent);
+    expect_shows(screen, frame, same);
+    EXPECT_EQ(screen.glyphs, 23 * 9);
 }
 
 TEST(OutputTerm, Palette256UsesNearestXtermColours)
@@ -166,6 +193,19 @@ TEST(OutputTerm, CloseRestoresTermiosAndScreen)
     EXPECT_NE(closed.find("\x1b[?1049l"), std::string::npos);
 }
 
+// Reads `want` keyboard bytes through the sink, waiting for them to cross
+// the pty (10 s at most, for a broken test) instead of guessing a delay.
+std::size_t read_keys(platform::term_sink& sink, const pty_pair& p, std::uint8_t* bytes, std::size_t want)
+{
+    std::size_t got = 0;
+    for (int i = 0; i < 100 && got < want; ++i) {
+        pollfd ready{p.slave, POLLIN, 0};
+        if (poll(&ready, 1, 100) > 0)
+            got += sink.read_keyboard(bytes + got, want - got);
+    }
+    return got;
+}
+
 // The sink hands the raw bytes to the input layer's terminal decoder.
 TEST(OutputTerm, KeysFromThePtyReachTheInputDecoder)
 {
@@ -174,20 +214,65 @@ TEST(OutputTerm, KeysFromThePtyReachTheInputDecoder)
     auto sink = open_on(p, term::color_mode::truecolor);
     ASSERT_NE(sink, nullptr);
     ASSERT_EQ(write(p.master, "\x1b[A ", 4), 4);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
     input::term_decoder d;
     std::uint8_t bytes[64];
-    std::size_t n = sink->read_keyboard(bytes, sizeof bytes);
+    std::size_t n = read_keys(*sink, p, bytes, 4);
     d.feed({bytes, n}, 1'000'000'000);
     auto held = d.held(1'000'000'000);
     EXPECT_TRUE(held[input::ev::key_up]);
     EXPECT_TRUE(held[input::ev::key_space]);
     EXPECT_FALSE(held[input::ev::key_left]);
     ASSERT_EQ(write(p.master, "\x03", 1), 1);  // Ctrl-C is a key in raw mode, not SIGINT
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    n = sink->read_keyboard(bytes, sizeof bytes);
+    n = read_keys(*sink, p, bytes, 1);
     d.feed({bytes, n}, 1'010'000'000);
     EXPECT_TRUE(d.interrupted());
+}
+
+}  // namespace
+
+namespace {
+
+// The sink asks for the kitty keyboard protocol and focus reports, and
+// takes both back on close; with kitty_keys off (--legacy-keys) it asks for
+// neither. Keys a kitty terminal sends (its answer, a press, a release) reach
+// the decoder as a held key and its release.
+TEST(OutputTerm, AsksForTheKittyKeyboardProtocolAndPopsItOnClose)
+{
+    const std::string push = "\x1b[>11u\x1b[?u\x1b[?1004h", pop = "\x1b[?1004l\x1b[<u";
+    {
+        pty_pair p(10, 4);
+        ASSERT_TRUE(p.ok);
+        p.start_reading();
+        auto sink = open_on(p, term::color_mode::truecolor);
+        ASSERT_NE(sink, nullptr);
+        EXPECT_NE(p.take().find(push), std::string::npos);
+        ASSERT_EQ(write(p.master, "\x1b[?11u\x1b[119u", 12), 12);
+        input::term_decoder d;
+        std::uint8_t bytes[64];
+        d.feed({bytes, read_keys(*sink, p, bytes, 12)}, 0);
+        EXPECT_TRUE(d.reports_releases());
+        EXPECT_TRUE(d.held(10'000'000'000)[input::key_of_name("w")]);  // no repeat needed
+        ASSERT_EQ(write(p.master, "\x1b[119;1:3u", 10), 10);
+        d.feed({bytes, read_keys(*sink, p, bytes, 10)}, 10'000'000'000);
+        EXPECT_FALSE(d.held(10'000'000'000)[input::key_of_name("w")]);
+        sink.reset();
+        EXPECT_NE(p.take().find(pop), std::string::npos);
+    }
+    pty_pair p(10, 4);
+    ASSERT_TRUE(p.ok);
+    p.start_reading();
+    platform::term_options o;
+    o.out_fd = o.in_fd = p.slave;
+    o.kitty_keys = false;
+    std::string error;
+    auto sink = platform::open_term(o, error);
+    ASSERT_NE(sink, nullptr) << error;
+    std::string opened = p.take();
+    sink.reset();
+    std::string closed = p.take();
+    EXPECT_EQ(opened.find("\x1b[>"), std::string::npos);
+    EXPECT_EQ(closed.find("\x1b[<u"), std::string::npos);
+    EXPECT_NE(closed.find("\x1b[?1049l"), std::string::npos);
 }
 
 }  // namespace

@@ -25,9 +25,17 @@ std::int64_t terminal_now_ns = 0;
 std::string config_dir(const input_options& o)
 {
     if (!o.config_dir.empty()) return o.config_dir;
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::string(xdg) + "/relhell";
+    // As the settings do (shell/config.h): a relative XDG_CONFIG_HOME is ignored.
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg == '/') return std::string(xdg) + "/relhell";
     if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.config/relhell";
     return ".";
+}
+
+// The user's file: `--config FILE` when given (the settings read the same
+// one, shell/startup.h), else relhell.conf in the configuration directory.
+std::string user_file(const input_options& o)
+{
+    return o.config_file.empty() ? config_dir(o) + "/relhell.conf" : o.config_file;
 }
 
 // 0: absent, 1: read, -1: present but unreadable.
@@ -41,6 +49,25 @@ int read_file(const std::string& path, std::string& text)
     return in.bad() ? -1 : 1;
 }
 
+// Arcade panels: a [gpio] section that binds no menu action gets the menus
+// as a pad has them (README, "In the menus"): the stick's directions move
+// the cursor, a line bound to fire is also ok, one bound to view also back.
+void arcade_menu_moves(input::pin_map& gpio)
+{
+    using input::action;
+    using input::bit;
+    const std::uint32_t menu = bit(action::menu_up) | bit(action::menu_down) | bit(action::menu_left) |
+                               bit(action::menu_right) | bit(action::menu_ok) | bit(action::menu_back);
+    for (const input::gpio_pin& pin : gpio.pins)
+        if (pin.actions & menu) return;  // the owner chose the menu lines
+    const std::pair<action, action> also[] = {{action::thrust_up, action::menu_up},     {action::thrust_down, action::menu_down},
+                                              {action::thrust_left, action::menu_left}, {action::thrust_right, action::menu_right},
+                                              {action::fire, action::menu_ok},          {action::view, action::menu_back}};
+    for (input::gpio_pin& pin : gpio.pins)
+        for (auto [game, menu_key] : also)
+            if (pin.actions & bit(game)) pin.actions |= bit(menu_key);
+}
+
 bool load(input_context& c, const input_options& o, std::FILE* log)
 {
     c.log = log;
@@ -52,7 +79,7 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
     std::vector<std::string> errors;
     // The shell's configuration file(s), whose [input] [keys] [pad] [gpio]
     // sections are ours: the system's first, then the user's over it.
-    for (const std::string& ini : {std::string("/etc/relhell.conf"), dir + "/relhell.conf"}) {
+    for (const std::string& ini : {std::string("/etc/relhell.conf"), user_file(o)}) {
         int got = read_file(ini, text);
         if (got < 0) {
             std::fprintf(log, "input: %s: cannot read\n", ini.c_str());
@@ -66,6 +93,7 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
     if (read_file(db, text) > 0) c.db.add_text(text, db, errors);
     if (const char* env = std::getenv("SDL_GAMECONTROLLERCONFIG")) c.db.add_text(env, "SDL_GAMECONTROLLERCONFIG", errors);
     for (const std::string& e : errors) std::fprintf(log, "input: %s\n", e.c_str());
+    arcade_menu_moves(c.config.gpio);
     // [input] hid narrows what the command line allows.
     if (c.config.hid == input::input_config::hid_mode::off) c.use_hid = false;
     if (c.config.hid == input::input_config::hid_mode::only) c.hid_only = c.use_hid;
@@ -141,9 +169,9 @@ int list_inputs(std::FILE* out, const input_options& options)
 {
     input_context c;
     load(c, options, stderr);
-    std::fprintf(out, "configuration: /etc/relhell.conf, %s/relhell.conf, GameControllerDB: %zu mappings (built-in, %s/gamecontrollerdb.txt, "
+    std::fprintf(out, "configuration: /etc/relhell.conf, %s, GameControllerDB: %zu mappings (built-in, %s/gamecontrollerdb.txt, "
                       "SDL_GAMECONTROLLERCONFIG)\n",
-                 config_dir(options).c_str(), c.db.size(), config_dir(options).c_str());
+                 user_file(options).c_str(), c.db.size(), config_dir(options).c_str());
     evdev_list(out, c);
     hid_list(out, c);
     usb_list(out, c);
