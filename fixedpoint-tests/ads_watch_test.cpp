@@ -65,10 +65,11 @@ TEST(AdsWatch, ARocksFrameDiffersFromTheShipsAndHasTheRockAtTheCentre)
     for (std::size_t i = 0; i < list.size(); ++i)
         if (g.state().objects[static_cast<std::size_t>(list[i])].what == ads::kind::rock) pick = i;
     ASSERT_LT(pick, list.size()) << "no rock to ride";
-    shell::observer rock{kind::object, pick};
-    EXPECT_EQ(g.observer_name(rock), "rock " + std::to_string(list[pick]));
+    std::size_t id = g.state().objects[static_cast<std::size_t>(list[pick])].id;
+    shell::observer rock{kind::object, id};
+    EXPECT_EQ(g.observer_name(rock), "rock " + std::to_string(id));
     auto from_ship = picture(g, {}), from_rock = picture(g, rock);
-    EXPECT_EQ(from_ship, picture(g, {kind::object, list.size()})) << "a gone object draws from the ship";
+    EXPECT_EQ(from_ship, picture(g, {kind::object, g.state().objects.size()})) << "an id not given draws from the ship";
     std::size_t differ = 0;
     for (std::size_t i = 0; i < from_ship.size(); ++i) differ += from_ship[i] != from_rock[i];
     EXPECT_GT(differ, 1000u);
@@ -104,7 +105,9 @@ TEST(AdsWatch, WatchingFromAnObjectKeepsTheEventsTheirProperTimesAndTheHash)
         if (t % 5 == 0) {
             from_ship.draw_from(p, {}, nullptr);
             std::size_t n = from_object.object_count();
-            if (n > 0) from_object.draw_from(p, {kind::object, static_cast<std::size_t>(t) % n}, nullptr), ++watched_frames;
+            if (n > 0)
+                from_object.draw_from(p, {kind::object, from_object.object_ids()[static_cast<std::size_t>(t) % n]}, nullptr),
+                    ++watched_frames;
             cam->move(0.5, -0.3, 0.2, 120);
             from_object.draw_from(p, {kind::free_camera, 0}, cam.get());
         }

@@ -44,6 +44,7 @@ public:
     void draw(render::painter& p) const override { draw_from(p, {}, nullptr); }
 
     std::size_t object_count() const override { return 2; }
+    std::vector<std::size_t> object_ids() const override { return {0, 1}; }
     std::string observer_name(const shell::observer& o) const override
     {
         using kind = shell::observer::kind;

@@ -70,13 +70,15 @@ TEST(DsWatch, ABulletsAndTheStarsFramesDifferFromTheShipsWithThemAtTheCentre)
     std::vector<std::size_t> list = g->watch_list();
     ASSERT_GT(list.size(), 0u);
     ASSERT_EQ(g->object_count(), list.size() + 1);
-    shell::observer star{kind::object, 0}, bullet{kind::object, 1};
+    std::size_t id = g->state().objects[list[0]].id;
+    ASSERT_GT(id, 0u) << "objects are numbered from 1 (0 is the star)";
+    shell::observer star{kind::object, 0}, bullet{kind::object, id};
     EXPECT_EQ(g->observer_name(star), "star");
-    EXPECT_EQ(g->observer_name(bullet), "bullet " + std::to_string(list[0]));
+    EXPECT_EQ(g->observer_name(bullet), "bullet " + std::to_string(id));
     auto from_ship = picture(*g, {}), from_star = picture(*g, star), from_bullet = picture(*g, bullet);
     EXPECT_GT(differing(from_ship, from_star), 1000u);
     EXPECT_GT(differing(from_ship, from_bullet), 1000u);
-    EXPECT_EQ(from_ship, picture(*g, {kind::object, list.size() + 1})) << "a gone object draws from the ship";
+    EXPECT_EQ(from_ship, picture(*g, {kind::object, g->state().next_id})) << "an id not given draws from the ship";
     // Each observer's own worldline meets its present slice at its origin O = e2.
     for (const shell::observer& o : {star, bullet}) {
         std::optional<math::ds_frame> f = g->frame_of(o);
@@ -125,7 +127,7 @@ TEST(DsWatch, WatchingFromAnObjectKeepsTheContactsTheirProperTimesAndTheHash)
         if (t % 5 == 0) {
             from_ship->draw_from(p, {}, nullptr);
             std::size_t n = from_object->object_count();
-            from_object->draw_from(p, {kind::object, static_cast<std::size_t>(t / 5) % n}, nullptr);
+            from_object->draw_from(p, {kind::object, from_object->object_ids()[static_cast<std::size_t>(t / 5) % n]}, nullptr);
             cam->move(-0.4, 0.6, 0.1, 120);
             from_object->draw_from(p, {kind::free_camera, 0}, cam.get());
         }

@@ -73,7 +73,7 @@ void tab_to_an_object(const std::string& id, int menu_downs)
     auto from_ship = g.picture();
     g.press(action::projection);  // Tab
     EXPECT_EQ(g.app->watching()->seen_by.what, kind::object);
-    EXPECT_EQ(g.app->watching()->seen_by.object, 0u);
+    EXPECT_EQ(g.app->watching()->seen_by.object, w->object_ids().front()) << "the lowest id first";
     EXPECT_NE(g.picture(), from_ship);
     EXPECT_EQ(g.app->watching()->line->current().state_hash(), hash);
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,11 +32,14 @@ public:
     // Watching a replay from elsewhere (watch.cpp): the rocks, missiles and turrets that can be
     // ridden now, a free camera of the game's own kind, and the frame as each of them sees it.
     std::size_t object_count() const override { return watch_list().size(); }
+    std::vector<std::size_t> object_ids() const override;
     std::string observer_name(const shell::observer& o) const override;
     std::unique_ptr<shell::camera> make_camera(const shell::observer& from) const override;
     void draw_from(render::painter& p, const shell::observer& o, const shell::camera* c) const override;
-    // The world's object indices behind observers 0 .. object_count() - 1, in index order.
+    // The world's object indices of the objects one can ride now, in index order.
     std::vector<std::int32_t> watch_list() const;
+    // The index of the object with id `id` if one can ride it now.
+    std::optional<std::int32_t> ridden(std::size_t id) const;
     // The vectors' contents, hash-table entries at about 64 bytes each, the tiles.
     std::size_t footprint() const override
     {

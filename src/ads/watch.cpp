@@ -76,37 +76,47 @@ std::vector<std::int32_t> game::watch_list() const
     return out;
 }
 
+std::vector<std::size_t> game::object_ids() const
+{
+    std::vector<std::size_t> out;
+    for (std::int32_t k : watch_list()) out.push_back(world_.objects[static_cast<std::size_t>(k)].id);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::optional<std::int32_t> game::ridden(std::size_t id) const
+{
+    for (std::int32_t k : watch_list())
+        if (world_.objects[static_cast<std::size_t>(k)].id == id) return k;
+    return std::nullopt;
+}
+
 std::string game::observer_name(const shell::observer& o) const
 {
     using what = shell::observer::kind;
     if (o.what == what::free_camera) return "camera";
     if (o.what == what::ship) return "ship";
-    std::vector<std::int32_t> list = watch_list();
-    if (o.object >= list.size()) return "ship";
-    std::int32_t k = list[o.object];
-    return std::string(name_of(world_.objects[static_cast<std::size_t>(k)].what)) + " " + std::to_string(k);
+    std::optional<std::int32_t> k = ridden(o.object);
+    if (!k) return "ship";
+    return std::string(name_of(world_.objects[static_cast<std::size_t>(*k)].what)) + " " + std::to_string(o.object);
 }
 
 std::unique_ptr<shell::camera> game::make_camera(const shell::observer& from) const
 {
     observer at = ship_observer(world_);
-    if (from.what == shell::observer::kind::object) {
-        std::vector<std::int32_t> list = watch_list();
-        if (from.object < list.size())
-            if (std::optional<observer> eye = object_observer(world_, list[from.object])) at = *eye;
-    }
+    if (from.what == shell::observer::kind::object)
+        if (std::optional<std::int32_t> k = ridden(from.object))
+            if (std::optional<observer> eye = object_observer(world_, *k)) at = *eye;
     return std::make_unique<flying_camera>(at, world_.r.simspeed, world_.r.accel);
 }
 
 void game::draw_from(render::painter& p, const shell::observer& o, const shell::camera* c) const
 {
     using what = shell::observer::kind;
-    if (o.what == what::object) {
-        std::vector<std::int32_t> list = watch_list();
-        if (o.object < list.size())
-            if (std::optional<observer> eye = object_observer(world_, list[o.object]))
+    if (o.what == what::object)
+        if (std::optional<std::int32_t> k = ridden(o.object))
+            if (std::optional<observer> eye = object_observer(world_, *k))
                 return draw_seen_by(p, *eye, "seen by " + observer_name(o));
-    }
     if (o.what == what::free_camera)
         if (auto cam = dynamic_cast<const flying_camera*>(c); cam && near_frame(world_, cam->eye().tile)) {
             char text[96];

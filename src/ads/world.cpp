@@ -128,6 +128,7 @@ std::int32_t add_object(world& w, const object& o)
 {
     auto index = static_cast<std::int32_t>(w.objects.size());
     w.objects.push_back(o);
+    w.objects.back().id = static_cast<std::uint32_t>(index);
     bool homed = o.what == kind::rock || o.what == kind::turret || o.what == kind::resource;
     if (homed) w.at_tile[o.where.tile].push_back(index);
     shell::state_hash h;

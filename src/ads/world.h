@@ -115,6 +115,7 @@ struct object {
     // near; for drawing only, never read by the simulation).
     double last_shot = -forever;
     double aim = 0;
+    std::uint32_t id = 0;  // its index in objects when it was made, kept for watchers to follow it
 };
 
 // What an object holds now, after expiry.

@@ -89,6 +89,10 @@ public:
         shell::replay_control control;
         shell::observer seen_by;
         std::unique_ptr<shell::camera> camera;
+        // The ridden object's last event seen (a camera held there) and its name, for when it
+        // is gone: destroyed, or no longer on the ship's present slice.
+        std::unique_ptr<shell::camera> last_seen;
+        std::string seen_name;
         std::string name;
         bool attract = false;
         bool quit_after = true;  // leaving it leaves the program (--replay)

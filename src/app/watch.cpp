@@ -37,6 +37,12 @@ double axis(const input::tick_command& c, input::action minus, input::action plu
     return std::clamp(v, -1.0, 1.0);
 }
 
+bool riding_now(const shell::watchable& w, const shell::observer& o)
+{
+    std::vector<std::size_t> ids = w.object_ids();
+    return std::binary_search(ids.begin(), ids.end(), o.object);
+}
+
 }  // namespace
 
 std::string application::watch(const shell::replay& r, std::string name, bool quit_after)
@@ -106,8 +112,26 @@ void application::stop_watching()
     demo_.reset();
 }
 
-// The observer key (projection: Tab, a pad's X) goes ship, object 0 .. n-1,
-// free camera, ship; the direction keys and the stick fly the camera.
+namespace {
+
+// The observer after `now` on the observer key: ship, the objects one can ride now by
+// increasing id, free camera, ship. From an object that is gone, the next id after it.
+shell::observer next_observer(const shell::watchable& w, const shell::observer& now)
+{
+    using kind = shell::observer::kind;
+    if (now.what == kind::free_camera) return {};
+    std::vector<std::size_t> ids = w.object_ids();
+    auto after = ids.begin();
+    if (now.what == kind::object) after = std::upper_bound(ids.begin(), ids.end(), now.object);
+    if (after == ids.end()) return {kind::free_camera, 0};
+    return {kind::object, *after};
+}
+
+}  // namespace
+
+// The observer key (projection: Tab, a pad's X) goes ship, each object by id, free camera,
+// ship; the direction keys and the stick fly the camera. A ridden object is followed by its
+// id; while it can be ridden, a camera is kept at its event, held there once it is gone.
 void application::watch_keys(const input::tick_command& c)
 {
     demo_state& d = *demo_;
@@ -115,14 +139,16 @@ void application::watch_keys(const input::tick_command& c)
     if (!w) return;
     using kind = shell::observer::kind;
     if (pressed(c, previous_buttons_, input::action::projection)) {
-        shell::observer next = d.seen_by;
-        if (next.what == kind::ship) next = {w->object_count() > 0 ? kind::object : kind::free_camera, 0};
-        else if (next.what == kind::object && next.object + 1 < w->object_count()) ++next.object;
-        else if (next.what == kind::object) next = {kind::free_camera, 0};
-        else next = {kind::ship, 0};
+        shell::observer next = next_observer(*w, d.seen_by);
         if (next.what == kind::free_camera) d.camera = w->make_camera(d.seen_by);
         else d.camera.reset();
         d.seen_by = d.camera || next.what != kind::free_camera ? next : shell::observer{};
+        d.last_seen.reset();
+        d.seen_name.clear();
+    }
+    if (d.seen_by.what == kind::object && riding_now(*w, d.seen_by)) {
+        d.last_seen = w->make_camera(d.seen_by);
+        d.seen_name = w->observer_name(d.seen_by);
     }
     if (d.camera) {
         double x = axis(c, input::action::thrust_left, input::action::thrust_right, c.stick_x);
@@ -175,7 +201,9 @@ void application::draw_replay(const layout& l) const
     const demo_state& d = *demo_;
     const shell::game& g = d.line->current();
     auto w = dynamic_cast<const shell::watchable*>(&g);
-    if (w && d.seen_by.what != shell::observer::kind::ship) w->draw_from(l.painter(), d.seen_by, d.camera.get());
+    bool gone = w && d.seen_by.what == shell::observer::kind::object && !riding_now(*w, d.seen_by);
+    if (gone && d.last_seen) w->draw_from(l.painter(), {shell::observer::kind::free_camera, 0}, d.last_seen.get());
+    else if (w && d.seen_by.what != shell::observer::kind::ship) w->draw_from(l.painter(), d.seen_by, d.camera.get());
     else draw_game_frame(l.painter(), g);
     int bottom = l.height() - l.line_height();
     if (d.attract) {
@@ -186,12 +214,15 @@ void application::draw_replay(const layout& l) const
     std::string state = d.control.paused() ? "paused" : d.control.speed_text() + (d.control.reverse() ? " backwards" : "");
     std::string status = "REPLAY " + clock_text(d.line->tick(), rate) + "/" + clock_text(d.line->end(), rate) +
                          "  tick " + std::to_string(d.line->tick()) + "  " + state;
-    if (w) status += "  seen by " + w->observer_name(d.seen_by);
+    if (gone) status += "  seen by " + (d.seen_name.empty() ? "ship" : d.seen_name + " (gone)");
+    else if (w) status += "  seen by " + w->observer_name(d.seen_by);
     // Above the keys, clear of the game's own HUD at the top: a note, then the status.
     std::vector<std::string> note;
     if (d.ended && d.line->mismatch()) note = layout::wrap(d.line->mismatch()->message(), l.columns(0));
     else if (d.review) note = {"the game so far: back returns to the pause menu"};
     else if (d.ended) note = {"end of the replay: every hash matches"};
+    if (gone) note.insert(note.begin(), d.last_seen ? d.seen_name + " is gone: the camera stays at its last event"
+                                                    : "the object is gone: seen from the ship");
     int y = bottom - l.line_height() * static_cast<int>(note.size() + 1);
     for (const std::string& line : note) {
         l.text(l.margin(), y, line, d.line->mismatch() ? palette::warning : palette::text);

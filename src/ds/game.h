@@ -39,10 +39,12 @@ public:
     // Watching a replay from elsewhere (watch.cpp): the main star, then the bullets and
     // missiles that cross the ship's present slice; a free camera; the frame each one sees.
     std::size_t object_count() const override { return 1 + watch_list().size(); }
+    std::vector<std::size_t> object_ids() const override;
     std::string observer_name(const shell::observer& o) const override;
     std::unique_ptr<shell::camera> make_camera(const shell::observer& from) const override;
     void draw_from(render::painter& p, const shell::observer& o, const shell::camera* c) const override;
-    // The world's object indices behind observers 1 .. object_count() - 1 (0 is the star).
+    // The world's object indices of the bullets and missiles one can ride now (observer ids
+    // are the objects' ids; 0 is the star).
     std::vector<std::size_t> watch_list() const;
     // Observer `o`'s frame at its present event (where its worldline meets the ship's present
     // slice), if it still exists.

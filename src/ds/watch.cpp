@@ -71,6 +71,26 @@ std::vector<std::size_t> game::watch_list() const
     return out;
 }
 
+std::vector<std::size_t> game::object_ids() const
+{
+    std::vector<std::size_t> out{0};  // the star
+    for (std::size_t k : watch_list()) out.push_back(world_.objects[k].id);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+namespace {
+
+// The index of the object with id `id` among `list` (the watch list), if there.
+std::optional<std::size_t> find_id(const world& w, const std::vector<std::size_t>& list, std::size_t id)
+{
+    for (std::size_t k : list)
+        if (w.objects[k].id == id) return k;
+    return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<math::ds_frame> game::frame_of(const shell::observer& o) const
 {
     using what = shell::observer::kind;
@@ -78,9 +98,9 @@ std::optional<math::ds_frame> game::frame_of(const shell::observer& o) const
     if (o.what != what::object) return std::nullopt;
     // The star rests at the origin of its own frame: at star time ship.tb it is on the ship's slice.
     if (o.object == 0) return math::ds_frame{math::mat4::identity(), world_.ship.tb};
-    std::vector<std::size_t> list = watch_list();
-    if (o.object - 1 >= list.size()) return std::nullopt;
-    const object& b = world_.objects[list[o.object - 1]];
+    std::optional<std::size_t> k = find_id(world_, watch_list(), o.object);
+    if (!k) return std::nullopt;
+    const object& b = world_.objects[*k];
     std::optional<double> s = present_time(world_, b);
     if (!s) return std::nullopt;
     return rebased({b.T * math::ds_time(*s), b.tb});
@@ -92,10 +112,9 @@ std::string game::observer_name(const shell::observer& o) const
     if (o.what == what::free_camera) return "camera";
     if (o.what == what::ship) return "ship";
     if (o.object == 0) return "star";
-    std::vector<std::size_t> list = watch_list();
-    if (o.object - 1 >= list.size()) return "ship";
-    std::size_t k = list[o.object - 1];
-    return std::string(world_.objects[k].kind == object_kind::missile ? "missile " : "bullet ") + std::to_string(k);
+    std::optional<std::size_t> k = find_id(world_, watch_list(), o.object);
+    if (!k) return "ship";
+    return std::string(world_.objects[*k].kind == object_kind::missile ? "missile " : "bullet ") + std::to_string(o.object);
 }
 
 std::unique_ptr<shell::camera> game::make_camera(const shell::observer& from) const

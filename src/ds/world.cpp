@@ -29,6 +29,14 @@ mat4 thrust_boost(double ux, double uy, double a)
     return b;
 }
 
+// Objects are numbered once, as they appear, so that a watcher can follow one as others come
+// and go (the simulation never reads the numbers).
+static void number_new_objects(world& w)
+{
+    for (object& o : w.objects)
+        if (o.id == 0) o.id = w.next_id++;
+}
+
 world new_world(const params& p, std::uint64_t seed)
 {
     world w;
@@ -41,6 +49,7 @@ world new_world(const params& p, std::uint64_t seed)
     w.invincible = p.invincibility;
     if (p.waves) schedule(default_patterns(), p.future_shown, p.scale, w.random, w.wave_cursor, w.objects);
     schedule_pickups(p.future_shown, p.scale, w.random, w.pickup_cursor, w.objects);
+    number_new_objects(w);
     return w;
 }
 
@@ -167,6 +176,7 @@ void step(world& w, const params& p, const controls& c)
     double dt = p.tick_time();
     thrust(w, p, c, dt);
     fire(w, p, c);
+    number_new_objects(w);
     w.history.push_back({w.ship, w.ship_time, w.heading});
     if (w.history.size() > history_kept) w.history.pop_front();
     collide(w, p, dt);
@@ -182,6 +192,7 @@ void step(world& w, const params& p, const controls& c)
     if (p.waves && w.star_visible)
         schedule(default_patterns(), w.ship.tb + p.future_shown, p.scale, w.random, w.wave_cursor, w.objects);
     if (w.star_visible) schedule_pickups(w.ship.tb + p.future_shown, p.scale, w.random, w.pickup_cursor, w.objects);
+    number_new_objects(w);
     if (w.reason.empty() && w.oxygen <= 0) w.reason = "suffocated";
     if (w.reason.empty() && w.lost_for >= p.lost_after) w.reason = "lost the home star";
 }

@@ -57,6 +57,7 @@ struct object {
     resource what = resource::hull;  // for pickups
     bool gone = false;               // collected, shot down, or a missile that hit
     double progress = 0;             // missiles: own proper time up to which hits were checked
+    std::uint32_t id = 0;            // 1, 2, ... in order of creation (0: not numbered yet)
 };
 
 // What the player asks for in one tick: a thrust direction in the ship's frame (length <= 1;
@@ -96,6 +97,7 @@ struct world {
     double wave_cursor = 2;       // star time up to which waves are scheduled
     double pickup_cursor = 1;     // star time up to which pickups are scheduled
     std::int64_t ticks = 0;
+    std::uint32_t next_id = 1;    // the id the next object gets (the star is 0 to watchers)
     std::int64_t crashes = 0;
     std::int64_t shots = 0;       // missiles fired
     std::int64_t hits = 0;        // bullets shot down

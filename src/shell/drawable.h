@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "input/actions.h"
 #include "render/painter.h"
@@ -62,7 +63,9 @@ public:
 struct observer {
     enum class kind : std::uint8_t { ship, object, free_camera };
     kind what = kind::ship;
-    std::size_t object = 0;  // kind::object: 0 .. watchable::object_count() - 1
+    // kind::object: the object's id, given once by the simulation when the
+    // object appears, so it names the same object as others come and go.
+    std::size_t object = 0;
 };
 
 // A free camera: an observer of its own, with an event and a velocity in the
@@ -87,13 +90,15 @@ public:
     virtual ~watchable() = default;
     // Objects one can watch from now (live rocks, missiles, stars ...).
     virtual std::size_t object_count() const = 0;
+    // Their ids (observer::object), increasing.
+    virtual std::vector<std::size_t> object_ids() const = 0;
     // A short name for the HUD: "ship", "rock 12", "missile 3", "camera".
     virtual std::string observer_name(const observer& o) const = 0;
     // A camera at `from`'s present event, moving with it.
     virtual std::unique_ptr<camera> make_camera(const observer& from) const = 0;
     // Draws the frame as `o` sees it; for kind::free_camera, `c` is a camera
-    // this game made (never null then). An object index that no longer
-    // exists draws from the ship.
+    // this game made (never null then). An object id not among
+    // object_ids() (gone, or not yet there) draws from the ship.
     virtual void draw_from(render::painter& p, const observer& o, const camera* c) const = 0;
 };
 
