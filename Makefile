@@ -297,3 +297,8 @@ bench-shell: $(BUILD)/shell-bench $(BUILD)/relhell
 	@$(BUILD)/shell-bench --relhell $(BUILD)/relhell
 $(BUILD)/shell-bench: $(call obj,$(wildcard tools/shell-bench/*.cpp)) $(platform_lib) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
+
+# --- spacetime ---
+# Replays exported as animated GIFs (platform/gif_export.cpp) through giflib, which ships no
+# pkg-config file.
+PKG_LIBS += -lgif

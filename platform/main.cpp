@@ -14,6 +14,7 @@
 #include "app/games.h"
 #include "choose.h"
 #include "ds_texture.h"
+#include "gif_export.h"
 #include "demo/scene.h"
 #include "headless.h"
 #include "huge_buffers.h"
@@ -43,6 +44,7 @@ struct program_options {
     int dump_every = 1;
     std::string format = "png";  // png, or a raw pixel format
     std::string export_dir;      // --export DIR: a replay as numbered PNG frames
+    std::string export_gif;      // --export FILE.gif: a replay as an animated GIF
 };
 
 const char* program_usage()
@@ -57,6 +59,8 @@ const char* program_usage()
            "  --replay FILE --export DIR [--export-every K]\n"
            "                      write the replay as DIR/frame-NNNNNN.png, one frame every K ticks\n"
            "                      (default 1; picture size --size WxH), checking its hashes\n"
+           "  --replay FILE --export FILE.gif [--export-every K]\n"
+           "                      the same frames as one animated GIF, at the replay's pace\n"
            "  --record FILE       write every game's replay to FILE\n"
            "  --set KEY=VALUE     override a setting (repeatable)\n"
            "  --config FILE       read FILE instead of ~/.config/relhell/relhell.conf\n"
@@ -85,7 +89,8 @@ bool take_program_options(const std::vector<std::string>& rest, program_options&
         }
         if (arg == "--export") {
             if (value.empty()) return error = "option --export: bad value ''", false;
-            p.export_dir = value, p.dump_dir = value, p.dump_given = true;
+            if (value.size() > 4 && value.ends_with(".gif")) p.export_gif = value;
+            else p.export_dir = value, p.dump_dir = value, p.dump_given = true;
         } else if (arg == "--export-every") {
             if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos ||
                 std::stoi(value) < 1)
@@ -204,6 +209,36 @@ int run_game(const platform::options& o, platform::opened_output& out, app::appl
     return a.diverged() ? 1 : 0;
 }
 
+// --export FILE.gif: frames `--export-every` ticks apart at the replay's own tick rate. An error
+// while writing is kept (later frames are skipped) and reported once at the end.
+class gif_export {
+public:
+    std::string start(const std::string& path, const std::string& replay_file, const platform::options& o)
+    {
+        host::read_result file = host::system_files().read(replay_file);
+        shell::decoded_replay r = shell::decode_replay(file.data, replay_file);
+        int rate = r.value ? static_cast<int>(r.value->header.tick_rate) : 120;
+        clock_.emplace(o.dump_every, rate);
+        std::string error;
+        return writer_.open(path, o.width, o.height, error) ? std::string() : error;
+    }
+    void add(const render::image_view& frame)
+    {
+        if (error_.empty()) writer_.add(frame, clock_->next_delay(), error_);
+    }
+    std::string finish()
+    {
+        if (error_.empty()) writer_.finish(error_);
+        return error_;
+    }
+    long long frames() const { return writer_.frames(); }
+
+private:
+    platform::gif_writer writer_;
+    std::optional<platform::gif_clock> clock_;
+    std::string error_;
+};
+
 // --headless: the shell's run, with frames dumped every K ticks when --dump is given.
 int run_headless(const shell::shell_options& so, const program_options& p, const platform::options& o,
                  const shell::settings& s)
@@ -230,7 +265,8 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
         return shell::exit_bad_input;
     }
     std::unique_ptr<host::frame_sink> sink;
-    render::canvas canvas(p.dump_given ? o.width : 1, p.dump_given ? o.height : 1);
+    bool drawn = p.dump_given || !p.export_gif.empty();
+    render::canvas canvas(drawn ? o.width : 1, drawn ? o.height : 1);
     if (p.dump_given) {
         platform::dump_options d;
         d.dir = p.dump_dir, d.width = o.width, d.height = o.height, d.png = p.format == "png";
@@ -242,6 +278,19 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
     if (trace) io.trace = [&](std::string_view line) { std::fwrite(line.data(), 1, line.size(), trace); };
     io.log = [](std::string_view m) { std::fprintf(stderr, "relhell: %.*s\n", static_cast<int>(m.size()), m.data()); };
     long long frames = 0;
+    gif_export gif;
+    if (!p.export_gif.empty()) {
+        if (std::string e = gif.start(p.export_gif, so.replay_file, o); !e.empty()) {
+            std::fprintf(stderr, "relhell: %s\n", e.c_str());
+            return shell::exit_bad_input;
+        }
+        io.after_tick = [&](std::int64_t ticks) {
+            if (!current || ticks % o.dump_every != 0) return;
+            render::painter painter(canvas.view());
+            app::draw_game_frame(painter, *current);
+            gif.add(canvas.view());
+        };
+    }
     if (sink) io.after_tick = [&](std::int64_t ticks) {
         if (!current || ticks % o.dump_every != 0) return;
         render::painter painter(canvas.view());
@@ -250,6 +299,14 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
         ++frames;
     };
     int status = shell::run_headless_command(so, s, host::system_files(), watched, io);
+    if (!p.export_gif.empty() && gif.frames() == 0)
+        std::fprintf(stderr, "relhell: %s: no frames, nothing written\n", p.export_gif.c_str());
+    else if (!p.export_gif.empty()) {
+        std::string e = gif.finish();
+        if (!e.empty()) return std::fprintf(stderr, "relhell: %s\n", e.c_str()), shell::exit_bad_input;
+        std::fprintf(stderr, "relhell: %s: %lld frames of %dx%d, one every %d ticks\n", p.export_gif.c_str(),
+                     gif.frames(), o.width, o.height, o.dump_every);
+    }
     if (!p.export_dir.empty())
         std::fprintf(stderr, "relhell: %s: %lld frames of %dx%d, one every %d ticks\n", p.export_dir.c_str(), frames,
                      o.width, o.height, o.dump_every);
@@ -292,7 +349,9 @@ int main(int argc, char** argv)
     if (!o.rotate_given) platform::parse_rotation(settings.choice("display.rotate"), o.rotate);
     if (!p.export_dir.empty() && (so.replay_file.empty() || p.format != "png"))
         return fail("--export needs --replay FILE (and writes PNG frames)");
-    if (so.headless || !p.export_dir.empty()) return run_headless(so, p, o, settings);
+    if (!p.export_gif.empty() && (so.replay_file.empty() || p.dump_given))
+        return fail("--export FILE.gif needs --replay FILE (and no --dump)");
+    if (so.headless || !p.export_dir.empty() || !p.export_gif.empty()) return run_headless(so, p, o, settings);
 
     std::optional<shell::replay> replay;
     if (!so.replay_file.empty()) {
