@@ -302,3 +302,10 @@ $(BUILD)/shell-bench: $(call obj,$(wildcard tools/shell-bench/*.cpp)) $(platform
 # Replays exported as animated GIFs (platform/gif_export.cpp) through giflib, which ships no
 # pkg-config file.
 PKG_LIBS += -lgif
+# tools/spacetime-bench: the spacetime and dual views of both games at 1280x720.
+.PHONY: bench-spacetime
+bench: bench-spacetime
+bench-spacetime: $(BUILD)/spacetime-bench
+	@$(BUILD)/spacetime-bench
+$(BUILD)/spacetime-bench: $(call obj,$(wildcard tools/spacetime-bench/*.cpp)) $(platform_lib) $(core_lib)
+	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)

@@ -190,3 +190,32 @@ TEST(SpacetimeAds, AnyViewerFrame)
     math::tangent u = ads::map_rest_direction(boosted);
     EXPECT_NEAR(u.y / u.t, -std::tanh(0.5), 1e-12);
 }
+
+// The ship's past is drawn as a stack of outlines from its recorded worldline: without the
+// record the picture loses them; with no copies asked for, the record changes nothing.
+TEST(SpacetimeAds, TheShipsHistoryIsAStackOfOutlines)
+{
+    ads::world w;
+    fixed_scene(w);
+    input::tick_command none;
+    for (int i = 0; i < 600; ++i) ads::step(w, none);
+    ads::world forgotten = w;
+    forgotten.history.clear();
+    spacetime::options o;
+    o.camera = spacetime::eye::outside;
+    render::canvas with(640, 480), without(640, 480);
+    render::painter pw(with.view()), po(without.view());
+    auto differing = [&] {
+        std::size_t n = 0;
+        for (int y = 0; y < 480; ++y)
+            for (int x = 0; x < 640; ++x) n += with.row(y)[x] != without.row(y)[x];
+        return n;
+    };
+    ads::draw_spacetime(pw, w, o, false);
+    ads::draw_spacetime(po, forgotten, o, false);
+    EXPECT_GT(differing(), 200u);
+    o.copies = 0;
+    ads::draw_spacetime(pw, w, o, false);
+    ads::draw_spacetime(po, forgotten, o, false);
+    EXPECT_EQ(differing(), 0u);
+}

@@ -135,3 +135,35 @@ TEST(SpacetimeDs, GoldenFrames)
     ds::draw_dual(p, g.state(), g.parameters(), {true, 0x800080FF}, g.state().ship);
     spacetime_test::compare_with_golden(c, "spacetime_ds_dual_ball");
 }
+
+namespace {
+
+std::size_t differing_pixels(const render::canvas& a, const render::canvas& b)
+{
+    std::size_t n = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) n += a.row(y)[x] != b.row(y)[x];
+    return n;
+}
+
+}  // namespace
+
+// The ship's past is drawn as a stack of outlines from its recorded worldline: without the
+// record the picture loses them (and only them: the present ship is drawn either way).
+TEST(SpacetimeDs, TheShipsHistoryIsAStackOfOutlines)
+{
+    ds::game g = seeded_game(240);
+    spacetime::options o;
+    o.camera = spacetime::eye::outside;
+    render::canvas with(640, 480), without(640, 480);
+    render::painter pw(with.view()), po(without.view());
+    ds::draw_spacetime(pw, g.state(), g.parameters(), o, g.state().ship);
+    ds::world forgotten = g.state();
+    forgotten.history.clear();
+    ds::draw_spacetime(po, forgotten, g.parameters(), o, g.state().ship);
+    EXPECT_GT(differing_pixels(with, without), 50u);
+    o.copies = 0;  // no copies asked for: none drawn
+    ds::draw_spacetime(pw, g.state(), g.parameters(), o, g.state().ship);
+    ds::draw_spacetime(po, forgotten, g.parameters(), o, g.state().ship);
+    EXPECT_EQ(differing_pixels(with, without), 0u);
+}

@@ -1,6 +1,7 @@
 // The AdS spacetime and dual spacetime views (see spacetime_view.h).
 #include "ads/spacetime_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -201,6 +202,37 @@ void draw_ship(spacetime::scene& s, const world& w)
     s.polyline(axis, {0xE0E0FF, 120}, 1);
 }
 
+// The ship's recorded worldline as a stack of round outlines every `step` of its proper time
+// into the past (from the present on when someone else looks): each from the record of the tick
+// it falls in, coasting from there on time_shift as the ship did.
+std::vector<stack_copy> ship_stack(const world& w, const spacetime::options& o, bool dual,
+                                   const math::shift_matrix& viewer, bool with_present)
+{
+    std::vector<stack_copy> out;
+    math::shift_matrix inverse = math::inverse(viewer);
+    std::vector<math::shift_matrix> ring;
+    for (int k = 0; k < rock_vertices; ++k)
+        ring.push_back(math::lift(math::left_translation(at_distance(w.r.ship_radius(), 2 * pi * k / rock_vertices))));
+    for (int k = with_present ? 0 : 1; k <= o.copies; ++k) {
+        double s = w.ship_pt - k * o.step;
+        auto after = std::upper_bound(w.history.begin(), w.history.end(), s,
+                                      [](double t, const ship_record& r) { return t < r.pt; });
+        if (after == w.history.begin()) break;
+        const ship_record& r = *std::prev(after);
+        const math::shift_matrix* tile = near_frame(w, r.state.tile);
+        if (!tile) continue;
+        math::shift_matrix rel = inverse * *tile * r.state.at;
+        math::shift_matrix frame = dual ? dual_of(rel) : rel;
+        stack_copy c;
+        c.proper_time = s;
+        c.centre = log_of(frame, s - r.pt, dual);
+        if (c.centre && spacetime::within_reach(*c.centre))
+            for (const math::shift_matrix& v : ring) c.vertices.push_back(log_of(dual ? dual_of(rel * v) : frame * v, s - r.pt, dual));
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
 }  // namespace
 
 std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const spacetime::options& o, bool dual,
@@ -264,6 +296,7 @@ void draw_spacetime(render::painter& p, const world& w, const spacetime::options
         draw_stack(s, object_stack(w, n.index, o, dual, viewer), colour_of(w, w.objects[n.index]));
     }
     for (std::int32_t k : w.flying) draw_stack(s, object_stack(w, k, o, dual, viewer), colour_of(w, w.objects[k]));
+    draw_stack(s, ship_stack(w, o, dual, viewer, !viewer_is_ship), 0xE0E0FF);
     if (viewer_is_ship) draw_ship(s, w);
     s.flush(p);
     if (o.camera == spacetime::eye::ship) spacetime::draw_eye_overlay(p, cam);

@@ -1,6 +1,7 @@
 // The dS spacetime view and the H^3 dual view (see dual_view.h).
 #include "ds/dual_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -136,25 +137,60 @@ spacetime::vec3 klein(const math::vec4& x) { return {x[0] / x[3], x[1] / x[3], x
 
 }  // namespace
 
-std::vector<stack_copy> object_stack(const math::mat4& a, double radius, int vertices, const spacetime::options& o)
+namespace {
+
+// The body's points in its own frame, R_13(vx) R_23(vy) O.
+std::vector<math::vec4> body_outline(double radius, int vertices)
 {
-    std::vector<stack_copy> out;
-    auto cross = math::ds_slice_crossing(a);
-    if (!cross) return out;
-    // The body's points in its own frame, R_13(vx) R_23(vy) O, once for all copies.
     std::vector<math::vec4> body;
     for (int v = 0; v < vertices; ++v) {
         double ang = 2 * pi * v / vertices;
         body.push_back(body_point(math::mat4::identity(), radius * std::cos(ang), radius * std::sin(ang)).column(2));
     }
+    return body;
+}
+
+// One copy of a body whose frame (relative to the viewer) is `at` at its proper time s.
+stack_copy copy_at(const math::mat4& at, double s, const std::vector<math::vec4>& body)
+{
+    stack_copy c;
+    c.proper_time = s;
+    c.centre = math::ds_log(at.column(2));
+    if (c.centre && spacetime::within_reach(*c.centre))  // copies beyond the picture: centre only
+        for (const math::vec4& v : body) c.vertices.push_back(math::ds_log(at * v));
+    return c;
+}
+
+// The ship's recorded worldline as copies every `step` of its proper time into the past: each
+// from the record of the tick it falls in, coasting from there as the ship did (T L^s).
+std::vector<stack_copy> ship_stack(const world& w, const params& prm, const spacetime::options& o,
+                                   const math::ds_frame& viewer)
+{
+    std::vector<stack_copy> out;
+    std::vector<math::vec4> body = body_outline(0.035 * prm.scale, 8);
+    for (int k = 1; k <= o.copies; ++k) {
+        double s = w.ship_time - k * o.step;
+        auto after = std::upper_bound(w.history.begin(), w.history.end(), s,
+                                      [](double t, const ship_state& r) { return t < r.ship_time; });
+        if (after == w.history.begin()) break;
+        const ship_state& r = *std::prev(after);
+        math::mat4 at = math::ds_relative(viewer, r.frame) * math::ds_time(s - r.ship_time);
+        out.push_back(copy_at(at, s, body));
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<stack_copy> object_stack(const math::mat4& a, double radius, int vertices, const spacetime::options& o)
+{
+    std::vector<stack_copy> out;
+    auto cross = math::ds_slice_crossing(a);
+    if (!cross) return out;
+    std::vector<math::vec4> body = body_outline(radius, vertices);
     for (int k = -o.copies; k <= o.copies; ++k) {
-        stack_copy c;
-        c.proper_time = cross->t + k * o.step;
-        math::mat4 at = a * math::ds_time(c.proper_time);
-        c.centre = math::ds_log(at.column(2));
-        if (c.centre && spacetime::within_reach(*c.centre))  // copies beyond the picture: centre only
-            for (const math::vec4& v : body) c.vertices.push_back(math::ds_log(at * v));
-        out.push_back(std::move(c));
+        double s = cross->t + k * o.step;
+        out.push_back(copy_at(a * math::ds_time(s), s, body));
     }
     return out;
 }
@@ -169,6 +205,7 @@ void draw_spacetime(render::painter& p, const world& w, const params& prm, const
     spacetime::draw_light_cone(s);
     spacetime::draw_velocity_grid(s, star_rest_direction(viewer), 1.0, {0xC0A020, 110});
     for (const body& b : bodies(w, prm, viewer)) draw_stack(s, object_stack(b.frame, b.radius, 12, o), b.rgb);
+    draw_stack(s, ship_stack(w, prm, o, viewer), 0x40E0FF);
     draw_ship(s, w, prm.scale);
     s.flush(p);
     if (o.camera == spacetime::eye::ship) spacetime::draw_eye_overlay(p, cam);

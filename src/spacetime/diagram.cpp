@@ -43,14 +43,18 @@ camera make_camera(eye which, int w, int h)
 
 void draw_light_cone(scene& s)
 {
+    // The reference's two rings: the events at proper time 0.1 from the viewer in the
+    // directions of rapidity 3, future and past, just inside the cone (radius / |t| = tanh 3).
+    constexpr double rapidity = 3, proper_time = 0.1;
+    const double r = proper_time * std::sinh(rapidity), height = proper_time * std::cosh(rapidity);
     std::vector<vec3> ring;
-    for (double t : {-3.0, -2.0, -1.0, -0.5, 0.5, 1.0, 2.0, 3.0}) {
+    for (double sign : {-1.0, 1.0}) {
         ring.clear();
         for (int k = 0; k < 72; ++k) {
-            double a = 2 * pi * k / 72, r = std::fabs(t);
-            ring.push_back({r * std::cos(a), r * std::sin(a), t});
+            double a = 2 * pi * k / 72;
+            ring.push_back({r * std::cos(a), r * std::sin(a), sign * height});
         }
-        s.polyline(ring, {t > 0 ? 0xFFC040u : 0x40A0FFu, 150}, width_at(2, t), true);
+        s.polyline(ring, {sign > 0 ? 0xFFC040u : 0x40A0FFu, 170}, width_at(2, height), true);
     }
     for (int k = 0; k < 8; ++k) {
         double a = 2 * pi * k / 8;

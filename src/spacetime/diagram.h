@@ -43,7 +43,8 @@ inline bool within_reach(const math::tangent& v) { return v.x * v.x + v.y * v.y 
 // Stroke width for a point at time t: thinner away from the present, as in the reference.
 inline double width_at(double base, double t) { return base / (1 + (t < 0 ? -t : t)); }
 
-// The light cone of the viewer: rings at |t| = 0.5, 1, 2, 3 and eight null generators.
+// The light cone of the viewer: the reference's two rings (rapidity 3, proper time 0.1, future
+// and past) and eight null generators out to |t| = 3.
 void draw_light_cone(scene& s);
 
 // A Lorentz boost of the tangent space taking the viewer's time axis (0,0,1) to u (unit,

@@ -5,6 +5,10 @@
 // points is its key; equal keys keep their order, so a frame is a pure function of its input).
 // Every primitive fades with its depth: its opacity is multiplied by
 // 1 / (1 + (depth / fade)^2), so far parts of spacetime recede into the background.
+//
+// Lines are stroked as one ribbon each (mitred joins, butt ends): the polyline offset by half
+// the width on both sides, filled once. A frame holds thousands of short thin outlines, and
+// one ribbon has a few edges per vertex where a union of round-capped segments has dozens.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +49,8 @@ private:
     void add(kind k, std::span<const vec3> view_points, render::colour c, render::colour outline, double width);
     void add_cut_line(std::span<const vec3> view_points, render::colour c, double width, bool closed);
     render::colour faded(render::colour c, double depth) const;
+    void stroke(render::painter& p, std::span<const render::point> points, double width, render::colour c, bool closed);
+    void fill_ribbon(render::painter& p, render::colour c);
 
     spacetime::camera camera_;
     double fade_;
@@ -52,6 +58,11 @@ private:
     std::vector<render::point> points_;
     std::vector<vec3> scratch_, cut_;
     std::vector<std::uint32_t> order_;
+    struct xy {
+        double x, y;
+    };
+    std::vector<xy> at_, normal_;
+    std::vector<render::point> left_, right_, piece_;
 };
 
 }  // namespace spacetime
