@@ -158,7 +158,7 @@ void draw_walls(spacetime::scene& s, const world& w, const math::shift_matrix& s
     const std::size_t n = corners.size();
     std::vector<std::vector<spacetime::vec3>> rings(2 * steps + 1);
     std::vector<char> standing(2 * steps + 1);
-    std::vector<spacetime::vec3> quad(4), edge;
+    std::vector<spacetime::vec3> strip, edge;
     for (const world::near_wall& nw : w.walls_near) {
         const tiling::placed_tile& t = w.near[static_cast<std::size_t>(nw.near)];
         math::shift_matrix rel = ship_inverse * t.frame;
@@ -175,16 +175,21 @@ void draw_walls(spacetime::scene& s, const world& w, const math::shift_matrix& s
                     if (spacetime::within_reach(*v)) rings[k].push_back(spacetime::point_of(*v));
             standing[k] = rings[k].size() == n && wall_stands(w, t.tile, time);
         }
-        for (int k = 0; k <= 2 * steps; ++k) {
-            if (!standing[k]) continue;
-            bool first = k == 0 || !standing[k - 1], last = k == 2 * steps || !standing[k + 1];
-            if (first || last) s.face(rings[k], fill, line, 1);
-            if (last) continue;
+        // Each standing stretch k0..k1: its two caps, and per side one face from k0 to k1 (a strip
+        // of the block's wall) and one edge along the corner's worldline.
+        for (int k0 = 0; k0 <= 2 * steps; ++k0) {
+            if (!standing[k0] || (k0 > 0 && standing[k0 - 1])) continue;
+            int k1 = k0;
+            while (k1 < 2 * steps && standing[k1 + 1]) ++k1;
+            s.face(rings[k0], fill, line, 1);
+            if (k1 == k0) continue;
+            s.face(rings[k1], fill, line, 1);
             for (std::size_t i = 0; i < n; ++i) {
-                quad = {rings[k][i], rings[k][(i + 1) % n], rings[k + 1][(i + 1) % n], rings[k + 1][i]};
-                s.face(quad, fill, {0, 0}, 0);
-                spacetime::vec3 side[] = {rings[k][i], rings[k + 1][i]};
-                s.polyline(side, line, 1);
+                strip.clear(), edge.clear();
+                for (int k = k0; k <= k1; ++k) strip.push_back(rings[k][i]), edge.push_back(rings[k][i]);
+                for (int k = k1; k >= k0; --k) strip.push_back(rings[k][(i + 1) % n]);
+                s.face(strip, fill, {0, 0}, 0);
+                s.polyline(edge, line, 1);
             }
         }
     }
