@@ -2,7 +2,9 @@
 // delays in a graphics control block; the file is looped forever (NETSCAPE2.0 block).
 #include "gif_export.h"
 
+#include <fcntl.h>
 #include <gif_lib.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -105,8 +107,15 @@ bool gif_writer::open(const std::string& path, int width, int height, std::strin
     path_ = path, width_ = width, height_ = height;
     s_->part = path + ".part";
     int code = 0;
-    s_->file = EGifOpenFileName(s_->part.c_str(), false, &code);
-    if (!s_->file) return error = path + ": cannot create (" + std::strerror(errno) + ")", false;
+    // Created 0666 less the umask, as other files the program writes (giflib's own open uses 0600).
+    int fd = ::open(s_->part.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if (fd < 0) return error = path + ": cannot create (" + std::strerror(errno) + ")", false;
+    s_->file = EGifOpenFileHandle(fd, &code);
+    if (!s_->file) {
+        ::close(fd);
+        std::remove(s_->part.c_str());
+        return error = gif_error(path, code), false;
+    }
     EGifSetGifVersion(s_->file, true);
     std::vector<std::uint32_t> colours = gif_palette();
     std::vector<GifColorType> entries;
