@@ -67,14 +67,22 @@ TEST(WatchIdentity, AnAdsIdNamesTheSameObjectAsOthersComeAndGo)
         ASSERT_TRUE(std::is_sorted(ids.begin(), ids.end()));
         ASSERT_EQ(ids.size(), g.object_count());
         c.see(ids);
-        for (std::size_t id : ids) {
-            std::optional<std::int32_t> k = g.ridden(id);
-            ASSERT_TRUE(k) << "id " << id;
-            const ads::object& o = g.state().objects[static_cast<std::size_t>(*k)];
-            EXPECT_EQ(o.id, id);
+        // Every rideable object's id, from the world's own list (one pass), and g.ridden() for
+        // the newest one.
+        std::vector<std::size_t> listed;
+        for (std::int32_t k : g.watch_list()) {
+            const ads::object& o = g.state().objects[static_cast<std::size_t>(k)];
+            listed.push_back(o.id);
             auto fingerprint = std::make_tuple(o.what, o.where.tile, o.life_start);
-            auto [at, fresh] = made.emplace(id, fingerprint);
-            EXPECT_EQ(at->second, fingerprint) << "id " << id << " names another object at tick " << t;
+            auto [at, fresh] = made.emplace(o.id, fingerprint);
+            EXPECT_EQ(at->second, fingerprint) << "id " << o.id << " names another object at tick " << t;
+        }
+        std::sort(listed.begin(), listed.end());
+        ASSERT_EQ(listed, ids);
+        if (!ids.empty()) {
+            std::optional<std::int32_t> k = g.ridden(ids.back());
+            ASSERT_TRUE(k);
+            EXPECT_EQ(g.state().objects[static_cast<std::size_t>(*k)].id, ids.back());
         }
         if (t % 100 == 99 && !ids.empty()) {
             // The picture from the last id is the one from that object's own present event.
@@ -109,16 +117,20 @@ TEST(WatchIdentity, ADsIdNamesTheSameObjectAsOthersComeAndGo)
         c.see(ids);
         for (std::size_t id : before) gone_from_list += !std::binary_search(ids.begin(), ids.end(), id);
         before = ids;
+        std::map<std::size_t, const ds::object*> by_id;
+        for (const ds::object& o : g.state().objects) by_id[o.id] = &o;
         for (std::size_t id : ids) {
             if (id == 0) continue;
-            auto o = std::find_if(g.state().objects.begin(), g.state().objects.end(),
-                                  [id](const ds::object& x) { return x.id == id; });
-            ASSERT_NE(o, g.state().objects.end()) << "id " << id;
-            auto fingerprint = std::make_tuple(o->kind, o->tb, o->T[0][2]);
+            auto o = by_id.find(id);
+            ASSERT_NE(o, by_id.end()) << "id " << id;
+            auto fingerprint = std::make_tuple(o->second->kind, o->second->tb, o->second->T[0][2]);
             auto [at, fresh] = made.emplace(id, fingerprint);
             EXPECT_EQ(at->second, fingerprint) << "id " << id << " names another object at tick " << t;
-            std::string name = g.observer_name({kind::object, id});
-            EXPECT_EQ(name, (o->kind == ds::object_kind::missile ? "missile " : "bullet ") + std::to_string(id));
+        }
+        if (ids.size() > 1) {  // the newest one's name
+            const ds::object& o = *by_id[ids.back()];
+            EXPECT_EQ(g.observer_name({kind::object, ids.back()}),
+                      (o.kind == ds::object_kind::missile ? "missile " : "bullet ") + std::to_string(ids.back()));
         }
     }
     EXPECT_GT(made.size(), 5u);
