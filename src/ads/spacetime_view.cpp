@@ -1,6 +1,7 @@
 // The AdS spacetime and dual spacetime views (see spacetime_view.h).
 #include "ads/spacetime_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -157,7 +158,7 @@ void draw_walls(spacetime::scene& s, const world& w, const math::shift_matrix& s
     const std::size_t n = corners.size();
     std::vector<std::vector<spacetime::vec3>> rings(2 * steps + 1);
     std::vector<char> standing(2 * steps + 1);
-    std::vector<spacetime::vec3> quad(4), edge;
+    std::vector<spacetime::vec3> strip, edge;
     for (const world::near_wall& nw : w.walls_near) {
         const tiling::placed_tile& t = w.near[static_cast<std::size_t>(nw.near)];
         math::shift_matrix rel = ship_inverse * t.frame;
@@ -174,16 +175,21 @@ void draw_walls(spacetime::scene& s, const world& w, const math::shift_matrix& s
                     if (spacetime::within_reach(*v)) rings[k].push_back(spacetime::point_of(*v));
             standing[k] = rings[k].size() == n && wall_stands(w, t.tile, time);
         }
-        for (int k = 0; k <= 2 * steps; ++k) {
-            if (!standing[k]) continue;
-            bool first = k == 0 || !standing[k - 1], last = k == 2 * steps || !standing[k + 1];
-            if (first || last) s.face(rings[k], fill, line, 1);
-            if (last) continue;
+        // Each standing stretch k0..k1: its two caps, and per side one face from k0 to k1 (a strip
+        // of the block's wall) and one edge along the corner's worldline.
+        for (int k0 = 0; k0 <= 2 * steps; ++k0) {
+            if (!standing[k0] || (k0 > 0 && standing[k0 - 1])) continue;
+            int k1 = k0;
+            while (k1 < 2 * steps && standing[k1 + 1]) ++k1;
+            s.face(rings[k0], fill, line, 1);
+            if (k1 == k0) continue;
+            s.face(rings[k1], fill, line, 1);
             for (std::size_t i = 0; i < n; ++i) {
-                quad = {rings[k][i], rings[k][(i + 1) % n], rings[k + 1][(i + 1) % n], rings[k + 1][i]};
-                s.face(quad, fill, {0, 0}, 0);
-                spacetime::vec3 side[] = {rings[k][i], rings[k + 1][i]};
-                s.polyline(side, line, 1);
+                strip.clear(), edge.clear();
+                for (int k = k0; k <= k1; ++k) strip.push_back(rings[k][i]), edge.push_back(rings[k][i]);
+                for (int k = k1; k >= k0; --k) strip.push_back(rings[k][(i + 1) % n]);
+                s.face(strip, fill, {0, 0}, 0);
+                s.polyline(edge, line, 1);
             }
         }
     }
@@ -199,6 +205,37 @@ void draw_ship(spacetime::scene& s, const world& w)
     s.face(hull, {0xE0E0FF, 255}, {0xE0E0FF, 255}, 1);
     spacetime::vec3 axis[] = {{0, 0, -pi}, {0, 0, pi}};
     s.polyline(axis, {0xE0E0FF, 120}, 1);
+}
+
+// The ship's recorded worldline as a stack of round outlines every `step` of its proper time
+// into the past (from the present on when someone else looks): each from the record of the tick
+// it falls in, coasting from there on time_shift as the ship did.
+std::vector<stack_copy> ship_stack(const world& w, const spacetime::options& o, bool dual,
+                                   const math::shift_matrix& viewer, bool with_present)
+{
+    std::vector<stack_copy> out;
+    math::shift_matrix inverse = math::inverse(viewer);
+    std::vector<math::shift_matrix> ring;
+    for (int k = 0; k < rock_vertices; ++k)
+        ring.push_back(math::lift(math::left_translation(at_distance(w.r.ship_radius(), 2 * pi * k / rock_vertices))));
+    for (int k = with_present ? 0 : 1; k <= o.copies; ++k) {
+        double s = w.ship_pt - k * o.step;
+        auto after = std::upper_bound(w.history.begin(), w.history.end(), s,
+                                      [](double t, const ship_record& r) { return t < r.pt; });
+        if (after == w.history.begin()) break;
+        const ship_record& r = *std::prev(after);
+        const math::shift_matrix* tile = near_frame(w, r.state.tile);
+        if (!tile) continue;
+        math::shift_matrix rel = inverse * *tile * r.state.at;
+        math::shift_matrix frame = dual ? dual_of(rel) : rel;
+        stack_copy c;
+        c.proper_time = s;
+        c.centre = log_of(frame, s - r.pt, dual);
+        if (c.centre && spacetime::within_reach(*c.centre))
+            for (const math::shift_matrix& v : ring) c.vertices.push_back(log_of(dual ? dual_of(rel * v) : frame * v, s - r.pt, dual));
+        out.push_back(std::move(c));
+    }
+    return out;
 }
 
 }  // namespace
@@ -264,6 +301,7 @@ void draw_spacetime(render::painter& p, const world& w, const spacetime::options
         draw_stack(s, object_stack(w, n.index, o, dual, viewer), colour_of(w, w.objects[n.index]));
     }
     for (std::int32_t k : w.flying) draw_stack(s, object_stack(w, k, o, dual, viewer), colour_of(w, w.objects[k]));
+    draw_stack(s, ship_stack(w, o, dual, viewer, !viewer_is_ship), 0xE0E0FF);
     if (viewer_is_ship) draw_ship(s, w);
     s.flush(p);
     if (o.camera == spacetime::eye::ship) spacetime::draw_eye_overlay(p, cam);
