@@ -33,6 +33,7 @@ struct screen {
 
 struct shapes {
     shape bullet, bullet_axes, pickup, missile, star_disc, black_star, dart;
+    double bullet_tan_half = 0;  // tan(R / 2) of the bullet's radius, for its image circle
 };
 
 std::vector<flat> dart_outline()
@@ -45,10 +46,12 @@ std::vector<flat> dart_outline()
 shapes make_shapes(const params& prm)
 {
     double k = prm.scale;
-    return {make_shape(disc_shape(prm.bullet_radius, 24), k),   make_shape(disc_shape(prm.bullet_radius, 4), k),
-            make_shape(disc_shape(prm.pickup_radius, 16), k),
-            make_shape(disc_shape(prm.missile_radius, 8), k),  make_shape(disc_shape(prm.star_radius, 24), k),
-            make_shape(star_shape(0.09, 0.045, 16), k),         make_shape(dart_outline(), k)};
+    shapes s{make_shape(disc_shape(prm.bullet_radius, 24), k),   make_shape(disc_shape(prm.bullet_radius, 4), k),
+             make_shape(disc_shape(prm.pickup_radius, 16), k),
+             make_shape(disc_shape(prm.missile_radius, 8), k),  make_shape(disc_shape(prm.star_radius, 24), k),
+             make_shape(star_shape(0.09, 0.045, 16), k),         make_shape(dart_outline(), k)};
+    s.bullet_tan_half = std::tan(s.bullet.radius / 2);
+    return s;
 }
 
 struct painter_state {
@@ -113,6 +116,44 @@ worldline worldline_seen(const math::mat4& to_eye, double ch, double sh, const m
     return w;
 }
 
+// The present-slice images of a moving bullet's four axis points (sh.bullet_axes), what
+// project_shape computes, from what the bullet's crossing already gave: its seen worldline and
+// cosh, sinh of the crossing. Only columns 0 and 1 of the seen frame are still formed, and only
+// rows 0..3 of A L^s applied to each point (its column 3 is the common time direction).
+bool present_axes(const math::mat4& to_eye, double ch, double sh, const math::mat4& T, const worldline& wl,
+                  double cosh_t, double sinh_t, const shape& axes, std::vector<flat>& out)
+{
+    math::vec4 c0, c1;
+    for (int j = 0; j < 2; ++j) {
+        math::vec4 col{{T[0][j], T[1][j], ch * T[2][j] + sh * T[3][j], sh * T[2][j] + ch * T[3][j]}};
+        (j == 0 ? c0 : c1) = to_eye * col;
+    }
+    math::vec4 c2, c3;
+    for (int i = 0; i < 4; ++i) {
+        c2[i] = cosh_t * wl.p[i] + sinh_t * wl.q[i];
+        c3[i] = sinh_t * wl.p[i] + cosh_t * wl.q[i];
+    }
+    out.clear();
+    for (const math::vec4& v : axes.points) {
+        math::vec4 x;
+        for (int i = 0; i < 4; ++i) x[i] = c0[i] * v[0] + c1[i] * v[1] + c2[i] * v[2] + c3[i] * v[3];
+        double h = -x[3] / c3[3];  // the vertex's own crossing (present_crossing in view.cpp)
+        if (!(std::fabs(h) < 1)) return false;
+        double c = 1 / std::sqrt(1 - h * h), s = c * h;
+        double d = 1 + (c * x[2] + s * c3[2]);
+        if (!(d > 1e-9)) return false;
+        flat f{(c * x[0] + s * c3[0]) / d, (c * x[1] + s * c3[1]) / d};
+        if (!std::isfinite(f.x) || !std::isfinite(f.y)) return false;
+        out.push_back(f);
+    }
+    double area = 0;
+    for (std::size_t i = 0, n = out.size(); i < n; ++i) {
+        const flat &a = out[i], &b = out[(i + 1) % n];
+        area += a.x * b.y - b.x * a.y;
+    }
+    return area > 0;  // seen from the front (counter-clockwise)
+}
+
 struct seen_object {
     const math::mat4& to_eye;
     double ch, sh;
@@ -124,21 +165,21 @@ void draw_bullet(painter_state& ps, const seen_object& o, const shapes& sh, slic
 {
     worldline wl = worldline_seen(o.to_eye, o.ch, o.sh, o.T);
     math::vec4 event;
-    double gamma = 0;  // only for the present slice
+    double gamma = 0, cosh_t = 0, sinh_t = 0;  // only for the present slice
     bool present = which == slice::present;
     if (present) {
         // tanh t = -p3 / q3 (as meet): cosh t and sinh t without exponentials.
         double h = -wl.p[3] / wl.q[3];
         if (!(std::fabs(h) < 1)) return;
-        double ch = 1 / std::sqrt(1 - h * h), shh = ch * h;
-        event = ch * wl.p + shh * wl.q;
-        gamma = shh * wl.p[3] + ch * wl.q[3];
+        cosh_t = 1 / std::sqrt(1 - h * h), sinh_t = cosh_t * h;
+        event = cosh_t * wl.p + sinh_t * wl.q;
+        gamma = sinh_t * wl.p[3] + cosh_t * wl.q[3];
     } else {
         auto m = meet(wl, which);
         if (!m) return;
         event = m->event;
     }
-    auto image = image_circle(event, std::tan(sh.bullet.radius / 2));
+    auto image = image_circle(event, sh.bullet_tan_half);
     if (!image) return;
     const screen& s = ps.s;
     double rad = image->radius * s.r;
@@ -147,12 +188,13 @@ void draw_bullet(painter_state& ps, const seen_object& o, const shapes& sh, slic
         fill_ellipse(ps.p, s.cx + s.r * image->centre.x, s.cy - s.r * image->centre.y, rad, 0, 0, rad, c);
         return;
     }
-    math::mat4 a = o.full();
     if (rad > 100) {
-        if (project_shape(a, sh.bullet, which, ps.poly)) ps.fill(c);
+        if (project_shape(o.full(), sh.bullet, which, ps.poly)) ps.fill(c);
         return;
     }
-    if (!project_shape(a, sh.bullet_axes, which, ps.poly)) return;
+    bool front = present ? present_axes(o.to_eye, o.ch, o.sh, o.T, wl, cosh_t, sinh_t, sh.bullet_axes, ps.poly)
+                         : project_shape(o.full(), sh.bullet_axes, which, ps.poly);
+    if (!front) return;
     const std::vector<flat>& q = ps.poly;  // images of (R, 0), (0, R), (-R, 0), (0, -R)
     double mx = (q[0].x + q[1].x + q[2].x + q[3].x) / 4, my = (q[0].y + q[1].y + q[2].y + q[3].y) / 4;
     fill_ellipse(ps.p, s.cx + s.r * mx, s.cy - s.r * my, s.r * (q[0].x - q[2].x) / 2, -s.r * (q[0].y - q[2].y) / 2,
@@ -326,6 +368,10 @@ void draw_view(render::painter& p, const world& w, const params& prm, const view
     double width = target.width, height = target.height;
     painter_state ps{p, {width / 2, height / 2, 0.95 * std::fmin(width, height) / 2, width, height}, {}, {}};
     p.clear(0x000000);
+    // The frame's polygons (the star, pickups, missiles, the ship) are small: a dense buffer of
+    // 4096 slots holds any of them, and a painter made for the frame then zeroes 32 KiB for it
+    // instead of the rasterizer's first 1 MiB (larger shapes take its sorted cells, the same runs).
+    p.begin_path().set_dense_limit(4096);
     if (v.background) draw_texture(p, *v.background, eye.frame.T, eye.frame.tb, v.which, ps.s.cx, ps.s.cy, ps.s.r);
     // The observer's horizon (distance pi/2 on its slice) is the unit circle.
     fill_ring(p, ps.s.cx, ps.s.cy, ps.s.r - 0.5, ps.s.r + 0.5, {0x304060, 255});

@@ -4,49 +4,58 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/fill.h"
+
 namespace ds {
 
 namespace {
 
-// One pixel at x with `cover` of it inside (0..1), blended straight into the target.
-[[gnu::always_inline]] inline void edge_pixel(render::painter& p, int x, int y, double cover, render::colour c)
+// The source colour premultiplied by the weight w (out of 256) and the weight left for the
+// destination: red and blue blended together in one word, green apart.
+struct blend {
+    std::uint32_t rb, g, v;
+    [[gnu::always_inline]] std::uint32_t over(std::uint32_t d) const
+    {
+        return ((rb + (d & 0xFF00FFu) * v) >> 8 & 0xFF00FFu) | ((g + (d & 0xFF00u) * v) >> 8 & 0xFF00u);
+    }
+};
+[[gnu::always_inline]] inline blend blend_of(std::uint32_t rgb, std::uint32_t a)
+{
+    std::uint32_t w = a + (a >> 7);
+    return {(rgb & 0xFF00FFu) * w, (rgb & 0xFF00u) * w, 256 - w};
+}
+
+// One pixel with `cover` of it inside (0..1), blended straight into the target.
+[[gnu::always_inline]] inline void edge_pixel(std::uint32_t* px, double cover, render::colour c)
 {
     auto a = static_cast<std::uint32_t>(cover * c.alpha + 0.5);
     if (a == 0) return;
-    std::uint32_t* px = p.target().row(y) + x;
-    if (a >= 255) {
-        *px = c.rgb;
-        return;
-    }
-    // Red and blue blended together in one word, green apart (weights out of 256).
-    std::uint32_t d = *px, s = c.rgb, w = a + (a >> 7), v = 256 - w;
-    std::uint32_t rb = ((s & 0xFF00FFu) * w + (d & 0xFF00FFu) * v) >> 8 & 0xFF00FFu;
-    std::uint32_t g = ((s & 0xFF00u) * w + (d & 0xFF00u) * v) >> 8 & 0xFF00u;
-    *px = rb | g;
+    *px = a >= 255 ? c.rgb : blend_of(c.rgb, a).over(*px);
 }
 
-// The row y covered over [x0, x1): full pixels as one run (opaque ones stored straight), the
-// partial ends by their coverage.
+// The row y covered over [x0, x1): full pixels as one run (opaque ones stored four at a
+// time), the partial ends by their coverage. Clipped to [0, width) unless the caller knows
+// the span lies inside.
+template <bool clip>
 [[gnu::always_inline]] inline void row(render::painter& p, int y, double x0, double x1, int width, render::colour c)
 {
-    x0 = std::max(x0, 0.0);
-    x1 = std::min(x1, static_cast<double>(width));
-    if (!(x1 > x0)) return;
+    if constexpr (clip) {
+        x0 = std::max(x0, 0.0);
+        x1 = std::min(x1, static_cast<double>(width));
+        if (!(x1 > x0)) return;
+    }
     int first = static_cast<int>(x0), last = static_cast<int>(x1);  // x0, x1 >= 0: truncation is floor
+    std::uint32_t* line = p.target().row(y);
     if (first == last) {
-        edge_pixel(p, first, y, x1 - x0, c);
+        edge_pixel(line + first, x1 - x0, c);
         return;
     }
-    edge_pixel(p, first, y, first + 1 - x0, c);
+    edge_pixel(line + first, first + 1 - x0, c);
     if (int n = last - first - 1; n > 0) {
-        if (c.alpha == 255) {
-            std::uint32_t* run = p.target().row(y) + first + 1;
-            for (int i = 0; i < n; ++i) run[i] = c.rgb;
-        } else {
-            p.blend_run(first + 1, y, n, c);
-        }
+        if (c.alpha == 255) render::fill_pixels(line + first + 1, n, c.rgb);
+        else p.blend_run(first + 1, y, n, c);
     }
-    if (last < width) edge_pixel(p, last, y, x1 - last, c);
+    if (!clip || last < width) edge_pixel(line + last, x1 - last, c);
 }
 
 }  // namespace
@@ -66,6 +75,10 @@ void fill_ellipse(render::painter& p, double cx, double cy, double ax, double ay
     int y0 = std::max(0, static_cast<int>(std::floor(cy - reach_y)));
     int y1 = std::min(t.height - 1, static_cast<int>(std::ceil(cy + reach_y)));
     double over = 1 / n11;
+    // The x extent of M M^T: when the whole ellipse lies inside the target's columns (a pixel
+    // of margin against rounding) the rows need no clipping.
+    double reach_x = std::sqrt(ax * ax + bx * bx);
+    bool inside = cx - reach_x >= 1 && cx + reach_x <= t.width - 1;
     // The rows' ends are computed a chunk at a time apart from the stores, so that the square
     // roots run as a vector loop (a row the ellipse misses gets an empty span).
     constexpr int chunk = 64;
@@ -79,8 +92,13 @@ void fill_ellipse(render::painter& p, double cx, double cy, double ax, double ay
             lo[k] = cx + (-b - root) * over;
             hi[k] = cx + (-b + root) * over;
         }
-        for (int k = 0; k < n; ++k)
-            if (hi[k] > lo[k]) row(p, y + k, lo[k], hi[k], t.width, c);
+        if (inside) {
+            for (int k = 0; k < n; ++k)
+                if (hi[k] > lo[k]) row<false>(p, y + k, lo[k], hi[k], t.width, c);
+        } else {
+            for (int k = 0; k < n; ++k)
+                if (hi[k] > lo[k]) row<true>(p, y + k, lo[k], hi[k], t.width, c);
+        }
     }
 }
 
@@ -96,12 +114,12 @@ void fill_ring(render::painter& p, double cx, double cy, double inner, double ou
         if (!(out2 > 0)) continue;
         double xo = std::sqrt(out2);
         if (!(in2 > 0)) {
-            row(p, y, cx - xo, cx + xo, t.width, c);
+            row<true>(p, y, cx - xo, cx + xo, t.width, c);
             continue;
         }
         double xi = std::sqrt(in2);
-        row(p, y, cx - xo, cx - xi, t.width, c);
-        row(p, y, cx + xi, cx + xo, t.width, c);
+        row<true>(p, y, cx - xo, cx - xi, t.width, c);
+        row<true>(p, y, cx + xi, cx + xo, t.width, c);
     }
 }
 
