@@ -142,3 +142,33 @@ TEST(DsMissile, StarStopsItEmptySpaceLosesItNoAmmoNoShot)
     EXPECT_EQ(e.shots, 0);
     EXPECT_TRUE(e.objects.empty());
 }
+
+// Pickups are not targets: the reference tests its dS missiles against the bullets and the
+// main star only (the pickups are a kind of their own, touched by the ship alone). A missile
+// fired through a pickup flies on and hits the bullet behind it at the same proper time as
+// with nothing in between, and the pickup stays, still collectable.
+TEST(DsMissile, PassesThroughPickupsAndHitsTheBulletBehind)
+{
+    params p = quiet();
+    math::mat4 bullet = math::rotation(0, 2, p.start_offset + 0.5);
+    math::mat4 missile = math::rotation(0, 2, p.start_offset) * thrust_boost(1, 0, p.missile_rapidity);
+    double expected = scan_entry(math::isometry_inverse(math::ds_signature, bullet) * missile, 0, 2, p.bullet_radius);
+    math::mat4 pickup = math::rotation(0, 2, p.start_offset + 0.25);
+    // The pickup lies on the missile's way: its worldline enters the pickup's disc first.
+    double through = scan_entry(math::isometry_inverse(math::ds_signature, pickup) * missile, 0, 2, p.pickup_radius);
+    ASSERT_LT(through, expected);
+    world w = empty_world(p);
+    object b, k;
+    b.T = bullet;
+    k.T = pickup;
+    k.kind = object_kind::pickup;
+    k.what = resource::fuel;
+    w.objects = {k, b};
+    step(w, p, {0, 0, true});
+    while (w.hits == 0 && w.ship_time < 3) step(w, p, {});
+    EXPECT_EQ(w.hits, 1);
+    EXPECT_NEAR(w.last_hit_time, expected, 1e-9);
+    ASSERT_EQ(w.objects.size(), 1u);
+    EXPECT_EQ(w.objects[0].kind, object_kind::pickup);
+    EXPECT_EQ(w.objects[0].what, resource::fuel);
+}
