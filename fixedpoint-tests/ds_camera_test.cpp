@@ -126,7 +126,7 @@ TEST(DsCamera, PausedCameraFreezesTheGameAndShowsTheGhost)
     EXPECT_FALSE(g->follows_player());
     // The ship coasted on one geodesic, so the camera that went back along it sees the ghost
     // 120 ticks earlier in the ship's proper time.
-    auto ghost = find_ghost(w, g->parameters(), g->eye(), slice::present);
+    auto ghost = find_ghost(w, g->eye(), slice::present);
     ASSERT_TRUE(ghost);
     EXPECT_NEAR(ghost->ship_time, ship_time - 120 * g->parameters().tick_time(), 1e-9);
     // Boosted and moved sideways the camera still finds one crossing.
@@ -136,7 +136,7 @@ TEST(DsCamera, PausedCameraFreezesTheGameAndShowsTheGhost)
         c.buttons = t < 30 ? input::bit(input::action::fire) : 0u;
         g->step(c);
     }
-    EXPECT_TRUE(find_ghost(w, g->parameters(), g->eye(), slice::present));
+    EXPECT_TRUE(find_ghost(w, g->eye(), slice::present));
     EXPECT_EQ(w.ship_time, ship_time);
     EXPECT_EQ(w.shots, 0);  // fire moved the camera, it fired nothing
     g->step({});
@@ -200,4 +200,50 @@ TEST(DsCamera, LightCircleIsWhereTheShipsLightHasGone)
     auto back = light_circle(math::ds_time(0.5), 90);
     ASSERT_TRUE(back);
     EXPECT_FALSE(back->future);
+}
+
+// The history covers the whole game, as the reference's: a ship riding with the star coasts
+// 30,000 ticks (250 s at 120 ticks/s, beyond the 24,000 ticks kept before), and an observer
+// placed at the ship's own event of any earlier tick, the second included, finds the ghost
+// there at that tick's proper time. Coasting costs one state per unit of proper time; each
+// tick of thrust adds one.
+TEST(DsCamera, GhostsCoverTheWholeGameAtOneStatePerCoastingUnit)
+{
+    params p;
+    p.waves = false;
+    p.start_offset = 0;  // on the star's own geodesic: it never drifts out of reach
+    p.max_oxygen = 1e9;
+    world w = new_world(p, 9);
+    w.objects.clear();
+    w.pickup_cursor = 1e9;
+    struct seen_at {
+        math::ds_frame frame;
+        double ship_time;
+    };
+    std::vector<seen_at> marks;
+    const int ticks = 30000;
+    for (int t = 0; t < ticks; ++t) {
+        if (t == 1 || t == 777 || t == 5000 || t == 29000) marks.push_back({w.ship, w.ship_time});
+        step(w, p, {});
+    }
+    ASSERT_TRUE(w.reason.empty());
+    double dt = p.tick_time();
+    EXPECT_LE(w.history.size(), static_cast<std::size_t>(std::ceil(ticks * dt / segment_length)) + 1);
+    EXPECT_GE(w.history.size(), static_cast<std::size_t>(ticks * dt / segment_length));
+    for (const seen_at& m : marks) {
+        auto g = find_ghost(w, {m.frame, false}, slice::present);
+        ASSERT_TRUE(g) << m.ship_time;
+        EXPECT_NEAR(g->ship_time, m.ship_time, 1e-9);
+        for (int i = 0; i < 4; ++i)  // the observer is the ship at that event
+            for (int j = 0; j < 4; ++j) EXPECT_NEAR(g->seen[i][j], i == j ? 1 : 0, 1e-9) << i << j;
+    }
+    std::size_t states = w.history.size();
+    for (int t = 0; t < 50; ++t) step(w, p, {0.3, 0, false});
+    EXPECT_EQ(w.history.size(), states + 50);
+    // Coasting after the last boost continues its state's geodesic, up to a unit of proper time.
+    for (int t = 0; t < 300; ++t) step(w, p, {});
+    EXPECT_EQ(w.history.size(), states + 50);
+    EXPECT_NEAR(w.history.back().duration, 301 * dt, 1e-12);
+    for (int t = 0; t < 300; ++t) step(w, p, {});
+    EXPECT_EQ(w.history.size(), states + 51);
 }

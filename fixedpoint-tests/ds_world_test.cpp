@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "ds/collide.h"
 #include "ds/game.h"
@@ -307,6 +308,16 @@ TEST(DsWorld, SeededTenMinuteGameIsBitIdentical)
     EXPECT_GT(first.end.crashes, 10);
     EXPECT_GT(first.end.hits, 0);
     EXPECT_GT(first.end.score, 100);
+    // The ghosts' history covers the whole game: its states' stretches add up to the ship's
+    // proper time from 0 (a figure of its memory is printed).
+    double covered = 0;
+    for (const ship_state& st : first.end.history) covered += st.duration;
+    EXPECT_EQ(first.end.history.front().ship_time, 0);
+    EXPECT_NEAR(covered, first.end.ship_time, 1e-9);
+    std::printf("dS ten-minute game: %zu history states of %zu bytes (%.1f MB) for %lld ticks\n",
+                first.end.history.size(), sizeof(ship_state),
+                1e-6 * static_cast<double>(first.end.history.size() * sizeof(ship_state)),
+                static_cast<long long>(first.end.ticks));
     outcome second = run(77, 72000);
     EXPECT_EQ(first.hashes, second.hashes);
     EXPECT_EQ(first.end.last_crash_time, second.end.last_crash_time);

@@ -281,7 +281,7 @@ void draw_ship(painter_state& ps, const world& w, const params& prm, const shape
         return;
     }
     if (v.which == slice::present) draw_light_circle(ps, math::ds_relative(eye.frame, w.ship));
-    auto g = find_ghost(w, prm, eye, v.which);
+    auto g = find_ghost(w, eye, v.which);
     if (!g) return;
     double heading = w.history[g->index].heading;
     if (project_shape(g->seen * math::rotation(0, 1, -heading), sh.dart, v.which, ps.poly)) ps.fill({ghost_grey, 220});
@@ -342,7 +342,7 @@ std::optional<light_front> light_circle(const math::mat4& a, int n)
     return out;
 }
 
-std::optional<ghost> find_ghost(const world& w, const params& prm, const observer& eye, slice which)
+std::optional<ghost> find_ghost(const world& w, const observer& eye, slice which)
 {
     if (w.history.empty()) return std::nullopt;
     auto seen = [&](std::size_t k) { return math::ds_relative(eye.frame, w.history[k].frame); };
@@ -357,8 +357,8 @@ std::optional<ghost> find_ghost(const world& w, const params& prm, const observe
     }
     math::mat4 a = seen(lo);
     auto m = meet(worldline_of(a), which);
-    double dt = prm.tick_time();
-    if (!m || m->t < -1e-12 || m->t > dt + 1e-12) return std::nullopt;  // the ship was not there yet
+    double covered = w.history[lo].duration;
+    if (!m || m->t < -1e-12 || m->t > covered + 1e-12) return std::nullopt;  // the ship was not there yet
     return ghost{lo, w.history[lo].ship_time + m->t, a * math::ds_time(m->t)};
 }
 

@@ -31,13 +31,13 @@ struct observer {
 void draw_view(render::painter& p, const world& w, const params& prm, const view_options& v, const observer& eye);
 
 // Where the recorded ship meets the observer's slice: the history index and the ship's
-// proper time there, if some recorded tick's stretch of worldline meets it.
+// proper time there, if some recorded stretch of worldline meets it.
 struct ghost {
     std::size_t index;
     double ship_time;
     math::mat4 seen;  // the ship's frame at that moment, seen from the observer
 };
-std::optional<ghost> find_ghost(const world& w, const params& prm, const observer& eye, slice which);
+std::optional<ghost> find_ghost(const world& w, const observer& eye, slice which);
 
 // The reference's light-cone circle of the paused view: where light sent from the event A O
 // (the ship's real event, A its frame seen from the observer) in n directions meets the

@@ -53,15 +53,28 @@ bool over(const world& w) { return !w.reason.empty(); }
 
 namespace {
 
-void thrust(world& w, const params& p, const controls& c, double dt)
+// Whether the ship was boosted.
+bool thrust(world& w, const params& p, const controls& c, double dt)
 {
     double len = std::hypot(c.thrust_x, c.thrust_y);
-    if (!(len > 0) || !(w.fuel > 0)) return;
+    if (!(len > 0) || !(w.fuel > 0)) return false;
     double amount = std::min(len, 1.0);
     double used = std::min(amount * dt, w.fuel);
     w.fuel -= used;
     w.heading = std::atan2(c.thrust_y, c.thrust_x);
     w.ship.T = w.ship.T * thrust_boost(c.thrust_x / len, c.thrust_y / len, p.accel * used);
+    return true;
+}
+
+// The tick's start goes into the history: a new state after a boost, else the coasting
+// continues the last one's geodesic.
+void record(world& w, bool boosted, double dt)
+{
+    if (!boosted && !w.history.empty() && w.history.back().duration + dt <= segment_length) {
+        w.history.back().duration += dt;
+        return;
+    }
+    w.history.push_back({w.ship, w.ship_time, w.heading, dt});
 }
 
 void crash(world& w, const params& p, double at, const char* what)
@@ -165,10 +178,9 @@ void step(world& w, const params& p, const controls& c)
 {
     if (over(w)) return;
     double dt = p.tick_time();
-    thrust(w, p, c, dt);
+    bool boosted = thrust(w, p, c, dt);
     fire(w, p, c);
-    w.history.push_back({w.ship, w.ship_time, w.heading});
-    if (w.history.size() > history_kept) w.history.pop_front();
+    record(w, boosted, dt);
     collide(w, p, dt);
     w.ship.T = w.ship.T * math::ds_time(dt);
     math::ds_renormalise(w.ship.T);

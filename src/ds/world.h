@@ -67,13 +67,18 @@ struct controls {
 };
 
 // The ship at the start of one tick (after its thrust): it then coasts on T L^s O for s in
-// [0, dt]. Kept for the ghosts of the paused camera.
+// [0, duration]. Kept for the ghosts of the paused camera, for the whole game as in the
+// reference. A tick without thrust continues the last state's geodesic, so it lengthens that
+// state instead of adding one (up to segment_length, so that the boost L^s formed for a ghost
+// stays small): a coasting ship costs one state per unit of proper time, a thrusting one a
+// state per tick.
 struct ship_state {
     math::ds_frame frame;
     double ship_time = 0;
     double heading = 0;
+    double duration = 0;  // ship proper time covered
 };
-inline constexpr std::size_t history_kept = 24000;  // ticks (200 s at 120 ticks per second)
+inline constexpr double segment_length = 1;  // ship proper time
 
 // One contact of the ship in the last tick: the ship proper time into the tick, and the
 // object's index (home_star for the main star).
@@ -104,7 +109,7 @@ struct world {
     double last_hit_time = -1;    // missile proper time of the last missile's hit
     std::string reason;           // why the game ended, "" while playing
     std::vector<object> objects;
-    std::deque<ship_state> history;  // the last history_kept ticks (a function of the above)
+    std::deque<ship_state> history;  // the whole game's worldline (a function of the above)
     std::vector<contact_event> contacts;  // the last tick's contacts, in time order (ditto)
     shell::rng random{0, shell::gameplay_stream};
 };
