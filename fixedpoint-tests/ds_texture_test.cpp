@@ -2,10 +2,17 @@
 // reference's schedule and fade, and the picture drawn under the game.
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "../platform/ds_texture.h"
+#include "../platform/png.h"
 #include "ds/game.h"
 #include "ds/texture.h"
+#include "shell/config.h"
 #include "shell/game_settings.h"
 
 using namespace ds;
@@ -91,4 +98,89 @@ TEST(DsTexture, DrawnWhenOnNotWhenOff)
     for (int y = 100; y < 200; ++y)
         for (int x = 20; x < 300; ++x) lit_on += a.row(y)[x] != 0, lit_off += b.row(y)[x] != 0;
     EXPECT_GT(lit_on, lit_off + 5000);
+}
+
+// view.ds_texture_file, a path setting: empty by default (the built-in planet), set from the
+// configuration file or --set, checked there (a .png name in any case, no control characters)
+// with the file and line of a bad value, and written back by the saved configuration.
+TEST(DsTexture, FileSettingIsAPathCheckedWhereItIsWritten)
+{
+    shell::settings s;
+    shell::define_game_settings(s);
+    EXPECT_EQ(s.path("view.ds_texture_file"), "");
+    EXPECT_TRUE(s.is_default("view.ds_texture_file"));
+    auto said = shell::apply_ini(s,
+                                 "[view]\n"
+                                 "ds_texture_file = pictures/Earth.PNG\n"
+                                 "ds_texture_file = earth.jpg\n"
+                                 "ds_texture_file = a\tb.png\n",
+                                 "my.conf");
+    ASSERT_EQ(said.size(), 2u);
+    EXPECT_EQ(said[0], "my.conf:3: view.ds_texture_file: 'earth.jpg' is not a .png file; keeping pictures/Earth.PNG");
+    EXPECT_EQ(said[1], "my.conf:4: view.ds_texture_file: 'a\tb.png' has a control character; keeping pictures/Earth.PNG");
+    EXPECT_EQ(s.path("view.ds_texture_file"), "pictures/Earth.PNG");
+    EXPECT_EQ(s.text("view.ds_texture_file"), "pictures/Earth.PNG");
+    EXPECT_FALSE(s.is_default("view.ds_texture_file"));
+    EXPECT_EQ(s.variant("ds"), "");  // a view setting: scores stay comparable
+
+    shell::settings back;
+    shell::define_game_settings(back);
+    EXPECT_TRUE(shell::apply_ini(back, shell::format_ini(s), "saved").empty());
+    EXPECT_EQ(back.path("view.ds_texture_file"), "pictures/Earth.PNG");
+    EXPECT_EQ(shell::apply_override(back, "view.ds_texture_file=/srv/sky.png"), "");
+    EXPECT_EQ(back.path("view.ds_texture_file"), "/srv/sky.png");
+    EXPECT_NE(shell::apply_override(back, "view.ds_texture_file=sky"), "");
+    back.reset("view.ds_texture_file");
+    EXPECT_EQ(back.path("view.ds_texture_file"), "");
+}
+
+// The file the setting names becomes the background of every dS game the factory builds;
+// RELHELL_DS_TEXTURE overrides it; a file that cannot be read is a one-line error naming the
+// setting and the file.
+TEST(DsTexture, FileSettingGivesThePictureAndTheVariableOverridesIt)
+{
+    char dir[] = "/tmp/relhell-ds-texture-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    auto write = [&](const char* name, int w, int h, std::uint32_t rgb) {
+        render::canvas c(w, h);
+        render::painter(c.view()).clear(rgb);
+        std::string path = std::string(dir) + "/" + name, error;
+        EXPECT_TRUE(platform::write_png(path, c.view(), error)) << error;
+        return path;
+    };
+    std::string red = write("red.png", 8, 4, 0xFF0000), blue = write("blue.png", 6, 3, 0x0000FF);
+    auto picture_of = [](const std::string& setting, std::string& error) -> std::shared_ptr<const texture_image> {
+        shell::settings s;
+        shell::define_game_settings(s);
+        if (!setting.empty()) {
+            EXPECT_EQ(s.set("view.ds_texture_file", setting), "");
+        }
+        shell::game_factory games = [](std::string_view) -> std::unique_ptr<shell::game> { return make_game(); };
+        if (!platform::with_ds_texture(games, s, error)) return nullptr;
+        auto g = games("ds");
+        g->reset(s, 4);
+        return dynamic_cast<game&>(*g).background().image;
+    };
+    unsetenv("RELHELL_DS_TEXTURE");
+    std::string error;
+    auto built_in = picture_of("", error);
+    ASSERT_TRUE(built_in);
+    EXPECT_EQ(built_in->width, 256);  // the generated planet
+    auto from_setting = picture_of(red, error);
+    ASSERT_TRUE(from_setting);
+    EXPECT_EQ(from_setting->width, 8);
+    EXPECT_EQ(from_setting->at(0.5, 0.5), 0xFF0000u);
+    setenv("RELHELL_DS_TEXTURE", blue.c_str(), 1);
+    auto from_variable = picture_of(red, error);
+    unsetenv("RELHELL_DS_TEXTURE");
+    ASSERT_TRUE(from_variable);
+    EXPECT_EQ(from_variable->width, 6);
+    EXPECT_EQ(from_variable->at(0.5, 0.5), 0x0000FFu);
+    std::string missing = std::string(dir) + "/none.png";
+    EXPECT_FALSE(picture_of(missing, error));
+    EXPECT_EQ(error.rfind("view.ds_texture_file: " + missing + ": ", 0), 0u) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos);
+    std::remove(red.c_str());
+    std::remove(blue.c_str());
+    rmdir(dir);
 }

@@ -1,4 +1,5 @@
-// RELHELL_DS_TEXTURE: a PNG for the dS game's background, read through libpng.
+// The dS game's background picture from a file (RELHELL_DS_TEXTURE or view.ds_texture_file),
+// read through libpng.
 #include "ds_texture.h"
 
 #include <cstdlib>
@@ -9,18 +10,23 @@
 
 namespace platform {
 
-bool with_ds_texture(shell::game_factory& games, std::string& error)
+bool with_ds_texture(shell::game_factory& games, const shell::settings& s, std::string& error)
 {
-    const char* path = std::getenv("RELHELL_DS_TEXTURE");
-    if (!path || !*path) return true;
+    const char* variable = std::getenv("RELHELL_DS_TEXTURE");
+    std::string origin = "RELHELL_DS_TEXTURE", path = variable ? variable : "";
+    if (path.empty() && s.find("view.ds_texture_file")) {
+        origin = "view.ds_texture_file";
+        path = std::string(s.path("view.ds_texture_file"));
+    }
+    if (path.empty()) return true;
     render::canvas picture;
     std::string why;
     if (!read_png(path, picture, why)) {
-        error = "RELHELL_DS_TEXTURE: " + why;
+        error = origin + ": " + why;
         return false;
     }
     if (picture.width() < 2 || picture.height() < 2) {
-        error = std::string("RELHELL_DS_TEXTURE: ") + path + ": the picture is smaller than 2x2";
+        error = origin + ": " + path + ": the picture is smaller than 2x2";
         return false;
     }
     auto image = std::make_shared<const ds::texture_image>(ds::image_from(picture.view()));

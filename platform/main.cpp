@@ -215,7 +215,7 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
     }
     shell::game* current = nullptr;
     shell::game_factory games = app::built_in_games();
-    if (std::string e; !platform::with_ds_texture(games, e)) {
+    if (std::string e; !platform::with_ds_texture(games, s, e)) {
         std::fprintf(stderr, "relhell: %s\n", e.c_str());
         return shell::exit_bad_input;
     }
@@ -329,7 +329,7 @@ int main(int argc, char** argv)
         ao.games = app::built_in_game_ids();
         ao.only_game = so.game;
         shell::game_factory games = app::built_in_games();
-        if (std::string e; !platform::with_ds_texture(games, e)) {
+        if (std::string e; !platform::with_ds_texture(games, settings, e)) {
             out.sink.reset();
             platform::input_close();
             return std::fprintf(stderr, "relhell: %s\n", e.c_str()), 2;

@@ -80,7 +80,10 @@ std::vector<std::string> apply_ini(settings& s, std::string_view text, std::stri
         if (skip) continue;  // another part's section, or one already reported
         std::string key = section.empty() ? e.key : section + "." + e.key;
         std::string error = s.set(key, e.value);
-        if (!error.empty()) diagnostics.push_back(where + error + (s.find(key) ? "; keeping " + s.text(key) : ""));
+        if (!error.empty()) {
+            std::string kept = s.find(key) ? s.text(key) : "";
+            diagnostics.push_back(where + error + (s.find(key) ? "; keeping " + (kept.empty() ? "''" : kept) : ""));
+        }
     }
     std::stable_sort(diagnostics.begin(), diagnostics.end(), [&](const std::string& a, const std::string& b) {
         return line_of(a, file) < line_of(b, file);
@@ -126,8 +129,12 @@ std::string format_ini(const settings& s)
             out += "\n[" + sec + "]\n";
             section = sec;
         }
-        out += "; " + d.help + " (" + format_value(d, d.min) + ".." + format_value(d, d.max) + ", default " +
-               format_value(d, d.default_value) + ")\n";
+        if (d.type == setting_type::path)
+            out += "; " + d.help + " (a " + d.suffix + " file name, default " +
+                   (d.default_text.empty() ? "none" : d.default_text) + ")\n";
+        else
+            out += "; " + d.help + " (" + format_value(d, d.min) + ".." + format_value(d, d.max) + ", default " +
+                   format_value(d, d.default_value) + ")\n";
         out += (s.is_default(d.key) ? ";" : "") + name + " = " + s.text(d.key) + "\n";
     }
     return out;

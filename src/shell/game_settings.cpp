@@ -88,6 +88,8 @@ void define_view(settings& s)
     s.define_integer("view.ds_texture_x", 48, 4, 512, view, "dS: texture grid columns");
     s.define_integer("view.ds_texture_y", 48, 4, 512, view, "dS: texture grid rows");
     s.define_integer("view.ds_texture_alpha", 32, 0, 255, view, "dS: texture opacity");
+    s.define_path("view.ds_texture_file", "", ".png", view,
+                  "dS: the background picture, an equirectangular PNG (empty: the built-in planet)");
 }
 
 void define_particles(settings& s)

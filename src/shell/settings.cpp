@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 
@@ -64,6 +65,21 @@ bool parse_bool(std::string_view s, double& out)
     return false;
 }
 
+// Empty, or at most 4096 bytes without control characters ending with the suffix.
+std::string check_path(const setting_def& def, std::string_view text, const std::string& quoted)
+{
+    if (text.empty()) return {};
+    if (text.size() > 4096) return "a file name of " + std::to_string(text.size()) + " bytes is too long";
+    for (char c : text)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) return quoted + " has a control character";
+    std::string_view end = text.substr(text.size() - std::min(text.size(), def.suffix.size()));
+    bool same = end.size() == def.suffix.size() && std::equal(end.begin(), end.end(), def.suffix.begin(), [](char a, char b) {
+                    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+                });
+    if (!same) return quoted + " is not a " + def.suffix + " file";
+    return {};
+}
+
 std::string range_text(const setting_def& def)
 {
     return format_value(def, def.min) + ".." + format_value(def, def.max);
@@ -80,6 +96,7 @@ std::string format_value(const setting_def& def, double v)
         return i < def.choices.size() ? def.choices[i] : std::string();
     }
     case setting_type::integer: return std::to_string(static_cast<std::int64_t>(v));
+    case setting_type::path: return def.default_text;
     case setting_type::real: break;
     }
     char text[32];
@@ -111,6 +128,9 @@ std::string parse_value(const setting_def& def, std::string_view text, double& o
         v = static_cast<double>(it - def.choices.begin());
         break;
     }
+    case setting_type::path:
+        if (std::string e = check_path(def, text, quoted); !e.empty()) return e;
+        break;
     }
     if (v < def.min || v > def.max) return quoted + " is outside " + range_text(def);
     out = v;
@@ -134,7 +154,7 @@ void settings::set_value(std::string_view key, double v)
 {
     std::size_t i = index(key);
     assert(i < defs_.size());
-    if (i < defs_.size()) values_[i] = std::clamp(v, defs_[i].min, defs_[i].max);
+    if (i < defs_.size() && defs_[i].type != setting_type::path) values_[i] = std::clamp(v, defs_[i].min, defs_[i].max);
 }
 
 void settings::add(setting_def def)
@@ -142,6 +162,7 @@ void settings::add(setting_def def)
     assert(def.key.find('.') != std::string::npos && !find(def.key));
     assert(def.min <= def.default_value && def.default_value <= def.max);
     values_.push_back(def.default_value);
+    texts_.push_back(def.default_text);
     defs_.push_back(std::move(def));
 }
 
@@ -168,6 +189,16 @@ void settings::define_choice(std::string key, std::vector<std::string> choices, 
     double last = static_cast<double>(choices.size()) - 1;
     add({std::move(key), setting_type::choice, scope, static_cast<double>(def), 0, last, std::move(choices),
          std::move(help)});
+}
+
+void settings::define_path(std::string key, std::string def, std::string suffix, setting_scope scope,
+                           std::string help)
+{
+    setting_def d{std::move(key), setting_type::path, scope, 0, 0, 0, {}, std::move(help)};
+    d.default_text = std::move(def);
+    d.suffix = std::move(suffix);
+    assert(check_path(d, d.default_text, d.default_text).empty());
+    add(std::move(d));
 }
 
 const setting_def* settings::find(std::string_view key) const
@@ -199,6 +230,13 @@ std::string_view settings::choice(std::string_view key) const
     return defs_[i].choices[static_cast<std::size_t>(values_[i])];
 }
 
+std::string_view settings::path(std::string_view key) const
+{
+    std::size_t i = index(key);
+    assert(i < defs_.size() && defs_[i].type == setting_type::path);
+    return i < defs_.size() ? std::string_view(texts_[i]) : std::string_view();
+}
+
 std::string settings::set(std::string_view key, std::string_view text)
 {
     std::size_t i = index(key);
@@ -207,30 +245,32 @@ std::string settings::set(std::string_view key, std::string_view text)
     std::string error = parse_value(defs_[i], text, v);
     if (!error.empty()) return std::string(key) + ": " + error;
     values_[i] = v;
+    if (defs_[i].type == setting_type::path) texts_[i] = std::string(text);
     return {};
 }
 
 void settings::reset(std::string_view key)
 {
     std::size_t i = index(key);
-    if (i < defs_.size()) values_[i] = defs_[i].default_value;
+    if (i < defs_.size()) values_[i] = defs_[i].default_value, texts_[i] = defs_[i].default_text;
 }
 
 void settings::reset_all()
 {
-    for (std::size_t i = 0; i < defs_.size(); ++i) values_[i] = defs_[i].default_value;
+    for (std::size_t i = 0; i < defs_.size(); ++i) values_[i] = defs_[i].default_value, texts_[i] = defs_[i].default_text;
 }
 
 std::string settings::text(std::string_view key) const
 {
     std::size_t i = index(key);
+    if (i < defs_.size() && defs_[i].type == setting_type::path) return texts_[i];
     return i < defs_.size() ? format_value(defs_[i], values_[i]) : std::string();
 }
 
 bool settings::is_default(std::string_view key) const
 {
     std::size_t i = index(key);
-    return i == defs_.size() || values_[i] == defs_[i].default_value;
+    return i == defs_.size() || (values_[i] == defs_[i].default_value && texts_[i] == defs_[i].default_text);
 }
 
 std::string settings::variant(std::string_view game) const
@@ -240,8 +280,7 @@ std::string settings::variant(std::string_view game) const
     for (std::size_t i = 0; i < defs_.size(); ++i) {
         const auto& d = defs_[i];
         bool mine = d.key.starts_with(own) || d.key.starts_with("game.");
-        if (mine && d.scope == setting_scope::gameplay && values_[i] != d.default_value)
-            changed.push_back(d.key + "=" + format_value(d, values_[i]));
+        if (mine && d.scope == setting_scope::gameplay && !is_default(d.key)) changed.push_back(d.key + "=" + text(d.key));
     }
     std::sort(changed.begin(), changed.end());
     std::string out;

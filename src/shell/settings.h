@@ -14,7 +14,9 @@
 
 namespace shell {
 
-enum class setting_type { real, integer, boolean, choice };
+// A path is text (a file name), held apart from the numbers; it is empty or ends with its
+// definition's suffix, and has no control characters.
+enum class setting_type { real, integer, boolean, choice, path };
 
 // Gameplay settings change what happens in a game, so a run with any of
 // them changed is marked on the high-score table; view settings do not.
@@ -29,6 +31,8 @@ struct setting_def {
     std::vector<std::string> choices;  // names of a choice's values
     std::string help;
     double step = 0;  // a menu's increment; 0: automatic (see menu_step)
+    std::string default_text{};  // a path's default ("": none)
+    std::string suffix{};        // a path's required ending, any case (".png"); "" for any
 };
 
 // The increment of one left/right press in the settings menu: the defined
@@ -43,6 +47,7 @@ public:
     void define_bool(std::string key, bool def, setting_scope scope, std::string help);
     void define_choice(std::string key, std::vector<std::string> choices, std::size_t def, setting_scope scope,
                        std::string help);
+    void define_path(std::string key, std::string def, std::string suffix, setting_scope scope, std::string help);
 
     // Sets the menu increment of a defined key.
     void set_step(std::string_view key, double step);
@@ -58,6 +63,7 @@ public:
     std::int64_t integer(std::string_view key) const { return static_cast<std::int64_t>(value(key)); }
     bool flag(std::string_view key) const { return value(key) != 0; }
     std::string_view choice(std::string_view key) const;
+    std::string_view path(std::string_view key) const;
 
     // Sets from text. Returns "" or the reason the text was refused (the
     // value is then left as it was).
@@ -84,16 +90,19 @@ private:
 
     std::vector<setting_def> defs_;
     std::vector<double> values_;
+    std::vector<std::string> texts_;  // the paths' values ("" for the other types)
 };
 
 // Canonical text of a value of `def`'s type: shortest decimal that reads
-// back to the same double, an integer, true/false, or the choice's name.
+// back to the same double, an integer, true/false, or the choice's name; for a
+// path (whose value is text, see settings::text) its default.
 std::string format_value(const setting_def& def, double v);
 
 // Parses text for `def`: reals accept a decimal or a multiple or fraction of
 // tau or pi ("0.25", "12tau", "12*tau", "tau/4", "3*pi/10"); integers a
 // decimal or 0x hex; booleans true/false/on/off/yes/no/1/0; a choice its
-// name. Range-checked. Returns "" and sets `out`, or the reason.
+// name; a path is only checked (its text is the value). Range-checked.
+// Returns "" and sets `out`, or the reason.
 std::string parse_value(const setting_def& def, std::string_view text, double& out);
 
 }  // namespace shell

@@ -9,6 +9,7 @@ namespace {
 std::string range_of(const setting_def& d)
 {
     if (d.type == setting_type::boolean) return "true/false";
+    if (d.type == setting_type::path) return "a " + d.suffix + " file (set in the configuration file)";
     if (d.type == setting_type::choice) {
         std::string names;
         for (const auto& c : d.choices) names += (names.empty() ? "" : "/") + c;
@@ -35,6 +36,7 @@ settings_menu::settings_menu(settings& s, std::vector<std::string> prefixes) : s
 void settings_menu::change(int direction)
 {
     const setting_def& d = *settings_.find(keys_[cursor_]);
+    if (d.type == setting_type::path) return;  // text: no steps
     double v = settings_.real(d.key);
     if (d.type == setting_type::boolean) {
         v = v != 0 ? 0 : 1;
