@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ds/draw.h"
+#include "ds/texture.h"
 #include "ds/waves.h"
 #include "render/convert.h"
 #include "../../platform/png.h"
@@ -74,14 +75,83 @@ scene heavy_scene()
     return s;
 }
 
+// The game's default background: the built-in picture on the reference's schedule, 48 x 48
+// flat-coloured quads at alpha 32 (view.ds_texture on); the scene's star time is inside its
+// first window, where the picture covers the whole screen.
+ds::texture default_background()
+{
+    ds::texture t;
+    t.image = std::make_shared<const ds::texture_image>(ds::generated_image(2024));
+    t.windows = ds::texture_schedule(static_cast<double>(t.image->width) / t.image->height, 2024, 100);
+    return t;
+}
+
+// A per-pixel mapping of the same picture, measured to size it against the frame budget:
+// every pixel's event on the present slice carried to the star's coordinates at the window's
+// centre (M = L^s E), where the picture's point through it is the direction of (x0, x1, x2),
+// its polar angle and longitude looked up in the picture. With block > 1 the (u, v) of the
+// picture are computed exactly at the corners of block x block squares and interpolated inside.
+void per_pixel_background(render::canvas& c, const ds::texture& t, const ds::world& w, int block)
+{
+    std::size_t index = 0;
+    double fade = ds::texture_fade(t.windows, w.ship.tb, &index);
+    auto alpha = static_cast<std::uint32_t>(std::lround(t.alpha * fade));
+    math::mat4 m = math::ds_time(w.ship.tb - t.windows[index].centre) * w.ship.T;
+    double cx = width / 2.0, cy = height / 2.0, r = 0.95 * std::fmin(width, height) / 2;
+    auto uv = [&](double px, double py, double& u, double& v) {
+        double a = (px - cx) / r, b = (cy - py) / r, q = 1 / (1 + a * a + b * b);
+        math::vec4 x{{2 * a * q, 2 * b * q, (1 - a * a - b * b) * q, 0}};
+        math::vec4 z = m * x;
+        double n = std::sqrt(z[0] * z[0] + z[1] * z[1] + z[2] * z[2]);
+        u = std::atan2(z[1], z[0]) / (2 * 3.141592653589793);
+        v = std::acos(std::clamp(z[2] / n, -1.0, 1.0)) / 3.141592653589793;
+    };
+    const ds::texture_image& img = *t.image;
+    std::uint32_t wgt = alpha + (alpha >> 7), keep = 256 - wgt;
+    auto put = [&](std::uint32_t* px, double u, double v) {
+        int tx = static_cast<int>((u - std::floor(u)) * img.width), ty = static_cast<int>(v * img.height);
+        tx = std::min(tx, img.width - 1), ty = std::clamp(ty, 0, img.height - 1);
+        std::uint32_t s = img.pixels[static_cast<std::size_t>(ty * img.width + tx)], d = *px;
+        *px = (((s & 0xFF00FFu) * wgt + (d & 0xFF00FFu) * keep) >> 8 & 0xFF00FFu) |
+              (((s & 0xFF00u) * wgt + (d & 0xFF00u) * keep) >> 8 & 0xFF00u);
+    };
+    render::image_view view = c.view();
+    if (block <= 1) {
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                double u = 0, v = 0;
+                uv(x + 0.5, y + 0.5, u, v);
+                put(view.row(y) + x, u, v);
+            }
+        return;
+    }
+    for (int by = 0; by < height; by += block)
+        for (int bx = 0; bx < width; bx += block) {
+            double u[4], v[4];
+            uv(bx, by, u[0], v[0]), uv(bx + block, by, u[1], v[1]);
+            uv(bx, by + block, u[2], v[2]), uv(bx + block, by + block, u[3], v[3]);
+            for (int k = 1; k < 4; ++k) u[k] -= std::round(u[k] - u[0]);  // across the seam
+            for (int y = by; y < std::min(by + block, height); ++y) {
+                double fy = (y + 0.5 - by) / block;
+                double ul = u[0] + (u[2] - u[0]) * fy, ur = u[1] + (u[3] - u[1]) * fy;
+                double vl = v[0] + (v[2] - v[0]) * fy, vr = v[1] + (v[3] - v[1]) * fy;
+                double du = (ur - ul) / block, dv = (vr - vl) / block, uu = ul + du / 2, vv = vl + dv / 2;
+                std::uint32_t* row = view.row(y);
+                for (int x = bx; x < std::min(bx + block, width); ++x, uu += du, vv += dv) put(row + x, uu, vv);
+            }
+        }
+}
+
 struct frame_target {
     render::canvas frame{width, height};
     std::vector<std::uint8_t> out = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 4);
 
-    void draw(const scene& s)
+    void draw(const scene& s, const ds::texture* background = nullptr)
     {
         render::painter p(frame.view());
-        ds::draw_view(p, s.w, s.p, {}, {s.w.ship, true});
+        ds::view_options v;
+        v.background = background;
+        ds::draw_view(p, s.w, s.p, v, {s.w.ship, true});
         render::convert(frame.view(), render::pixel_format::xrgb8888, out.data(), static_cast<std::size_t>(width) * 4,
                         false);
     }
@@ -152,6 +222,22 @@ int main(int argc, char** argv)
     std::sort(frame_ms.begin(), frame_ms.end());
     std::sort(tick_ms.begin(), tick_ms.end());
     double median = frame_ms[frame_ms.size() / 2], p99 = frame_ms[frame_ms.size() * 99 / 100];
+    // The same frames with the game's default background, and the cost of a per-pixel mapping
+    // of that picture alone (exact, and interpolated over 16 x 16 blocks).
+    ds::texture background = default_background();
+    auto median_of = [&](auto&& work, int frames) {
+        std::vector<double> ms;
+        for (int i = 0; i < frames; ++i) {
+            double t0 = cpu_ms();
+            work();
+            ms.push_back(cpu_ms() - t0);
+        }
+        std::sort(ms.begin(), ms.end());
+        return ms[ms.size() / 2];
+    };
+    double textured = median_of([&] { f.draw(s, &background); }, 120);
+    double exact = median_of([&] { per_pixel_background(f.frame, background, s.w, 1); }, 9);
+    double blocks = median_of([&] { per_pixel_background(f.frame, background, s.w, 16); }, 60);
     std::printf("dS benchmark: heavy wave scene (static fields, racks, machine-guns), %zu live bullets, 1280x720\n"
                 "(thread CPU time, 240 frames; targets: median <= 12x memcpy, <= 30 M instructions per frame)\n",
                 live);
@@ -159,6 +245,9 @@ int main(int argc, char** argv)
     std::printf("  frame (draw + convert), median         %8.3f ms  %6.2fx memcpy\n", median, median / copy);
     std::printf("  frame, 99th percentile                 %8.3f ms  %6.2fx memcpy\n", p99, p99 / copy);
     std::printf("  simulation tick, median                %8.3f ms\n", tick_ms[tick_ms.size() / 2]);
+    std::printf("  frame with the background quads, median %7.3f ms  %6.2fx memcpy\n", textured, textured / copy);
+    std::printf("  per-pixel background alone: exact      %8.3f ms  %6.2fx memcpy\n", exact, exact / copy);
+    std::printf("  per-pixel background alone: 16px blocks %7.3f ms  %6.2fx memcpy\n", blocks, blocks / copy);
     double instructions = instructions_per_frame(argv[0], 10);
     if (instructions < 0) std::printf("  instructions per frame: valgrind not available\n");
     else std::printf("  instructions per frame (callgrind)     %8.2f M\n", instructions / 1e6);
