@@ -372,7 +372,8 @@ void draw_view(render::painter& p, const world& w, const params& prm, const view
     // 4096 slots holds any of them, and a painter made for the frame then zeroes 32 KiB for it
     // instead of the rasterizer's first 1 MiB (larger shapes take its sorted cells, the same runs).
     p.begin_path().set_dense_limit(4096);
-    if (v.background) draw_texture(p, *v.background, eye.frame.T, eye.frame.tb, v.which, ps.s.cx, ps.s.cy, ps.s.r);
+    if (v.background)  // straight after the clear: over black
+        draw_texture(p, *v.background, eye.frame.T, eye.frame.tb, v.which, ps.s.cx, ps.s.cy, ps.s.r, true);
     // The observer's horizon (distance pi/2 on its slice) is the unit circle.
     fill_ring(p, ps.s.cx, ps.s.cy, ps.s.r - 0.5, ps.s.r + 0.5, {0x304060, 255});
     shapes sh = make_shapes(prm);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/fill.h"
 #include "shell/random.h"
 
 namespace ds {
@@ -39,8 +40,10 @@ struct noise {
 };
 
 // A convex polygon (screen pixels) filled at the pixel centres, blended at `alpha`: shared
-// edges of neighbouring quads cover each pixel once.
-void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_t rgb, std::uint32_t alpha)
+// edges of neighbouring quads cover each pixel once. Over black the blend is the colour
+// scaled by the weight, the same for every pixel: the rows are then stored, never read.
+void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_t rgb, std::uint32_t alpha,
+                 bool over_black)
 {
     double xs[8], ys[8];
     double top = 1e30, bottom = -1e30;
@@ -51,6 +54,7 @@ void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_
     const render::image_view& t = p.target();
     int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5))), y1 = std::min(t.height - 1, static_cast<int>(std::ceil(bottom - 0.5)) - 1);
     std::uint32_t w = alpha + (alpha >> 7), v = 256 - w, srb = (rgb & 0xFF00FFu) * w, sg = (rgb & 0xFF00u) * w;
+    std::uint32_t on_black = (srb >> 8 & 0xFF00FFu) | (sg >> 8 & 0xFF00u);
     for (int y = y0; y <= y1; ++y) {
         double yc = y + 0.5, left = 1e30, right = -1e30;
         for (int i = 0; i < n; ++i) {
@@ -61,6 +65,10 @@ void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_
         }
         int a = std::max(0, static_cast<int>(std::ceil(left - 0.5))), b = std::min(t.width, static_cast<int>(std::ceil(right - 0.5)));
         std::uint32_t* row = t.row(y);
+        if (over_black) {
+            if (b > a) render::fill_pixels(row + a, b - a, on_black);
+            continue;
+        }
         for (int x = a; x < b; ++x) {
             std::uint32_t d = row[x];
             row[x] = ((srb + (d & 0xFF00FFu) * v) >> 8 & 0xFF00FFu) | ((sg + (d & 0xFF00u) * v) >> 8 & 0xFF00u);
@@ -136,7 +144,7 @@ double texture_fade(const std::vector<texture_window>& w, double now, std::size_
 }
 
 void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T, double eye_tb, slice which,
-                  double cx, double cy, double r)
+                  double cx, double cy, double r, bool over_black)
 {
     std::size_t index = 0;
     double fade = texture_fade(t.windows, eye_tb, &index);
@@ -182,7 +190,7 @@ void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T,
             // The grid runs clockwise on the screen where the sphere is seen from the front:
             // a quad turned over (folded by a light-cone view) is culled.
             if (!(area > 0)) continue;
-            fill_convex(p, q, 4, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha);
+            fill_convex(p, q, 4, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha, over_black);
         }
 }
 
