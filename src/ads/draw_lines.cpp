@@ -13,18 +13,6 @@
 namespace ads {
 namespace {
 
-// dst * (255 - a) + src * a, over 255, for red and blue in one word and green in another
-// ((x + 128) * 257 >> 16 is x / 255 rounded, for x up to 255 * 255).
-inline std::uint32_t mix(std::uint32_t dst, std::uint32_t src, std::uint32_t a)
-{
-    std::uint32_t na = 255 - a;
-    std::uint32_t rb = (dst & 0xFF00FF) * na + (src & 0xFF00FF) * a + 0x800080;
-    std::uint32_t g = (dst & 0x00FF00) * na + (src & 0x00FF00) * a + 0x008000;
-    rb = ((rb + ((rb >> 8) & 0xFF00FF)) >> 8) & 0xFF00FF;
-    g = ((g + ((g >> 8) & 0x00FF00)) >> 8) & 0x00FF00;
-    return rb | g;
-}
-
 // Alpha a applied twice, 255 (1 - (1 - a/255)^2): one blend that gives what two give.
 constexpr std::array<std::uint8_t, 256> twice_table = [] {
     std::array<std::uint8_t, 256> t{};
@@ -37,25 +25,35 @@ constexpr std::array<std::uint8_t, 256> once_table = [] {
     return t;
 }();
 
+// dst * (255 - a) + src * a, over 255 and rounded ((x + 128) * 257 >> 16 is x / 255 rounded for
+// x up to 255 * 255), in every channel at once: blue, red and green each in a 16-bit lane of one
+// 64-bit word (255 * 255 + 383 fits a lane), one multiply for the target and one for the colour.
+constexpr std::uint64_t lanes = 0x000000FF00FF00FFull;
+constexpr std::uint64_t lane_half = 0x0000008000800080ull;
+inline std::uint64_t spread(std::uint32_t x) { return (x & 0xFF00FF) | (std::uint64_t{x & 0xFF00} << 24); }
+inline std::uint32_t blend_lanes(std::uint32_t dst, std::uint64_t src_spread, std::uint32_t a)
+{
+    std::uint64_t v = spread(dst) * (255 - a) + src_spread * a + lane_half;
+    v = ((v + ((v >> 8) & lanes)) >> 8) & lanes;
+    return static_cast<std::uint32_t>(v & 0xFF00FF) | static_cast<std::uint32_t>(v >> 24);
+}
+
 struct canvas_ref {
     const render::image_view& t;
     std::uint32_t rgb;
     const std::uint8_t* alpha = once_table.data();
+    std::uint64_t src = spread(rgb);
 
-    // a in 0..255 (255: opaque); mix is exact at 0 and 255.
+    // a in 0..255 (255: opaque); the blend is exact at 0 and 255.
     void plot(int x, int y, std::uint32_t a) const
     {
         if (static_cast<unsigned>(x) >= static_cast<unsigned>(t.width) ||
             static_cast<unsigned>(y) >= static_cast<unsigned>(t.height))
             return;
         std::uint32_t* px = t.row(y) + x;
-        *px = mix(*px, rgb, alpha[a]);
+        *px = blend_lanes(*px, src, alpha[a]);
     }
-    void plot_inside(int x, int y, std::uint32_t a) const
-    {
-        std::uint32_t* px = t.row(y) + x;
-        *px = mix(*px, rgb, alpha[a]);
-    }
+    void plot_at(std::uint32_t* px, std::uint32_t a) const { *px = blend_lanes(*px, src, alpha[a]); }
 };
 
 // floor and ceil of a finite coordinate far inside the int64 range, without a library call.
@@ -68,20 +66,30 @@ inline double ceil_of(double v) { return static_cast<double>(-floor_int(-v)); }
 
 // The steps i in [from, end) of one segment, m the minor coordinate in 16.16: each splits
 // 255 between the pixel rows (or columns) m >> 16 and the next.
-template <bool steep, bool checked>
-void steps(const canvas_ref& c, int from, int end, std::int64_t m, std::int64_t dm)
+template <bool steep>
+void steps_checked(const canvas_ref& c, int from, int end, std::int64_t m, std::int64_t dm)
 {
     for (int i = from; i < end; ++i, m += dm) {
         int j = static_cast<int>(m >> 16);
         auto below = static_cast<std::uint32_t>((m & 0xFFFF) * 255 >> 16);
-        int x0 = steep ? j : i, y0 = steep ? i : j, x1 = steep ? j + 1 : i, y1 = steep ? i : j + 1;
-        if (checked) {
-            c.plot(x0, y0, 255 - below);
-            c.plot(x1, y1, below);
-        } else {
-            c.plot_inside(x0, y0, 255 - below);
-            c.plot_inside(x1, y1, below);
-        }
+        c.plot(steep ? j : i, steep ? i : j, 255 - below);
+        c.plot(steep ? j + 1 : i, steep ? i : j + 1, below);
+    }
+}
+
+// The same for a segment whose pixels are all inside the target: the two pixels of a step are
+// `across` apart (the next row or the next column) and found from the first pixel's address.
+template <bool steep>
+void steps_inside(const canvas_ref& c, int from, int end, std::int64_t m, std::int64_t dm)
+{
+    const std::ptrdiff_t stride = c.t.stride;
+    const std::ptrdiff_t along = steep ? stride : 1, across = steep ? 1 : stride;
+    std::uint32_t* origin = c.t.pixels;
+    for (int i = from; i < end; ++i, m += dm) {
+        std::uint32_t* px = origin + i * along + (m >> 16) * across;
+        auto below = static_cast<std::uint32_t>((m & 0xFFFF) * 255 >> 16);
+        c.plot_at(px, 255 - below);
+        c.plot_at(px + across, below);
     }
 }
 
@@ -106,8 +114,8 @@ void segment(const canvas_ref& c, double ax, double ay, double bx, double by)
     auto dm = static_cast<std::int64_t>(slope * one + (slope < 0 ? -0.5 : 0.5));
     int i0 = static_cast<int>(from), i1 = static_cast<int>(to);
     bool inside = std::min(first, last) >= 1 && std::max(first, last) + 2 < minor_end;
-    if (steep) inside ? steps<true, false>(c, i0, i1, m, dm) : steps<true, true>(c, i0, i1, m, dm);
-    else inside ? steps<false, false>(c, i0, i1, m, dm) : steps<false, true>(c, i0, i1, m, dm);
+    if (steep) inside ? steps_inside<true>(c, i0, i1, m, dm) : steps_checked<true>(c, i0, i1, m, dm);
+    else inside ? steps_inside<false>(c, i0, i1, m, dm) : steps_checked<false>(c, i0, i1, m, dm);
 }
 
 }  // namespace

@@ -16,8 +16,17 @@ struct screen_map {
     projection model = projection::poincare;
     int width = 0, height = 0;
 
-    render::point at(const slice_ray& r) const;
-    std::pair<double, double> xy(const slice_ray& r) const;
+    // Inline: every projected point of a frame comes through here.
+    render::point at(const slice_ray& r) const
+    {
+        auto [x, y] = xy(r);
+        return render::pt(x, y);
+    }
+    std::pair<double, double> xy(const slice_ray& r) const
+    {
+        auto [u, v] = disk_point(r, model);
+        return {cx + radius * u, cy - radius * v};
+    }
     // Whether a disc of `reach` pixels about (x, y) can touch the screen.
     bool visible(double x, double y, double reach) const;
 };
@@ -81,7 +90,7 @@ struct scene {
 // Where the body point y meets the view of `v` (its mode, and the observer's time flow).
 inline slice_ray cross(const body_lines& b, const math::vec4& y, const view_options& v)
 {
-    return cross(b, y, v.mode, v.auto_rotate);
+    return v.mode == view_mode::present ? cross_present(b, y) : cross(b, y, v.mode, v.auto_rotate);
 }
 
 // The worldlines of a body with frame `f` (relative to the ship's tile), seen by the observer.

@@ -177,7 +177,7 @@ void draw_bands(scene& s, const tile_state& st, const body_lines& lines, const s
         auto [x, y] = s.screen.xy(cross(lines, outline[k], s.v));
         double t = centre_time + std::remainder(wrapped_time(lines, outline[k], s.v.mode) - centre_wrapped, 2 * std::numbers::pi);
         poly.push_back({x, y, t});
-        lo = std::fmin(lo, t), hi = std::fmax(hi, t);
+        lo = t < lo ? t : lo, hi = t > hi ? t : hi;  // NaN ignored, as std::fmin and std::fmax
     }
     (void)cx, (void)cy;
     s.points.clear();

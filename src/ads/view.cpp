@@ -73,18 +73,6 @@ observer ship_observer(const world& w, const view_options& v)
     return o;
 }
 
-render::point screen_map::at(const slice_ray& r) const
-{
-    auto [x, y] = xy(r);
-    return render::pt(x, y);
-}
-
-std::pair<double, double> screen_map::xy(const slice_ray& r) const
-{
-    auto [u, v] = disk_point(r, model);
-    return {cx + radius * u, cy - radius * v};
-}
-
 bool screen_map::visible(double x, double y, double reach) const
 {
     return x + reach >= 0 && y + reach >= 0 && x - reach <= width && y - reach <= height;
@@ -111,7 +99,8 @@ double body_time(const scene& s, const math::shift_matrix& f)
 double screen_size(const screen_map& m, const slice_ray& c, double r)
 {
     auto [u, v] = disk_point(c, m.model);
-    double q2 = std::fmin(1.0, u * u + v * v);
+    double q2 = u * u + v * v;
+    q2 = q2 < 1 ? q2 : 1.0;  // 1 for NaN, as std::fmin(1, q2)
     return m.radius * r * (m.model == projection::klein ? std::sqrt(1 - q2) : (1 - q2) / 2);
 }
 
@@ -130,11 +119,6 @@ std::pair<double, double> disk_point(const math::vec4& y, projection model)
 {
     double d = model == projection::klein ? y[3] : y[3] + 1;
     return {y[0] / d, y[1] / d};
-}
-
-std::pair<double, double> disk_point(const slice_ray& r, projection model)
-{
-    return model == projection::klein ? klein_of(r) : poincare_of(r);
 }
 
 const std::vector<math::vec4>& tile_corners()

@@ -96,7 +96,10 @@ math::vec4 tile_point_on_slice(const math::shift_matrix& eye_inverse, const math
 
 // The disk coordinates (unit disk) of a point y of S.
 std::pair<double, double> disk_point(const math::vec4& y, projection model);
-std::pair<double, double> disk_point(const slice_ray& r, projection model);
+inline std::pair<double, double> disk_point(const slice_ray& r, projection model)
+{
+    return model == projection::klein ? klein_of(r) : poincare_of(r);
+}
 
 // The corners of a tile's heptagon in its own frame (points of S).
 const std::vector<math::vec4>& tile_corners();

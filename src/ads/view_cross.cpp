@@ -8,6 +8,10 @@ namespace ads {
 
 namespace {
 
+// max(0, x), 0 for NaN as std::fmax, without its library call (it is not inlined without
+// -ffast-math, and these run for every projected point).
+inline double at_least_zero(double x) { return x > 0 ? x : 0; }
+
 // J = M^(pi/2), exactly: (x0, x1, x2, x3) -> (x1, -x0, x3, -x2).
 math::mat4 times_j(const math::mat4& a)
 {
@@ -45,7 +49,7 @@ root root_of(const body_lines& b, const math::vec4& y, view_mode mode)
         return {u, v, sign * c, sign * s};
     }
     double rho2 = u[3] * u[3] + v[3] * v[3];
-    double w = std::sqrt(std::fmax(0.0, rho2 - 1));
+    double w = std::sqrt(at_least_zero(rho2 - 1));
     double pm = mode == view_mode::past_cone ? 1.0 : -1.0;
     return {u, v, u[3] + pm * v[3] * w, v[3] - pm * u[3] * w};
 }
@@ -56,9 +60,9 @@ body_lines lines_of(const math::mat4& wrapped_frame) { return {wrapped_frame, ti
 
 slice_ray cross(const body_lines& b, const math::vec4& y, view_mode mode, bool observer_flow_m)
 {
+    if (mode == view_mode::present) return cross_present(b, y);
     root r = root_of(b, y, mode);
     double p0 = r.c * r.u[0] + r.s * r.v[0], p1 = r.c * r.u[1] + r.s * r.v[1];
-    if (mode == view_mode::present) return {p0, p1, r.c * r.u[3] + r.s * r.v[3]};
     double p2 = r.c * r.u[2] + r.s * r.v[2], p3 = r.c * r.u[3] + r.s * r.v[3];
     double rho = std::hypot(p2, p3);
     if (!observer_flow_m) return {p0, p1, rho};
@@ -72,17 +76,10 @@ double wrapped_time(const body_lines& b, const math::vec4& y, view_mode mode)
     return std::atan2(r.s, r.c);
 }
 
-std::pair<double, double> poincare_of(const slice_ray& r)
-{
-    double d = r.w + std::sqrt(std::fmax(0.0, r.w * r.w - r.x * r.x - r.y * r.y));
-    return {r.x / d, r.y / d};
-}
-
-std::pair<double, double> klein_of(const slice_ray& r) { return {r.x / r.w, r.y / r.w}; }
-
 double cosh_distance(const slice_ray& r)
 {
-    double n = std::sqrt(std::fmax(1e-300, r.w * r.w - r.x * r.x - r.y * r.y));
+    double q = r.w * r.w - r.x * r.x - r.y * r.y;
+    double n = std::sqrt(q > 1e-300 ? q : 1e-300);
     return r.w / n;
 }
 

@@ -21,6 +21,9 @@
 // Each point is exact for its own worldline: a body is never approximated by its centre.
 #pragma once
 
+#include <cmath>
+#include <utility>
+
 #include "math/ads.h"
 
 namespace ads {
@@ -41,6 +44,21 @@ body_lines lines_of(const math::mat4& wrapped_frame);
 // Where the worldline of the body point y (y2 = 0) meets the observer's slice or cone.
 slice_ray cross(const body_lines& b, const math::vec4& y, view_mode mode, bool observer_flow_m = false);
 
+// The present slice's crossing, inline (every outline point of every tile goes through it):
+// only the rows that the crossing needs, u = A y and v = A J y with J y = (y1, -y0, y3, 0);
+// cos s : sin s = v2 : -u2, the root with x3 > 0. The same arithmetic as cross().
+inline slice_ray cross_present(const body_lines& b, const math::vec4& y)
+{
+    const math::mat4& a = b.a;
+    auto u = [&](int i) { return a[i][0] * y[0] + a[i][1] * y[1] + a[i][3] * y[3]; };
+    const math::mat4& aj = b.aj;
+    auto v = [&](int i) { return aj[i][0] * y[0] + aj[i][1] * y[1] + aj[i][3] * y[3]; };
+    double u2 = u(2), v2 = v(2), u3 = u(3), v3 = v(3);
+    double c = v2, s = -u2;
+    if (c * u3 + s * v3 < 0) c = -c, s = -s;
+    return {c * u(0) + s * v(0), c * u(1) + s * v(1), c * u3 + s * v3};
+}
+
 // The proper time s, in (-pi, pi], at which the body point y meets the slice or cone (on the
 // wrapped worldline: the branch is the caller's, e.g. from math::present_crossing of the centre).
 double wrapped_time(const body_lines& b, const math::vec4& y, view_mode mode);
@@ -48,8 +66,14 @@ inline double present_time(const body_lines& b, const math::vec4& y) { return wr
 
 // The Poincare disk point (x, y) / (w + n), n = sqrt(w^2 - x^2 - y^2), and the Klein disk point
 // (x, y) / w of a slice ray.
-std::pair<double, double> poincare_of(const slice_ray& r);
-std::pair<double, double> klein_of(const slice_ray& r);
+// Inline, as the crossing: every projected point goes through one of them.
+inline std::pair<double, double> poincare_of(const slice_ray& r)
+{
+    double q = r.w * r.w - r.x * r.x - r.y * r.y;
+    double d = r.w + std::sqrt(q > 0 ? q : 0);  // 0 for NaN, as std::fmax(0, q)
+    return {r.x / d, r.y / d};
+}
+inline std::pair<double, double> klein_of(const slice_ray& r) { return {r.x / r.w, r.y / r.w}; }
 
 // cosh of the slice distance from O (the x3 of the normalised point).
 double cosh_distance(const slice_ray& r);
