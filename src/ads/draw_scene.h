@@ -1,6 +1,7 @@
 // What the drawing passes of one AdS frame share: the observer, the screen, the slice.
 #pragma once
 
+#include <array>
 #include <span>
 #include <utility>
 #include <vector>
@@ -56,7 +57,25 @@ struct segment_table {
     std::vector<std::uint32_t> slot_of;  // the slot of each segment
 };
 
+// wrapped() of each tile frame of world::near, kept from frame to frame: the frames only change
+// when the ship changes tile, and wrapping one costs a time rotation (a sine and a cosine).
+struct wrapped_frames {
+    std::vector<math::shift_matrix> frames;
+    std::vector<math::mat4> wrapped;
+    std::size_t valid = 0;  // frames[0, valid) hold the frames their wrapped ones are of
+    // The wrapped frames of w.near, recomputed for those that differ from the kept ones.
+    const std::vector<math::mat4>& of(const std::vector<tiling::placed_tile>& near);
+};
+
+// tiles_in_view (view.h) with the wrapped tile frames kept in `cache`.
+void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
+                   std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines,
+                   wrapped_frames* cache);
+
 struct frame_scratch {
+    wrapped_frames near_wrapped;
+    std::vector<render::point> rim_points;  // the disk's rim, at rim_at (centre, radius)
+    std::array<double, 3> rim_at{};
     std::vector<render::point> points;
     std::vector<std::size_t> tiles;
     std::vector<std::pair<double, std::size_t>> by_distance;

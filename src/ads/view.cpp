@@ -22,14 +22,19 @@ math::vec4 at_distance(double r, double angle)
 // The frame of the observer relative to the ship's tile, if its tile is simulated.
 const math::shift_matrix* tile_frame(const world& w, tiling::tile_id t) { return near_frame(w, t); }
 
-// The disk's boundary, the slice's infinity: a hairline through 3-pixel chords.
-void rim(render::painter& p, const screen_map& m)
+// The disk's boundary, the slice's infinity: a hairline through 3-pixel chords, kept in
+// `points` while the disk stays where it is on the screen.
+void rim(render::painter& p, const screen_map& m, frame_scratch& f)
 {
-    int n = std::max(32, static_cast<int>(2 * pi * m.radius / 3));
-    std::vector<render::point> points;
-    for (int k = 0; k < n; ++k)
-        points.push_back(render::pt(m.cx + m.radius * std::cos(2 * pi * k / n), m.cy + m.radius * std::sin(2 * pi * k / n)));
-    hairline_loop(p, points, 0x808080);
+    if (f.rim_points.empty() || f.rim_at != std::array{m.cx, m.cy, m.radius}) {
+        int n = std::max(32, static_cast<int>(2 * pi * m.radius / 3));
+        f.rim_points.clear();
+        for (int k = 0; k < n; ++k)
+            f.rim_points.push_back(
+                render::pt(m.cx + m.radius * std::cos(2 * pi * k / n), m.cy + m.radius * std::sin(2 * pi * k / n)));
+        f.rim_at = {m.cx, m.cy, m.radius};
+    }
+    hairline_loop(p, f.rim_points, 0x808080);
 }
 
 }  // namespace
@@ -135,8 +140,31 @@ const std::vector<math::vec4>& tile_corners()
 
 // Nearest first by the slice distance of each tile centre from the observer (its crossing's
 // x3 is cosh of that distance), as the reference's breadth-first walk by distance does.
+const std::vector<math::mat4>& wrapped_frames::of(const std::vector<tiling::placed_tile>& near)
+{
+    auto same = [](const math::shift_matrix& a, const math::shift_matrix& b) {
+        return a.T.m == b.T.m && a.h.half_turns == b.h.half_turns && a.h.rest == b.h.rest;
+    };
+    frames.resize(near.size());
+    wrapped.resize(near.size());
+    for (std::size_t i = 0; i < near.size(); ++i) {
+        if (i < valid && same(frames[i], near[i].frame)) continue;
+        frames[i] = near[i].frame;
+        wrapped[i] = math::wrapped(near[i].frame);
+    }
+    valid = near.size();
+    return wrapped;
+}
+
 void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
                    std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines)
+{
+    tiles_in_view(w, v, eye, out, by_distance, lines, nullptr);
+}
+
+void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
+                   std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines,
+                   wrapped_frames* cache)
 {
     out.clear();
     lines.clear();
@@ -144,8 +172,10 @@ void tiles_in_view(const world& w, const view_options& v, const observer& eye, s
     if (!home) return;
     math::mat4 eye_wrapped = math::wrapped(math::inverse(*home * eye.frame));
     by_distance.clear();
+    wrapped_frames own;
+    const std::vector<math::mat4>& frames = (cache ? *cache : own).of(w.near);
     for (std::size_t i = 0; i < w.near.size(); ++i) {
-        const body_lines& b = lines.emplace_back(lines_of(eye_wrapped * math::wrapped(w.near[i].frame)));
+        const body_lines& b = lines.emplace_back(lines_of(eye_wrapped * frames[i]));
         by_distance.push_back({std::acosh(cosh_distance(cross(b, math::ads_origin, v.mode))), i});
     }
     std::sort(by_distance.begin(), by_distance.end());
@@ -181,14 +211,14 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
     if (home) {
         s.eye_inverse = math::inverse(*home * eye.frame);
         s.eye_wrapped = math::wrapped(s.eye_inverse);
-        tiles_in_view(w, v, eye, f.tiles, f.by_distance, f.near_lines);
+        tiles_in_view(w, v, eye, f.tiles, f.by_distance, f.near_lines, &f.near_wrapped);
     } else {
         f.tiles.clear(), f.near_lines.clear();
     }
     if (home) {
         draw_tiles(s);
     }
-    rim(p, s.screen);
+    rim(p, s.screen, f);
     if (home) {
         draw_objects(s);
         draw_marks(s, marks);
