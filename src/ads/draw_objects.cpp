@@ -1,7 +1,9 @@
 // Rocks, turrets, resources, missiles and particles: each body's outline where its vertices'
 // worldlines meet the observer's slice or cone, shown only while the body's own clock there is
 // inside its life.
+#include <array>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "ads/draw_scene.h"
@@ -25,11 +27,13 @@ std::vector<math::vec4> ring(int n, double r, double turn, Radius f)
     return out;
 }
 
-// The body shapes in their own frames (points of S), scaled by game.creature_scale.
-struct shapes {
+}  // namespace
+
+// The body shapes in their own frames (points of S), scaled by game.creature_scale (draw_scene.h).
+struct body_shapes {
     std::vector<math::vec4> rock, turret, barrel, missile, star, heart, tank, cell, dart, empty, particle;
 
-    explicit shapes(const rules& r)
+    explicit body_shapes(const rules& r)
     {
         double s = r.scale;
         rock = ring(12, r.rock_radius(), 0, [](int k) { return 1 - 0.15 * (k % 2); });
@@ -48,6 +52,8 @@ struct shapes {
         particle = ring(4, 0.014 * s, pi / 4, [](int) { return 1.0; });
     }
 };
+
+namespace {
 
 std::uint32_t rock_colour(content c)
 {
@@ -71,7 +77,7 @@ struct look {
     std::uint32_t fill, edge;
 };
 
-look resource_look(const shapes& sh, content c, double radius)
+look resource_look(const body_shapes& sh, content c, double radius)
 {
     switch (c) {
     case content::hull: return {&sh.heart, radius, 0x40C0C0, 0x000000};
@@ -124,7 +130,7 @@ void draw_body(scene& s, const object& o, const math::shift_matrix& f, const loo
 }
 
 // A turret: its body, and its barrel turned to its last aim (in its own frame).
-void draw_turret(scene& s, const shapes& sh, const object& o, const math::shift_matrix& f)
+void draw_turret(scene& s, const body_shapes& sh, const object& o, const math::shift_matrix& f)
 {
     seen_body b;
     if (!seen(s, f, o.life_start, o.life_end, s.w.r.turret_radius() + 0.2, b)) return;
@@ -136,12 +142,24 @@ void draw_turret(scene& s, const shapes& sh, const object& o, const math::shift_
     if (s.v.proper_times) draw_label(s, b.x, b.y, b.now, 0xFFFFFF);
 }
 
+// The shapes of the world's rules, made again only when the sizes they depend on change.
+const body_shapes& shapes_of(scene& s)
+{
+    const rules& r = s.w.r;
+    std::array<double, 4> sizes{r.scale, r.rock_radius(), r.turret_radius(), r.resource_radius()};
+    if (!s.shapes || s.shapes_for != sizes) {
+        s.shapes = std::make_shared<const body_shapes>(r);
+        s.shapes_for = sizes;
+    }
+    return *s.shapes;
+}
+
 }  // namespace
 
 void draw_objects(scene& s)
 {
     const world& w = s.w;
-    shapes sh(w.r);
+    const body_shapes& sh = shapes_of(s);
     for (const world::near_body& n : w.bodies_near) {
         const object& o = w.objects[n.index];
         switch (o.what) {

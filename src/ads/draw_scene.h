@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
@@ -72,8 +73,12 @@ void tiles_in_view(const world& w, const view_options& v, const observer& eye, s
                    std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines,
                    wrapped_frames* cache);
 
+struct body_shapes;  // the outlines of the bodies in their own frames (draw_objects.cpp)
+
 struct frame_scratch {
     wrapped_frames near_wrapped;
+    std::shared_ptr<const body_shapes> shapes;  // for the sizes shapes_for
+    std::array<double, 4> shapes_for{};
     std::vector<render::point> rim_points;  // the disk's rim, at rim_at (centre, radius)
     std::array<double, 3> rim_at{};
     std::vector<render::point> points;
@@ -104,6 +109,8 @@ struct scene {
     std::vector<std::pair<std::size_t, std::uint32_t>>& outline_ends;
     fill_scratch& fill;
     segment_table& segments;
+    std::shared_ptr<const body_shapes>& shapes;
+    std::array<double, 4>& shapes_for;
 };
 
 // Where the body point y meets the view of `v` (its mode, and the observer's time flow).

@@ -206,7 +206,7 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
     f.outline_points.clear();
     f.outline_ends.clear();
     scene s{p, w, v, screen_of(t, v.model), {}, {}, f.points, f.tiles, f.near_lines, {}, f.outline_points, f.outline_ends, f.fill,
-            f.segments};
+            f.segments, f.shapes, f.shapes_for};
     const math::shift_matrix* home = tile_frame(w, eye.tile);
     if (home) {
         s.eye_inverse = math::inverse(*home * eye.frame);
