@@ -3,8 +3,12 @@
 // drawn once from scratch gives, also after the ship changed tile and the rules changed size.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
+#include <numbers>
 
+#include "ads/draw_scene.h"
 #include "ads/game.h"
 #include "ads_support.h"
 #include "render/canvas.h"
@@ -79,6 +83,35 @@ TEST(AdsViewCache, KeptMemoryFollowsAnotherWorld)
     render::canvas cold = frame(b, fresh, 640, 480);
     EXPECT_GT(differing(seen_a, cold), 1000u);
     EXPECT_EQ(differing(warm, cold), 0u);
+}
+
+}  // namespace
+
+namespace {
+
+// The life cull of timed bodies never hides a body whose exact time is inside its life: for
+// times t of a wide range, the wrapped time remainder(t, 2 pi) passes for every life that holds
+// t or t plus or minus whole turns, and is refused for a short life just after t.
+TEST(AdsViewCache, TheLifeCullKeepsEveryTimeInsideTheLife)
+{
+    constexpr double turn = 2 * std::numbers::pi;
+    std::size_t cases = 0;
+    for (int i = 0; i < 20000; ++i) {
+        double t = -500 + 1000 * ((i * 7919) % 20000) / 20000.0 + 1e-3 * (i % 7);
+        double wrapped = std::remainder(t, turn);
+        double length = 0.01 + 0.5 * (i % 13);  // 0.01 to 6.01, all shorter than a turn
+        for (double before : {0.0, 0.3 * length, length - 1e-9})  // t at the start, inside, at the end
+            for (int turns : {-2, 0, 1}) {
+                double start = t + turns * turn - before;
+                ++cases;
+                EXPECT_TRUE(ads::may_read(wrapped, start, start + length)) << t << " " << length << " " << turns;
+            }
+        // Starting 0.005 after t, shorter than a turn less 0.005: no whole turn from t reaches it.
+        EXPECT_FALSE(ads::may_read(wrapped, t + 0.005, t + 0.005 + length)) << t << " " << length;
+        EXPECT_TRUE(ads::may_read(wrapped, t - 1e9, t + 1e9));  // longer than a turn
+        EXPECT_TRUE(ads::may_read(wrapped, -std::numeric_limits<double>::infinity(), t - 10));
+    }
+    EXPECT_EQ(cases, 180000u);
 }
 
 }  // namespace

@@ -9,6 +9,21 @@
 #include "ads/draw_scene.h"
 
 namespace ads {
+
+// Whether a clock that reads `wrapped` modulo 2 pi can read a time in [start, end): the
+// present crossing of a worldline comes once per turn of M^s, so the body's exact time there
+// (body_time, a crossing in the cover: thousands of instructions) is wrapped_time plus a
+// whole number of turns. A life shorter than a turn (a missile's, a particle's) is so ruled out
+// for most bodies by the wrapped time alone, with a margin far above the rounding of either.
+bool may_read(double wrapped, double start, double end)
+{
+    constexpr double turn = 2 * std::numbers::pi, margin = 1e-6;
+    if (!(end - start < turn - 2 * margin)) return true;  // a long or endless life, or NaN
+    double d = wrapped - (start - margin);
+    d -= turn * std::floor(d / turn);  // in [0, turn)
+    return !(d > end - start + 2 * margin);
+}
+
 namespace {
 
 constexpr double pi = std::numbers::pi;
@@ -97,20 +112,6 @@ struct seen_body {
     body_lines lines;
     double x = 0, y = 0, now = 0;
 };
-
-// Whether a clock that reads `wrapped` modulo 2 pi can read a time in [start, end): the
-// present crossing of a worldline comes once per turn of M^s, so the body's exact time there
-// (body_time, a crossing in the cover: thousands of instructions) is wrapped_time plus a
-// whole number of turns. A life shorter than a turn (a missile's, a particle's) is so ruled out
-// for most bodies by the wrapped time alone, with a margin far above the rounding of either.
-bool may_read(double wrapped, double start, double end)
-{
-    constexpr double turn = 2 * pi, margin = 1e-6;
-    if (!(end - start < turn - 2 * margin)) return true;  // a long or endless life, or NaN
-    double d = wrapped - (start - margin);
-    d -= turn * std::floor(d / turn);  // in [0, turn)
-    return !(d > end - start + 2 * margin);
-}
 
 // Whether the body with frame f and life [start, end) is seen (centre near the screen and the
 // clock inside its life); fills `b`.

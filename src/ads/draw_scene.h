@@ -125,6 +125,11 @@ body_lines lines_seen(const scene& s, const math::shift_matrix& f);
 // meets the observer's slice or cone.
 double body_time(const scene& s, const math::shift_matrix& f);
 
+// Whether a body whose present crossing is at wrapped time `wrapped` (in (-pi, pi], the crossing
+// once per turn of its worldline) may be at a proper time in [start, end) there: false only
+// when no whole number of turns takes it inside (draw_objects.cpp).
+bool may_read(double wrapped, double start, double end);
+
 // About how many pixels the radius of a disc of slice radius r centred at c is on the screen.
 double screen_size(const screen_map& m, const slice_ray& c, double r);
 // Pixels of the on-screen radius of a disc of slice radius r centred at the slice ray c
