@@ -53,7 +53,9 @@ struct canvas_ref {
         std::uint32_t* px = t.row(y) + x;
         *px = blend_lanes(*px, src, alpha[a]);
     }
-    void plot_at(std::uint32_t* px, std::uint32_t a) const { *px = blend_lanes(*px, src, alpha[a]); }
+    // The blend at px; `mapped`: through the alpha table (a shared segment's), else a as it is.
+    template <bool mapped>
+    void plot_at(std::uint32_t* px, std::uint32_t a) const { *px = blend_lanes(*px, src, mapped ? alpha[a] : a); }
 };
 
 // floor and ceil of a finite coordinate far inside the int64 range, without a library call.
@@ -79,7 +81,7 @@ void steps_checked(const canvas_ref& c, int from, int end, std::int64_t m, std::
 
 // The same for a segment whose pixels are all inside the target: the two pixels of a step are
 // `across` apart (the next row or the next column) and found from the first pixel's address.
-template <bool steep>
+template <bool steep, bool mapped>
 void steps_inside(const canvas_ref& c, int from, int end, std::int64_t m, std::int64_t dm)
 {
     const std::ptrdiff_t stride = c.t.stride;
@@ -88,8 +90,8 @@ void steps_inside(const canvas_ref& c, int from, int end, std::int64_t m, std::i
     for (int i = from; i < end; ++i, m += dm) {
         std::uint32_t* px = origin + i * along + (m >> 16) * across;
         auto below = static_cast<std::uint32_t>((m & 0xFFFF) * 255 >> 16);
-        c.plot_at(px, 255 - below);
-        c.plot_at(px + across, below);
+        c.plot_at<mapped>(px, 255 - below);
+        c.plot_at<mapped>(px + across, below);
     }
 }
 
@@ -114,8 +116,10 @@ void segment(const canvas_ref& c, double ax, double ay, double bx, double by)
     auto dm = static_cast<std::int64_t>(slope * one + (slope < 0 ? -0.5 : 0.5));
     int i0 = static_cast<int>(from), i1 = static_cast<int>(to);
     bool inside = std::min(first, last) >= 1 && std::max(first, last) + 2 < minor_end;
-    if (steep) inside ? steps_inside<true>(c, i0, i1, m, dm) : steps_checked<true>(c, i0, i1, m, dm);
-    else inside ? steps_inside<false>(c, i0, i1, m, dm) : steps_checked<false>(c, i0, i1, m, dm);
+    bool mapped = c.alpha != once_table.data();  // the once table is the identity
+    if (!inside) steep ? steps_checked<true>(c, i0, i1, m, dm) : steps_checked<false>(c, i0, i1, m, dm);
+    else if (steep) mapped ? steps_inside<true, true>(c, i0, i1, m, dm) : steps_inside<true, false>(c, i0, i1, m, dm);
+    else mapped ? steps_inside<false, true>(c, i0, i1, m, dm) : steps_inside<false, false>(c, i0, i1, m, dm);
 }
 
 }  // namespace
