@@ -1,12 +1,29 @@
 // Rocks, turrets, resources, missiles and particles: each body's outline where its vertices'
 // worldlines meet the observer's slice or cone, shown only while the body's own clock there is
 // inside its life.
+#include <array>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "ads/draw_scene.h"
 
 namespace ads {
+
+// Whether a clock that reads `wrapped` modulo 2 pi can read a time in [start, end): the
+// present crossing of a worldline comes once per turn of M^s, so the body's exact time there
+// (body_time, a crossing in the cover: thousands of instructions) is wrapped_time plus a
+// whole number of turns. A life shorter than a turn (a missile's, a particle's) is so ruled out
+// for most bodies by the wrapped time alone, with a margin far above the rounding of either.
+bool may_read(double wrapped, double start, double end)
+{
+    constexpr double turn = 2 * std::numbers::pi, margin = 1e-6;
+    if (!(end - start < turn - 2 * margin)) return true;  // a long or endless life, or NaN
+    double d = wrapped - (start - margin);
+    d -= turn * std::floor(d / turn);  // in [0, turn)
+    return !(d > end - start + 2 * margin);
+}
+
 namespace {
 
 constexpr double pi = std::numbers::pi;
@@ -25,11 +42,13 @@ std::vector<math::vec4> ring(int n, double r, double turn, Radius f)
     return out;
 }
 
-// The body shapes in their own frames (points of S), scaled by game.creature_scale.
-struct shapes {
+}  // namespace
+
+// The body shapes in their own frames (points of S), scaled by game.creature_scale (draw_scene.h).
+struct body_shapes {
     std::vector<math::vec4> rock, turret, barrel, missile, star, heart, tank, cell, dart, empty, particle;
 
-    explicit shapes(const rules& r)
+    explicit body_shapes(const rules& r)
     {
         double s = r.scale;
         rock = ring(12, r.rock_radius(), 0, [](int k) { return 1 - 0.15 * (k % 2); });
@@ -48,6 +67,8 @@ struct shapes {
         particle = ring(4, 0.014 * s, pi / 4, [](int) { return 1.0; });
     }
 };
+
+namespace {
 
 std::uint32_t rock_colour(content c)
 {
@@ -71,7 +92,7 @@ struct look {
     std::uint32_t fill, edge;
 };
 
-look resource_look(const shapes& sh, content c, double radius)
+look resource_look(const body_shapes& sh, content c, double radius)
 {
     switch (c) {
     case content::hull: return {&sh.heart, radius, 0x40C0C0, 0x000000};
@@ -101,6 +122,8 @@ bool seen(scene& s, const math::shift_matrix& f, double start, double end, doubl
     std::tie(b.x, b.y) = s.screen.xy(centre);
     if (!s.screen.visible(b.x, b.y, screen_reach(s.screen, centre, radius))) return false;
     bool timed = start != -forever || end != forever;
+    if (timed && s.v.mode == view_mode::present && !may_read(present_time(b.lines, math::ads_origin), start, end))
+        return false;
     b.now = timed || s.v.proper_times ? body_time(s, f) : 0;
     return b.now >= start && b.now < end;
 }
@@ -124,7 +147,7 @@ void draw_body(scene& s, const object& o, const math::shift_matrix& f, const loo
 }
 
 // A turret: its body, and its barrel turned to its last aim (in its own frame).
-void draw_turret(scene& s, const shapes& sh, const object& o, const math::shift_matrix& f)
+void draw_turret(scene& s, const body_shapes& sh, const object& o, const math::shift_matrix& f)
 {
     seen_body b;
     if (!seen(s, f, o.life_start, o.life_end, s.w.r.turret_radius() + 0.2, b)) return;
@@ -136,12 +159,24 @@ void draw_turret(scene& s, const shapes& sh, const object& o, const math::shift_
     if (s.v.proper_times) draw_label(s, b.x, b.y, b.now, 0xFFFFFF);
 }
 
+// The shapes of the world's rules, made again only when the sizes they depend on change.
+const body_shapes& shapes_of(scene& s)
+{
+    const rules& r = s.w.r;
+    std::array<double, 4> sizes{r.scale, r.rock_radius(), r.turret_radius(), r.resource_radius()};
+    if (!s.shapes || s.shapes_for != sizes) {
+        s.shapes = std::make_shared<const body_shapes>(r);
+        s.shapes_for = sizes;
+    }
+    return *s.shapes;
+}
+
 }  // namespace
 
 void draw_objects(scene& s)
 {
     const world& w = s.w;
-    shapes sh(w.r);
+    const body_shapes& sh = shapes_of(s);
     for (const world::near_body& n : w.bodies_near) {
         const object& o = w.objects[n.index];
         switch (o.what) {

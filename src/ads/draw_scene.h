@@ -1,6 +1,8 @@
 // What the drawing passes of one AdS frame share: the observer, the screen, the slice.
 #pragma once
 
+#include <array>
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
@@ -16,8 +18,17 @@ struct screen_map {
     projection model = projection::poincare;
     int width = 0, height = 0;
 
-    render::point at(const slice_ray& r) const;
-    std::pair<double, double> xy(const slice_ray& r) const;
+    // Inline: every projected point of a frame comes through here.
+    render::point at(const slice_ray& r) const
+    {
+        auto [x, y] = xy(r);
+        return render::pt(x, y);
+    }
+    std::pair<double, double> xy(const slice_ray& r) const
+    {
+        auto [u, v] = disk_point(r, model);
+        return {cx + radius * u, cy - radius * v};
+    }
     // Whether a disc of `reach` pixels about (x, y) can touch the screen.
     bool visible(double x, double y, double reach) const;
 };
@@ -47,7 +58,29 @@ struct segment_table {
     std::vector<std::uint32_t> slot_of;  // the slot of each segment
 };
 
+// wrapped() of each tile frame of world::near, kept from frame to frame: the frames only change
+// when the ship changes tile, and wrapping one costs a time rotation (a sine and a cosine).
+struct wrapped_frames {
+    std::vector<math::shift_matrix> frames;
+    std::vector<math::mat4> wrapped;
+    std::size_t valid = 0;  // frames[0, valid) hold the frames their wrapped ones are of
+    // The wrapped frames of w.near, recomputed for those that differ from the kept ones.
+    const std::vector<math::mat4>& of(const std::vector<tiling::placed_tile>& near);
+};
+
+// tiles_in_view (view.h) with the wrapped tile frames kept in `cache`.
+void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
+                   std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines,
+                   wrapped_frames* cache);
+
+struct body_shapes;  // the outlines of the bodies in their own frames (draw_objects.cpp)
+
 struct frame_scratch {
+    wrapped_frames near_wrapped;
+    std::shared_ptr<const body_shapes> shapes;  // for the sizes shapes_for
+    std::array<double, 4> shapes_for{};
+    std::vector<render::point> rim_points;  // the disk's rim, at rim_at (centre, radius)
+    std::array<double, 3> rim_at{};
     std::vector<render::point> points;
     std::vector<std::size_t> tiles;
     std::vector<std::pair<double, std::size_t>> by_distance;
@@ -76,12 +109,14 @@ struct scene {
     std::vector<std::pair<std::size_t, std::uint32_t>>& outline_ends;
     fill_scratch& fill;
     segment_table& segments;
+    std::shared_ptr<const body_shapes>& shapes;
+    std::array<double, 4>& shapes_for;
 };
 
 // Where the body point y meets the view of `v` (its mode, and the observer's time flow).
 inline slice_ray cross(const body_lines& b, const math::vec4& y, const view_options& v)
 {
-    return cross(b, y, v.mode, v.auto_rotate);
+    return v.mode == view_mode::present ? cross_present(b, y) : cross(b, y, v.mode, v.auto_rotate);
 }
 
 // The worldlines of a body with frame `f` (relative to the ship's tile), seen by the observer.
@@ -89,6 +124,11 @@ body_lines lines_seen(const scene& s, const math::shift_matrix& f);
 // The proper time of the body with frame f (relative to the ship's tile) where its centre
 // meets the observer's slice or cone.
 double body_time(const scene& s, const math::shift_matrix& f);
+
+// Whether a body whose present crossing is at wrapped time `wrapped` (in (-pi, pi], the crossing
+// once per turn of its worldline) may be at a proper time in [start, end) there: false only
+// when no whole number of turns takes it inside (draw_objects.cpp).
+bool may_read(double wrapped, double start, double end);
 
 // About how many pixels the radius of a disc of slice radius r centred at c is on the screen.
 double screen_size(const screen_map& m, const slice_ray& c, double r);
