@@ -99,7 +99,15 @@ std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double l
     wave centre = fibre_wave(math::mat4::identity(), b);
     static thread_local double last_radius = -1, reach = 0;  // the same radius call after call
     if (radius != last_radius) last_radius = radius, reach = std::cosh(g.circumradius + radius);
-    if (centre.m - std::hypot(centre.c, centre.d) > reach * reach) return std::nullopt;  // never near
+    double amplitude = std::hypot(centre.c, centre.d);
+    if (centre.m - amplitude > reach * reach) return std::nullopt;  // never near
+    // Not near in [lo, hi]: Q moves by at most 2 amplitude (hi - lo), and the tube (its edges
+    // pushed out by 2 radius in H^2, a little more at the corners) lies within slice distance
+    // circumradius + 2 radius of the centre. Most tiles near a slow path are skipped here; the
+    // result is the same as without the test.
+    static thread_local double near_radius = -1, near_reach = 0;
+    if (radius != near_radius) near_radius = radius, near_reach = std::cosh(g.circumradius + 2 * radius + 0.01);
+    if (hi - lo < 0.5 && centre.at(lo) - 2 * amplitude * (hi - lo) > near_reach * near_reach) return std::nullopt;
     std::array<wave, tiling::sides> edge;
     for (int i = 0; i < tiling::sides; ++i) edge[i] = fibre_wave(g.to_neighbour[i], b) - centre;
     double floor = -std::sinh(2 * radius) * g.edge_scale;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
 
 namespace tiling {
 
@@ -25,18 +26,29 @@ role role_of(tile_kind kind, int e)
     return b[e];
 }
 
+// splitmix64's finaliser: every input bit spread over the result.
+std::uint64_t mix(std::uint64_t z)
+{
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+
+constexpr std::uint64_t origin_key = 0x6f726967696e2e37ull;  // "origin.7"
+
 }  // namespace
 
 tessellation::tessellation()
 {
     tile o{};
+    o.key = origin_key;
     o.nb.fill(-1);
     o.distance = 0;
     o.kind = tile_kind::origin;
     add(o);
 }
 
-tessellation::tessellation(const tessellation& other) : count_(other.count_)
+tessellation::tessellation(const tessellation& other) : count_(other.count_), live_(other.live_), free_(other.free_)
 {
     constexpr std::size_t block = std::size_t{1} << block_bits;
     std::size_t left = count_;  // only the tiles made: the rest of a block is never read
@@ -56,6 +68,13 @@ tessellation& tessellation::operator=(const tessellation& other)
 
 tile_id tessellation::add(const tile& t)
 {
+    ++live_;
+    if (!free_.empty()) {
+        tile_id id = free_.back();
+        free_.pop_back();
+        at(id) = t;
+        return id;
+    }
     std::size_t slot = count_ & ((1u << block_bits) - 1);
     // Not zeroed: a block is about 300 KB, of which a new world uses a few
     // pages, and every slot is written here before it is read.
@@ -131,6 +150,8 @@ tile_id tessellation::new_child(tile_id parent, int e, tile_kind kind)
     c.nb.fill(-1);
     c.distance = at(parent).distance + 1;
     c.kind = kind;
+    // The child's address is the parent's and the edge e: its key mixes the parent's with e.
+    c.key = mix(at(parent).key + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(e + 1));
     tile_id id = add(c);
     link(parent, e, id, 0, 0);
     return id;
@@ -148,10 +169,11 @@ void tessellation::link(tile_id a, int ea, tile_id b, int eb, std::int32_t level
     }
     ta.nb[ea] = b;
     ta.back[ea] = static_cast<std::uint8_t>(eb);
-    ta.level[ea] = level_ab;
+    assert(level_ab > std::numeric_limits<std::int16_t>::min() && level_ab < std::numeric_limits<std::int16_t>::max());
+    ta.level[ea] = static_cast<std::int16_t>(level_ab);
     tb.nb[eb] = a;
     tb.back[eb] = static_cast<std::uint8_t>(ea);
-    tb.level[eb] = -level_ab;
+    tb.level[eb] = static_cast<std::int16_t>(-level_ab);
 }
 
 // nb(X, i-1) = nb(Y, j+1), Y = nb(X, i), j its edge back to X. The loop X -> Y -> Z -> X crosses
@@ -180,6 +202,43 @@ void tessellation::close_after(tile_id x, int i)
     int k = at(y).back[jp];
     std::int32_t lyz = at(y).level[jp];
     link(x, edge_add(i, 1), z, edge_add(k, -1), -vertex_holonomy + lxy + lyz);
+}
+
+std::vector<tessellation::forgotten> tessellation::retain(const std::vector<tile_id>& roots)
+{
+    // Mark the roots and, down to the origin, every tile a kept tile hangs from: its parent
+    // (edge 0) and, for a tile of two parents, the second (edge 1). The rules make every other
+    // neighbour again from these, so the kept set stays consistent.
+    std::vector<bool> keep(count_, false);
+    std::vector<tile_id> todo(roots);
+    todo.push_back(origin_tile);
+    while (!todo.empty()) {
+        tile_id t = todo.back();
+        todo.pop_back();
+        if (!alive(t) || keep[t]) continue;
+        keep[t] = true;
+        if (at(t).kind == tile_kind::origin) continue;
+        todo.push_back(at(t).nb[0]);
+        if (at(t).kind == tile_kind::two_parents) todo.push_back(at(t).nb[1]);
+    }
+    std::vector<forgotten> gone;
+    for (std::size_t i = 0; i < count_; ++i) {
+        auto t = static_cast<tile_id>(i);
+        if (!alive(t) || keep[i]) continue;
+        gone.push_back({t, at(t).key});
+        at(t).distance = -1;
+        free_.push_back(t);
+        --live_;
+    }
+    // Reuse low slots first (the list is popped from the back).
+    std::sort(free_.begin(), free_.end(), std::greater<tile_id>());
+    for (std::size_t i = 0; i < count_; ++i) {
+        if (!keep[i]) continue;
+        tile& k = at(static_cast<tile_id>(i));
+        for (tile_id& n : k.nb)
+            if (n >= 0 && !keep[n]) n = -1;
+    }
+    return gone;
 }
 
 }  // namespace tiling

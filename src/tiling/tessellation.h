@@ -30,6 +30,11 @@
 // transform. Levels are 0 on tree edges (child to parent) and fixed around every vertex by
 // level(X->Y) + level(Y->Z) + level(Z->X) = -vertex_holonomy for the loop that crosses edges
 // i, j + 1, k + 1 (each next edge one after the edge just entered by).
+//
+// Tiles far from everything that matters can be forgotten (retain): their slots are reused, and
+// a forgotten tile met again is made afresh by the same rules, with the same address, key, links
+// and levels but possibly another id. Ids are therefore names for the tiles alive now; what must
+// outlive a tile is kept under its key.
 #pragma once
 
 #include <array>
@@ -71,17 +76,36 @@ public:
     // A token naming the tile by its tree path from the origin ("o", "o.0", "o.0.3", ...): equal
     // exactly for equal tiles, and independent of the order in which tiles were generated.
     std::string address(tile_id t) const;
-    std::size_t size() const { return count_; }
+    // A 64-bit hash of the address, made in O(1) when the tile is made: the splitmix64 mix of
+    // the parent's key and the parent's edge towards the tile (the origin's key is fixed). Equal
+    // tiles have equal keys in any exploration order and after being forgotten and made again.
+    std::uint64_t key(tile_id t) const { return at(t).key; }
+    // The tiles alive now (all tiles ever made, unless some were forgotten).
+    std::size_t size() const { return live_; }
+    // Whether t names a tile alive now.
+    bool alive(tile_id t) const { return t >= 0 && static_cast<std::size_t>(t) < count_ && at(t).distance >= 0; }
+
+    // Forgets every tile but the roots, the origin and the tiles the rules need to make their
+    // neighbours again (every tile one ring nearer the origin that a kept tile hangs from, to the
+    // origin). Links of kept tiles to forgotten ones are undone; they are remade on demand.
+    // Returns the forgotten tiles with their keys; their ids are reused by tiles made later.
+    struct forgotten {
+        tile_id id;
+        std::uint64_t key;
+    };
+    std::vector<forgotten> retain(const std::vector<tile_id>& roots);
     // Memory per generated tile: fixed, whatever the size of the world.
     static std::size_t bytes_per_tile() { return sizeof(tile); }
 
 private:
     struct tile {
-        std::array<tile_id, sides> nb;         // -1 while not generated
-        std::array<std::int32_t, sides> level;  // level of the edge towards nb
+        std::uint64_t key;
+        std::array<tile_id, sides> nb;          // -1 while not generated
+        std::array<std::int16_t, sides> level;  // level of the edge towards nb (|level| is
+                                                // about twice the distance at most)
         std::array<std::uint8_t, sides> back;   // edge of nb that leads back here
-        std::int32_t distance;
         tile_kind kind;
+        std::int32_t distance;  // -1: a forgotten slot
     };
 
     void resolve(tile_id t, int e);
@@ -97,7 +121,9 @@ private:
     tile_id add(const tile& t);
 
     std::vector<std::unique_ptr<tile[]>> blocks_;
-    std::size_t count_ = 0;
+    std::size_t count_ = 0;          // slots used so far
+    std::size_t live_ = 0;           // tiles alive
+    std::vector<tile_id> free_;      // forgotten slots, reused first
 };
 
 // Edge index arithmetic mod 7.
