@@ -292,11 +292,10 @@ TEST(AdsTerrain, GenerationIsBudgetedNearestFirst)
     ads_test::start(w, {{"ads.gen_per_tick", "2"}, {"ads.accel", "30"}}, 4, false);
     int most = 0;
     for (int t = 0; t < 600; ++t) {
-        std::size_t before = 0;
-        for (const auto& [id, s] : w.tile_info) before += s.generated;
+        // Tiles filled so far (tile_info holds only those not forgotten).
+        auto before = static_cast<std::size_t>(w.tiles_filled);
         ads::step(w, ads_test::command({action::thrust_up}));
-        std::size_t after = 0;
-        for (const auto& [id, s] : w.tile_info) after += s.generated;
+        auto after = static_cast<std::size_t>(w.tiles_filled);
         most = std::max(most, static_cast<int>(after - before));
         ASSERT_LE(after - before, 2u) << t;
         int nearest_empty = 99, farthest_full = 0;

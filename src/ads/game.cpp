@@ -72,7 +72,7 @@ std::uint64_t game::state_hash() const
     shell::state_hash h;
     w.random.gameplay.hash_into(h);
     h.add(w.map_key);
-    h.add(w.ship.tile);
+    h.add(w.tiles.key(w.ship.tile));  // the tile, not its id (ids change when tiles are forgotten)
     add_matrix(h, w.ship.at);
     for (double v : {w.heading, w.ship_pt, w.hp, w.ammo, w.fuel, w.oxygen, w.invincible_until, w.treasure[0],
                      w.treasure[1], w.treasure[2]})
@@ -84,10 +84,8 @@ std::uint64_t game::state_hash() const
     h.add(std::string_view(w.last_crash));
     h.add(static_cast<std::uint64_t>(w.objects.size()));
     h.add(w.made_digest);
-    for (const event& e : w.events) {
-        h.add(static_cast<std::uint32_t>(e.what));
-        h.add(e.a), h.add(e.b), h.add(e.time_a), h.add(e.time_b);
-    }
+    h.add(static_cast<std::uint64_t>(w.events.size()));
+    h.add(w.events_digest);
     for (std::int32_t k : w.flying) h.add(k), h.add(w.objects[k].s_at);
     return h.value();
 }

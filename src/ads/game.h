@@ -41,7 +41,7 @@ public:
     {
         const ads::world& w = world_;
         return sizeof(*this) + w.objects.capacity() * sizeof(object) + w.events.capacity() * sizeof(event) +
-               w.land_memo.capacity() + (w.tile_info.size() + w.at_tile.size() + w.near_index.size()) * 64 +
+               w.land_memo.capacity() + (w.tile_info.size() + w.at_tile.size() + w.near_index.size() + w.parked.size()) * 64 +
                w.objects.size() * 4 + w.near.capacity() * sizeof(tiling::placed_tile) +
                w.bodies_near.capacity() * sizeof(world::near_body) +
                w.walls_near.capacity() * sizeof(world::near_wall) + w.flying.capacity() * 4 +

@@ -134,7 +134,7 @@ std::int32_t add_object(world& w, const object& o)
     h.add(w.made_digest);
     h.add(static_cast<std::uint32_t>(o.what));
     h.add(static_cast<std::uint32_t>(o.holds));
-    h.add(o.where.tile);
+    h.add(w.tiles.key(o.where.tile));  // the tile, not its id (ids change when tiles are forgotten)
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) h.add(o.where.at.T[i][j]);
     h.add(o.where.at.h.half_turns);
@@ -183,6 +183,7 @@ void step(world& w, const input::tick_command& c)
     if (w.ticks % renormalise_every == 0) math::renormalise(w.ship.at);
     if (w.ship.tile != before) refresh_near(w);
     generate_some(w);
+    forget_far_tiles(w);
     w.ship_pt += dt;
     if (!w.game_over) w.oxygen -= dt;
     check_game_over(w);

@@ -7,8 +7,10 @@
 // auto-rotate). Objects stay with the tile they were made in: every timelike geodesic of AdS
 // oscillates about a point and comes back after 2 pi, so a rock (rapidity <= 5) never strays
 // farther than its rapidity in slice distance. The ship is re-anchored to its nearest tile
-// every tick. Nothing is ever removed: an object that ends keeps its frame and records the
-// proper time of its end, so the whole history stays for replays.
+// every tick. No object is ever removed: an object that ends keeps its frame and records the
+// proper time of its end, so the whole history stays for replays. Tiles far from the ship are
+// forgotten and made again when reached (world_forget.cpp); nothing the simulation reads depends
+// on tile ids, only on tiles (their keys), so forgetting never changes the game.
 //
 // Tile time. A tile's frame is its clock: the static worldline of a point y of the tile is
 // frame * M^t y, and t is the tile time of its events. The tile time of any event is the angle
@@ -45,6 +47,11 @@ struct rules {
     std::int64_t gen_per_tick = 3;  // tiles whose contents are generated per tick, nearest first
     bool auto_rotate = false;       // the ship's frame advances by M^t instead of R^t_34
     bool terrain = true;            // walls and gates (no setting: off only for physics tests)
+    // The working set (no settings: they change memory, never the game). When the tessellation
+    // holds more than `forget_above` tiles, every tile farther than `keep_radius` steps from the
+    // ship is forgotten (world_forget.cpp); keep_radius >= near_radius.
+    std::int64_t forget_above = 40000;
+    int keep_radius = 6;
     // Cosmetic particles (the particles.* view settings; they never change the simulation).
     double crash_rapidity = 1, crash_count = 8, crash_life = 0.5;
     double fuel_rapidity = 1, fuel_count = 20, fuel_life = 0.15;
@@ -205,6 +212,18 @@ struct world {
     std::vector<std::int32_t> flying;  // missiles (the ship's and the turrets') still in flight
     std::int64_t live_near = 0;
 
+    // What a forgotten tile that was filled leaves behind, under its tile key: its state (walls
+    // destroyed, gates) and the objects homed in it, in index order (their home tile is -1 while
+    // the tile is forgotten). A tile made again is given them back at once, so it is the same tile.
+    struct parked_tile {
+        tile_state state;
+        std::vector<std::int32_t> objects;
+    };
+    std::unordered_map<std::uint64_t, parked_tile> parked;
+    std::int64_t forgotten = 0;  // tiles forgotten so far (for the figures)
+    // A running hash of every event as it was recorded (tiles by their keys), for the state hash.
+    std::uint64_t events_digest = 0;
+
     std::vector<ship_record> history;  // the ship's worldline, for the turrets' eyes
     std::vector<particle> particles;   // cosmetic only
 };
@@ -221,6 +240,15 @@ void step(world& w, const input::tick_command& c);
 // Adds an object (tile-homed kinds are also listed under their tile) and folds it into
 // made_digest.
 std::int32_t add_object(world& w, const object& o);
+
+// Appends an event and folds it into events_digest.
+void record_event(world& w, const event& e);
+
+// Forgets the tiles far from the ship when the tessellation has grown past rules::forget_above
+// (world_forget.cpp); gives a forgotten tile met again its state and objects back (restore_tile,
+// done for every near tile).
+void forget_far_tiles(world& w);
+void restore_tile(world& w, tiling::tile_id t);
 
 // Fires a missile from the ship's present event along its heading (if there is ammo).
 void fire(world& w);

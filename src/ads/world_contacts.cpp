@@ -157,7 +157,7 @@ void pickups(world& w, const math::shift_matrix& f0, const math::mat4& mover, do
         if (!alive_at(o, tau)) continue;
         gain(w, current_content(o, w.treasure));
         o.life_end = tau;
-        w.events.push_back({event::type::pickup, -1, n.index, w.ship_pt + *u, tau});
+        record_event(w, event{event::type::pickup, -1, n.index, w.ship_pt + *u, tau});
     }
 }
 
@@ -204,7 +204,7 @@ void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, doubl
     }
     if (hit >= 0) {
         object& o = w.objects[hit];
-        w.events.push_back({event::type::missile_hit, m, hit, best, hit_time});
+        record_event(w, event{event::type::missile_hit, m, hit, best, hit_time});
         w.objects[m].life_end = best;
         o.life_end = hit_time;
         if (o.what == kind::rock) release(w, o, hit_time);
@@ -212,7 +212,7 @@ void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, doubl
     } else if (wall_hit >= 0) {
         const tiling::placed_tile& p = w.near[w.walls_near[wall_hit].near];
         tile_state& st = w.tile_info[p.tile];
-        w.events.push_back({event::type::wall_hit, m, p.tile, best, hit_time});
+        record_event(w, event{event::type::wall_hit, m, p.tile, best, hit_time});
         w.objects[m].life_end = best;
         if (st.kind == wall::destructible) st.destroyed_at = std::fmin(st.destroyed_at, hit_time);
         emit_debris(w, w.ship.tile, f * math::time_shift(best), 0x301800, w.r.crash_count);
@@ -252,20 +252,20 @@ void ship_contacts(world& w, const math::shift_matrix& f0, const math::shift_mat
         case ship_hit::none: return;
         case ship_hit::body: {
             const object& o = w.objects[best.index];
-            w.events.push_back({event::type::ship_crash, -1, best.index, w.ship_pt + best.u, best.other_time});
+            record_event(w, event{event::type::ship_crash, -1, best.index, w.ship_pt + best.u, best.other_time});
             crash(w, best.u, o.what == kind::turret ? "crashed into a turret" : "crashed into an asteroid", f0);
             done.bodies.push_back(best.index);
             break;
         }
         case ship_hit::tile: {
             const tiling::placed_tile& p = w.near[w.walls_near[best.index].near];
-            w.events.push_back({event::type::wall_crash, -1, p.tile, w.ship_pt + best.u, best.other_time});
+            record_event(w, event{event::type::wall_crash, -1, p.tile, w.ship_pt + best.u, best.other_time});
             crash(w, best.u, crash_reason(w, p), f0);
             done.tiles.push_back(best.index);
             break;
         }
         case ship_hit::missile:
-            w.events.push_back({event::type::ship_hit, -1, best.index, w.ship_pt + best.u, best.other_time});
+            record_event(w, event{event::type::ship_hit, -1, best.index, w.ship_pt + best.u, best.other_time});
             w.objects[best.index].life_end = best.other_time;
             crash(w, best.u, "hit by a missile", f0);
             break;

@@ -37,6 +37,7 @@ void refresh_near(world& w)
     w.walls_near.clear();
     for (std::size_t i = 0; i < w.near.size(); ++i) {
         w.near_index[w.near[i].tile] = static_cast<std::int32_t>(i);
+        restore_tile(w, w.near[i].tile);  // a forgotten tile made again: its state and objects back
         add_tile_contents(w, static_cast<std::int32_t>(i));
     }
 }
