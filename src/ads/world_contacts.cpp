@@ -3,6 +3,7 @@
 // closed form (collide.h), at its exact proper times, whatever the speed and the tick rate.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "ads/collide.h"
 #include "ads/world_parts.h"
@@ -25,14 +26,53 @@ double body_radius(const world& w, kind k)
 
 bool alive_at(const object& o, double tau) { return tau >= o.life_start && tau < o.life_end; }
 
+// A quick bound for a disk of radius r whose path starts at s = lo: a tile whose centre is
+// farther than its circumradius plus 2r (the tube's edges are pushed out by 2r in H^2, a little
+// more at the corners) over the whole stretch cannot be touched. With Q(s) = x2^2 + x3^2 of the
+// path in the tile's frame, Q(s) = m + h cos 2s + c sin 2s moves by at most 2 (|h| + |c|) per
+// unit of s. first_pass would find nothing for such a tile either; this skips its set-up.
+struct reach_bound {
+    double lo, cos_lo, sin_lo, limit;
+    reach_bound(double lo_, double radius)
+        : lo(lo_), cos_lo(std::cos(2 * lo_)), sin_lo(std::sin(2 * lo_)),
+          limit(std::pow(std::cosh(circumradius() + 2 * radius + 0.01), 2))
+    {
+    }
+    static double circumradius()
+    {
+        static const double r = std::acosh(1 / std::tan(std::numbers::pi / 7) / std::tan(std::numbers::pi / 3)) / 2;
+        return r;
+    }
+    // Whether the path (tile^-1 times mover: rows 2, 3 and columns 2, 3 are enough) stays out of
+    // reach for s in [lo, hi].
+    bool out_of_reach(const math::mat4& tile_inverse, const math::mat4& mover, double hi) const
+    {
+        double e[2][2];
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) {
+                double sum = 0;
+                for (int k = 0; k < 4; ++k) sum += tile_inverse[i + 2][k] * mover[k][j + 2];
+                e[i][j] = sum;
+            }
+        double at0 = e[0][1] * e[0][1] + e[1][1] * e[1][1];  // s = 0: column 3
+        double at90 = e[0][0] * e[0][0] + e[1][0] * e[1][0];  // s = pi/2: column 2
+        double c = e[0][1] * e[0][0] + e[1][1] * e[1][0];
+        double m = (at0 + at90) / 2, h = (at0 - at90) / 2;
+        double q_lo = m + h * cos_lo + c * sin_lo;
+        return q_lo - 2 * (std::fabs(h) + std::fabs(c)) * (hi - lo) > limit * (1 + 1e-9);
+    }
+};
+
 // The first contact of the disk of radius `radius` about F M^s O (s in [lo, hi]) with the wall
 // of a near tile, while the wall stands there (a gate: while closed). Returns s and the tile time.
 struct wall_contact {
     double s, tile_time;
 };
 std::optional<wall_contact> against_wall(const world& w, const world::near_wall& nw, const math::shift_matrix& f,
-                                         const math::mat4& mover, double radius, double lo, double hi, bool missile)
+                                         const math::mat4& mover, double radius, double lo, double hi, bool missile,
+                                         const reach_bound& reach)
 {
+    if (hi - lo < 0.5 && reach.out_of_reach(nw.inverse, mover, hi)) return std::nullopt;
     const tiling::placed_tile& p = w.near[nw.near];
     const tile_state& st = tile_at(w, p.tile);
     if (missile && !stops_missiles(st.kind)) return std::nullopt;
@@ -115,10 +155,11 @@ void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4
 void nearest_wall(const world& w, const math::shift_matrix& f0, const math::mat4& mover, double lo, const crashed& done,
                   ship_hit& best)
 {
+    reach_bound reach(lo, w.r.ship_radius());
     for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
         if (crashed::has(done.tiles, static_cast<std::int32_t>(i))) continue;
         double hi = std::fmin(best.u, w.r.tick_time());
-        auto c = against_wall(w, w.walls_near[i], f0, mover, w.r.ship_radius(), lo, hi, false);
+        auto c = against_wall(w, w.walls_near[i], f0, mover, w.r.ship_radius(), lo, hi, false, reach);
         if (c && c->s < best.u) best = {c->s, ship_hit::tile, static_cast<std::int32_t>(i), c->tile_time};
     }
 }
@@ -197,8 +238,9 @@ void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, doubl
         if (!alive_at(o, tau)) continue;
         hit = n.index, wall_hit = -1, best = *s, hit_time = tau;
     }
+    reach_bound reach(from, 0);
     for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
-        auto c = against_wall(w, w.walls_near[i], f, mover, 0, from, best, true);
+        auto c = against_wall(w, w.walls_near[i], f, mover, 0, from, best, true, reach);
         if (!c || c->s >= best) continue;
         hit = -1, wall_hit = static_cast<std::int32_t>(i), best = c->s, hit_time = c->tile_time;
     }
