@@ -170,6 +170,7 @@ void step(world& w, const input::tick_command& c)
     math::shift_matrix f0 = w.ship.at;
     math::shift_matrix f1 = f0 * clock_step(w, dt);
     if (!w.game_over) run_turrets(w, f0, f1);
+    turret_missiles_at_walls(w, f1);
     if (!w.game_over) ship_contacts(w, f0, f1, dt);
     advance_missiles(w, f1);
     w.ship.at = f1;

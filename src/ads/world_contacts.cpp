@@ -224,12 +224,15 @@ void release(world& w, const object& rock, double tau)
 std::uint32_t debris_colour(const object& o) { return o.what == kind::turret ? 0xC0C060 : 0x703800; }
 
 // The earliest thing the player's missile path F M^s O (s in [from, to]) runs into.
-void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, double from, double to)
+// A turret's missile (with_bodies false) meets only walls.
+void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, double from, double to,
+                    bool with_bodies = true)
 {
     std::int32_t hit = -1, wall_hit = -1;
     double best = to, hit_time = 0;
     math::mat4 mover = math::wrapped(f);
     for (const world::near_body& n : w.bodies_near) {
+        if (!with_bodies) break;
         const object& o = w.objects[n.index];
         if (o.what == kind::resource) continue;
         auto s = first_contact(contact_rows(n.inverse, mover), body_radius(w, o.what), from, best);
@@ -312,6 +315,19 @@ void ship_contacts(world& w, const math::shift_matrix& f0, const math::shift_mat
             crash(w, best.u, "hit by a missile", f0);
             break;
         }
+    }
+}
+
+void turret_missiles_at_walls(world& w, const math::shift_matrix& f1)
+{
+    for (std::int32_t k : w.flying) {
+        const object& o = w.objects[k];
+        if (o.what != kind::turret_missile) continue;
+        const math::shift_matrix* tile = near_frame(w, o.where.tile);
+        if (!tile) continue;
+        math::shift_matrix a = *tile * o.where.at;
+        double target = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), o.life_end);
+        if (target > o.s_at) missile_flight(w, k, a, o.s_at, target, false);
     }
 }
 

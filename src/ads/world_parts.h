@@ -12,6 +12,10 @@ void generate_some(world& w);  // at most gen_per_tick ungenerated near tiles, n
 // f1 = its frame at the end of the tick, whose present slice the missiles fly up to.
 void ship_contacts(world& w, const math::shift_matrix& f0, const math::shift_matrix& f1, double dt);
 void advance_missiles(world& w, const math::shift_matrix& f1);
+// The turrets' missiles against solid, destructible and Great Wall tiles up to the slice f1
+// (before the ship's contacts, so that a missile stopped by a wall never reaches the ship); a
+// destructible wall is destroyed from the hit on, as by the player's missiles.
+void turret_missiles_at_walls(world& w, const math::shift_matrix& f1);
 
 // Turrets (turret.cpp): each near turret fires at its own integer proper times that fall
 // between the ship's present slices f0 and f1.
