@@ -221,6 +221,10 @@ struct world {
     };
     std::unordered_map<std::uint64_t, parked_tile> parked;
     std::int64_t forgotten = 0;  // tiles forgotten so far (for the figures)
+    // The tessellation size at which tiles are forgotten next: forget_above, or twice what was
+    // kept last time if more (what must be kept can exceed forget_above: then forgetting at
+    // every tick would cost the whole tessellation each time).
+    std::int64_t forget_at = 0;
     // A running hash of every event as it was recorded (tiles by their keys), for the state hash.
     std::uint64_t events_digest = 0;
 

@@ -47,8 +47,9 @@ std::vector<tiling::tile_id> roots(world& w)
 
 void forget_far_tiles(world& w)
 {
-    if (static_cast<std::int64_t>(w.tiles.size()) <= w.r.forget_above) return;
+    if (static_cast<std::int64_t>(w.tiles.size()) <= std::max(w.r.forget_above, w.forget_at)) return;
     std::vector<tiling::tessellation::forgotten> gone = w.tiles.retain(roots(w));
+    w.forget_at = 2 * static_cast<std::int64_t>(w.tiles.size());
     if (gone.empty()) return;
     w.forgotten += static_cast<std::int64_t>(gone.size());
     tiling::tile_id top = 0;
