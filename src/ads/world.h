@@ -220,6 +220,9 @@ struct world {
         std::vector<std::int32_t> objects;
     };
     std::unordered_map<std::uint64_t, parked_tile> parked;
+    // One bit per key hash (2^20 bits, set when a tile is parked, never cleared): a near tile
+    // whose bit is clear was never parked, and is not looked up in `parked`.
+    std::vector<std::uint64_t> parked_filter;
     std::int64_t forgotten = 0;  // tiles forgotten so far (for the figures)
     // The tessellation size at which tiles are forgotten next: forget_above, or twice what was
     // kept last time if more (what must be kept can exceed forget_above: then forgetting at

@@ -32,6 +32,22 @@ void record_event(world& w, const event& e)
 
 namespace {
 
+constexpr int filter_bits = 20;
+
+void mark_parked(world& w, std::uint64_t key)
+{
+    if (w.parked_filter.empty()) w.parked_filter.assign(std::size_t{1} << (filter_bits - 6), 0);
+    std::uint64_t b = key >> (64 - filter_bits);
+    w.parked_filter[b >> 6] |= std::uint64_t{1} << (b & 63);
+}
+
+bool maybe_parked(const world& w, std::uint64_t key)
+{
+    if (w.parked_filter.empty()) return false;
+    std::uint64_t b = key >> (64 - filter_bits);
+    return (w.parked_filter[b >> 6] >> (b & 63)) & 1;
+}
+
 std::vector<tiling::tile_id> roots(world& w)
 {
     std::vector<tiling::tile_id> keep;
@@ -64,6 +80,7 @@ void forget_far_tiles(world& w)
         auto info = w.tile_info.find(g.id);
         if (info == w.tile_info.end()) continue;
         w.parked[g.key].state = info->second;
+        mark_parked(w, g.key);
         w.tile_info.erase(info);
     }
     // Objects in index order, so a tile given back lists them as it did.
@@ -71,13 +88,14 @@ void forget_far_tiles(world& w)
         tiling::tile_id& home = w.objects[i].where.tile;
         if (home < 0 || home > top || !is_gone[home]) continue;
         w.parked[key_of[home]].objects.push_back(static_cast<std::int32_t>(i));
+        mark_parked(w, key_of[home]);
         home = -1;
     }
 }
 
 void restore_tile(world& w, tiling::tile_id t)
 {
-    if (w.parked.empty() || w.tile_info.count(t)) return;
+    if (w.parked.empty() || !maybe_parked(w, w.tiles.key(t)) || w.tile_info.count(t)) return;
     auto found = w.parked.find(w.tiles.key(t));
     if (found == w.parked.end()) return;
     if (found->second.state.generated) w.tile_info[t] = found->second.state;
