@@ -135,7 +135,7 @@ std::int32_t add_object(world& w, const object& o)
     h.add(w.made_digest);
     h.add(static_cast<std::uint32_t>(o.what));
     h.add(static_cast<std::uint32_t>(o.holds));
-    h.add(o.where.tile);
+    h.add(w.tiles.key(o.where.tile));  // the tile, not its id (ids change when tiles are forgotten)
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) h.add(o.where.at.T[i][j]);
     h.add(o.where.at.h.half_turns);
@@ -171,6 +171,7 @@ void step(world& w, const input::tick_command& c)
     math::shift_matrix f0 = w.ship.at;
     math::shift_matrix f1 = f0 * clock_step(w, dt);
     if (!w.game_over) run_turrets(w, f0, f1);
+    turret_missiles_at_walls(w, f1);
     if (!w.game_over) ship_contacts(w, f0, f1, dt);
     advance_missiles(w, f1);
     w.ship.at = f1;
@@ -184,6 +185,7 @@ void step(world& w, const input::tick_command& c)
     if (w.ticks % renormalise_every == 0) math::renormalise(w.ship.at);
     if (w.ship.tile != before) refresh_near(w);
     generate_some(w);
+    forget_far_tiles(w);
     w.ship_pt += dt;
     if (!w.game_over) w.oxygen -= dt;
     check_game_over(w);
