@@ -193,8 +193,8 @@ void draw_objects(scene& s)
     }
     // Every missile, not only those in flight: a cone view or a camera moved in time sees
     // missiles that have ended (or not started) for the ship's present.
-    for (const object& o : w.objects) {
-        if (o.what != kind::missile && o.what != kind::turret_missile) continue;
+    for (std::int32_t k : w.missiles) {
+        const object& o = w.objects[k];
         const math::shift_matrix* tile = near_frame(w, o.where.tile);
         if (!tile) continue;
         bool enemy = o.what == kind::turret_missile;

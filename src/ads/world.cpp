@@ -131,6 +131,7 @@ std::int32_t add_object(world& w, const object& o)
     w.objects.back().id = static_cast<std::uint32_t>(index);
     bool homed = o.what == kind::rock || o.what == kind::turret || o.what == kind::resource;
     if (homed) w.at_tile[o.where.tile].push_back(index);
+    else if (o.what == kind::missile || o.what == kind::turret_missile) w.missiles.push_back(index);
     shell::state_hash h;
     h.add(w.made_digest);
     h.add(static_cast<std::uint32_t>(o.what));

@@ -211,6 +211,9 @@ struct world {
     };
     std::vector<near_wall> walls_near;
     std::vector<std::int32_t> flying;  // missiles (the ship's and the turrets') still in flight
+    // Every missile ever fired, by index: the views draw ended ones too, and must not walk the
+    // whole object list (which only grows) every frame to find them.
+    std::vector<std::int32_t> missiles;
     std::int64_t live_near = 0;
 
     // What a forgotten tile that was filled leaves behind, under its tile key: its state (walls
