@@ -173,14 +173,14 @@ TEST(InputConfig, BadEntriesAreNamedAndSkipped)
     ASSERT_EQ(errors.size(), 10u);
     EXPECT_EQ(errors[0], "relhell.ini:13: malformed section header");
     EXPECT_EQ(errors[1], "relhell.ini:14: expected key = value");
-    EXPECT_EQ(errors[2], "relhell.ini:2: [input] dead_zone: expected 0..0.9 or 0%..90%");
-    EXPECT_EQ(errors[3], "relhell.ini:3: [input] speed: unknown setting");
-    EXPECT_EQ(errors[4], "relhell.ini:5: [keys] fire: unknown key 'hyperspace'");
-    EXPECT_EQ(errors[5], "relhell.ini:6: [keys] warp: unknown action");
-    EXPECT_EQ(errors[6], "relhell.ini:8: [pad] fire: unknown pad button 'z'");
-    EXPECT_EQ(errors[7], "relhell.ini:10: [gpio] debounce_ms: expected 0..100");
-    EXPECT_EQ(errors[8], "relhell.ini:11: [gpio] fire: bad GPIO line '4096' (a number 0..1023 or a label)");
-    EXPECT_EQ(errors[9], "relhell.ini:12: [gpio] bias: expected pull-up, pull-down, disabled or as-is");
+    EXPECT_EQ(errors[2], "relhell.ini:2: input.dead_zone: expected 0..0.9 or 0%..90%");
+    EXPECT_EQ(errors[3], "relhell.ini:3: unknown key 'input.speed'");
+    EXPECT_EQ(errors[4], "relhell.ini:5: keys.fire: no key named 'hyperspace'");
+    EXPECT_EQ(errors[5], "relhell.ini:6: unknown key 'keys.warp'");
+    EXPECT_EQ(errors[6], "relhell.ini:8: pad.fire: unknown pad button 'z'");
+    EXPECT_EQ(errors[7], "relhell.ini:10: gpio.debounce_ms: expected 0..100");
+    EXPECT_EQ(errors[8], "relhell.ini:11: gpio.fire: bad GPIO line '4096' (a number 0..1023 or a label)");
+    EXPECT_EQ(errors[9], "relhell.ini:12: gpio.bias: expected pull-up, pull-down, disabled or as-is");
     // A rejected entry leaves the defaults.
     EXPECT_EQ(c.map.keys[key_of_name("space")], bit(action::fire));
     EXPECT_EQ(c.map.dead_zone_permille, 150);

@@ -9,6 +9,8 @@
 #include <climits>
 #include <cstdio>
 #include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -86,6 +88,31 @@ TEST(PlatformMain, ArcadeLinesWorkTheMenusUnlessTheConfigurationBindsThem)
     std::remove(conf.c_str());
 }
 
+// Every complaint about the configuration file, the shell's (settings) and
+// the input layer's (bindings) alike, is one line in one format:
+// "relhell: FILE:LINE: SECTION.KEY: problem" for a bad value and
+// "relhell: FILE:LINE: unknown key 'SECTION.KEY'" for a key nobody reads.
+TEST(PlatformMain, ConfigurationMessagesShareOnePrefixAndFormat)
+{
+    std::string conf = "/tmp/relhell-platform-" + std::to_string(getpid()) + "-format.conf";
+    std::ofstream(conf) << "[ads]\naccel = 400\nnosuch = 1\n[keys]\nfire = x\nview = nosuchkey\nwarp = x\n"
+                           "[input]\ngrab = sometimes\n";
+    std::string out = run("--list-inputs --config " + conf).out + run("--headless --game ads --ticks 1 --config " + conf).out;
+    const std::regex format("relhell: " + conf + ":[0-9]+: ([a-z_]+\\.[a-z_]+: .+|unknown key '[a-z_]+\\.[a-z_]+')");
+    std::istringstream lines(out);
+    int reported = 0;
+    for (std::string line; std::getline(lines, line);) {
+        if (line.find(conf + ":") == std::string::npos) continue;
+        ++reported;
+        EXPECT_TRUE(std::regex_match(line, format)) << line;
+    }
+    for (const char* at : {":2: ads.accel: ", ":3: unknown key 'ads.nosuch'", ":6: keys.view: no key named 'nosuchkey'",
+                           ":7: unknown key 'keys.warp'", ":9: input.grab: expected yes or no"})
+        EXPECT_NE(out.find("relhell: " + conf + at), std::string::npos) << at << "\n" << out;
+    EXPECT_EQ(reported, 5) << out;
+    std::remove(conf.c_str());
+}
+
 TEST(PlatformMain, NullAndDumpRunsOpenNoInputDevice)
 {
     std::string conf = write_config("-null.conf");
@@ -98,7 +125,7 @@ TEST(PlatformMain, NullAndDumpRunsOpenNoInputDevice)
             EXPECT_EQ(r.status, 0) << sink << mode << ": " << r.out;
             // The input layer would report the bad [keys] line and every source
             // it opens or fails to open (evdev, hid, usb, gpio).
-            for (const char* source : {"input:", "evdev:", "hid", "usb", "gpio"})
+            for (const char* source : {"nosuchkey", "evdev:", "hid", "usb", "gpio"})
                 EXPECT_EQ(r.out.find(source), std::string::npos) << sink << mode << ": " << r.out;
         }
     }

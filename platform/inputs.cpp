@@ -82,7 +82,7 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
     for (const std::string& ini : {std::string("/etc/relhell.conf"), user_file(o)}) {
         int got = read_file(ini, text);
         if (got < 0) {
-            std::fprintf(log, "input: %s: cannot read\n", ini.c_str());
+            std::fprintf(log, "relhell: %s: cannot read\n", ini.c_str());
             return false;
         }
         // Malformed lines of the other sections are the shell's to report (shell/config.h).
@@ -92,7 +92,7 @@ bool load(input_context& c, const input_options& o, std::FILE* log)
     std::string db = dir + "/gamecontrollerdb.txt";
     if (read_file(db, text) > 0) c.db.add_text(text, db, errors);
     if (const char* env = std::getenv("SDL_GAMECONTROLLERCONFIG")) c.db.add_text(env, "SDL_GAMECONTROLLERCONFIG", errors);
-    for (const std::string& e : errors) std::fprintf(log, "input: %s\n", e.c_str());
+    for (const std::string& e : errors) std::fprintf(log, "relhell: %s\n", e.c_str());
     arcade_menu_moves(c.config.gpio);
     // [input] hid narrows what the command line allows.
     if (c.config.hid == input::input_config::hid_mode::off) c.use_hid = false;

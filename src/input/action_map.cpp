@@ -86,9 +86,16 @@ struct binder {
     std::string_view origin;
     const ini_entry* e = nullptr;
 
+    // The shell's format for every line of the configuration file
+    // (shell/config.h): FILE:LINE: SECTION.KEY: what is wrong with the value.
     void fail(const std::string& why)
     {
-        errors.push_back(std::string(origin) + ":" + std::to_string(e->line) + ": [" + e->section + "] " + e->key + ": " + why);
+        errors.push_back(std::string(origin) + ":" + std::to_string(e->line) + ": " + e->section + "." + e->key + ": " + why);
+    }
+    // ... and FILE:LINE: unknown key 'SECTION.KEY' for a key nobody reads.
+    void unknown()
+    {
+        errors.push_back(std::string(origin) + ":" + std::to_string(e->line) + ": unknown key '" + e->section + "." + e->key + "'");
     }
 
     void keys(std::uint32_t bit)
@@ -96,7 +103,7 @@ struct binder {
         std::vector<int> codes;
         for (const std::string& name : split_list(e->value)) {
             int code = key_of_name(name);
-            if (code < 0) return fail("unknown key '" + name + "'");
+            if (code < 0) return fail("no key named '" + name + "'");
             codes.push_back(code);
         }
         for (auto& k : config.map.keys) k &= ~bit;
@@ -161,7 +168,7 @@ struct binder {
             else if (e->value == "only") config.hid = input_config::hid_mode::only;
             else fail("expected off, fallback or only");
         } else {
-            fail("unknown setting");
+            unknown();
         }
     }
 
@@ -184,7 +191,7 @@ struct binder {
             else if (e->value == "as-is") g.bias = pin_map::bias_kind::as_is;
             else fail("expected pull-up, pull-down, disabled or as-is");
         } else {
-            fail("unknown setting or action");
+            unknown();
         }
     }
 
@@ -198,7 +205,7 @@ struct binder {
         else if (entry.section == "pad" && a >= 0) pad(bit);
         else if (entry.section == "gpio" && a >= 0) gpio(bit);
         else if (entry.section == "gpio") gpio_setting();
-        else if (entry.section == "keys" || entry.section == "pad") fail("unknown action");
+        else if (entry.section == "keys" || entry.section == "pad") unknown();
     }
 };
 
