@@ -213,4 +213,35 @@ TEST(AppFlow, KioskPlaysTheLastGameAsAttractDemoAndWakesOnInput)
     EXPECT_EQ(k.app->flow().current(), screen::title);
 }
 
+// The service screen, even with its settings menu open, gives way to the
+// title after kiosk.idle_timeout seconds without input, and the attract
+// mode follows: a cabinet left in service mode recovers on its own.
+TEST(AppFlow, KioskServiceScreenLeftAloneReturnsToTheTitleAndAttract)
+{
+    app_fixture k(true);
+    ASSERT_EQ(k.settings.set("kiosk.attract_after", "5"), "");
+    ASSERT_EQ(k.settings.set("kiosk.idle_timeout", "10"), "");
+    k.app.reset();
+    app::app_options o;
+    o.kiosk = true;
+    k.app = std::make_unique<app::application>(k.settings, k.files, toy_factory(), o);
+    input::tick_command combo;
+    combo.buttons = input::bit(action::start) | input::bit(action::menu_back);
+    for (int i = 0; i < 3 * 120 + 1; ++i) k.app->tick(combo);
+    k.idle();
+    ASSERT_EQ(k.app->current_view(), app::view::service);
+    k.press(action::menu_down);
+    k.press(action::menu_ok);  // Settings
+    ASSERT_TRUE(k.app->settings_menu_open());
+    k.idle(10 * 120 - 10);
+    EXPECT_EQ(k.app->current_view(), app::view::service);
+    k.idle(20);
+    EXPECT_EQ(k.app->current_view(), app::view::menu);
+    EXPECT_FALSE(k.app->settings_menu_open());
+    EXPECT_EQ(k.app->flow().current(), screen::title);
+    EXPECT_FALSE(k.app->quit());
+    k.idle(5 * 120 + 2);
+    EXPECT_EQ(k.app->cabinet_screen(), shell::kiosk_screen::attract);
+}
+
 }  // namespace

@@ -115,11 +115,29 @@ TEST(ShellKiosk, ServiceScreenNeedsTheCombinationHeld)
     EXPECT_EQ(k.tick(both), kiosk_event::enter_service);
     EXPECT_TRUE(k.quit_allowed());
     for (int t = 0; t < 100; ++t) EXPECT_EQ(k.tick(both), kiosk_event::none);  // no repeat, no attract
-    kiosk_event e;
-    EXPECT_EQ(idle_until_event(k, 1000, e), 0);  // the service screen never times out
     k.leave_service();
     EXPECT_EQ(k.screen(), kiosk_screen::title);
     EXPECT_FALSE(k.quit_allowed());
+}
+
+// A cabinet left on the service screen goes back to the title after the
+// idle timeout, and on to the attract mode after the title's idle time.
+TEST(ShellKiosk, ServiceScreenLeftAloneReturnsToTheTitle)
+{
+    shell::kiosk k(small_config());
+    input::tick_command both = press(action::start);
+    both.buttons |= input::bit(action::menu_back);
+    for (int t = 0; t < 30; ++t) k.tick(both);
+    ASSERT_EQ(k.screen(), kiosk_screen::service);
+    kiosk_event e;
+    EXPECT_EQ(idle_until_event(k, 150, e), 0);
+    k.tick(press(action::menu_down));  // the technician is still there
+    EXPECT_EQ(idle_until_event(k, 1000, e), 200);
+    EXPECT_EQ(e, kiosk_event::show_title);
+    EXPECT_EQ(k.screen(), kiosk_screen::title);
+    EXPECT_FALSE(k.quit_allowed());
+    EXPECT_EQ(idle_until_event(k, 1000, e), 100);
+    EXPECT_EQ(e, kiosk_event::start_attract);
 }
 
 TEST(ShellKiosk, ConfigComesFromTheSettings)

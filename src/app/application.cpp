@@ -163,17 +163,24 @@ bool application::camera_tick(const input::tick_command& c, const std::vector<sh
     return true;
 }
 
+// The settings menu edits the settings in place; closing it keeps what was
+// changed in the configuration file too.
+void application::close_settings_menu()
+{
+    if (settings_menu_ && settings_menu_->dirty() && !options_.config_file.empty()) {
+        std::string e = shell::save_config(files_, options_.config_file, settings_);
+        say(e.empty() ? "settings saved to " + options_.config_file : e);
+    }
+    settings_menu_.reset();
+}
+
 void application::menu_tick(const input::tick_command& c, const std::vector<shell::menu_key>& keys)
 {
     if (settings_menu_) {
         for (shell::menu_key k : keys) {
             settings_menu_->press(k);
             if (!settings_menu_->done()) continue;
-            if (settings_menu_->dirty() && !options_.config_file.empty()) {
-                std::string e = shell::save_config(files_, options_.config_file, settings_);
-                say(e.empty() ? "settings saved to " + options_.config_file : e);
-            }
-            settings_menu_.reset();
+            close_settings_menu();
             flow_.settings_closed();
             break;
         }

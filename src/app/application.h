@@ -82,6 +82,9 @@ public:
     const shell::game* running() const { return game_.get(); }
     const shell::replay* last_replay() const { return last_replay_ ? &*last_replay_ : nullptr; }
     const shell::score_table& scores(std::string_view game) const;
+    bool settings_menu_open() const { return settings_menu_ != nullptr; }
+    // What the kiosk supervisor shows (the title outside kiosk mode).
+    shell::kiosk_screen cabinet_screen() const { return kiosk_ ? kiosk_->screen() : shell::kiosk_screen::title; }
 
 private:
 public:
@@ -115,6 +118,8 @@ private:
     void name_done();
     bool kiosk_tick(const input::tick_command& c);  // true: the input only woke the cabinet
     void kiosk_event(shell::kiosk_event e);
+    void close_service();
+    void close_settings_menu();
     void start_attract_item();
     std::string show_replay(const shell::replay& r, std::string name, bool quit_after, bool attract);
     void demo_tick(const input::tick_command& c);

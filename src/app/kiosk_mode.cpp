@@ -24,6 +24,7 @@ void application::kiosk_event(shell::kiosk_event e)
     case shell::kiosk_event::show_title:
         demo_.reset();
         tour_.reset();
+        if (in_service_) close_service();  // left alone there (kiosk.idle_timeout)
         flow_ = shell::flow(true);
         break;
     case shell::kiosk_event::start_attract:
@@ -83,14 +84,23 @@ void application::service_key(shell::menu_key k)
         }
         [[fallthrough]];
     case shell::menu_key::back:
-        in_service_ = false;
-        game_.reset();
-        game_ended_ = false;
-        flow_ = shell::flow(true);
+        close_service();
         kiosk_->leave_service();
         break;
     default: break;
     }
+}
+
+// Back to the title from the service screen: a settings menu still open
+// there is closed as its back key closes it (changes saved), and a game the
+// service screen interrupted is ended.
+void application::close_service()
+{
+    in_service_ = false;
+    close_settings_menu();
+    game_.reset();
+    game_ended_ = false;
+    flow_ = shell::flow(true);
 }
 
 std::vector<std::string> service_menu_items() { return {std::begin(service_items), std::end(service_items)}; }

@@ -85,7 +85,13 @@ kiosk_event kiosk::tick(const input::tick_command& c)
         screen_ = kiosk_screen::title;
         idle_ = 0;
         return kiosk_event::abandon_game;
-    case kiosk_screen::service: return kiosk_event::none;
+    case kiosk_screen::service:
+        // A cabinet left on the service screen (or in its settings) must
+        // not stay there: after the game's idle timeout the title returns.
+        if (idle_ < config_.idle_timeout) return kiosk_event::none;
+        screen_ = kiosk_screen::title;
+        idle_ = 0;
+        return kiosk_event::show_title;
     }
     return kiosk_event::none;
 }

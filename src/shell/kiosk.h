@@ -4,7 +4,9 @@
 // dS scores, round again); any input returns to the title. A game left
 // without input for kiosk.idle_timeout seconds is abandoned. Quit and the
 // settings live in a service screen reached only by holding start and back
-// together for three seconds. With kiosk.credits, a coin is needed per game.
+// together for three seconds; left without input for kiosk.idle_timeout
+// seconds it gives way to the title again. With kiosk.credits, a coin is
+// needed per game.
 // Pure logic: the shell feeds it every tick's command and acts on what it
 // returns.
 #pragma once
@@ -22,7 +24,7 @@ enum class attract_item { demo_ads, scores_ads, demo_ds, scores_ds, tour };
 // What the shell must do after a tick.
 enum class kiosk_event {
     none,
-    show_title,       // leave the attract mode (or the service screen) for the title
+    show_title,       // leave the attract mode or the idle service screen for the title
     start_attract,    // begin the attract mode with item()
     next_attract,     // move on to item()
     abandon_game,     // end the current game: nobody is playing it
