@@ -7,6 +7,7 @@
 
 #include "app_driver.h"
 #include "render/font.h"
+#include "shell/flow.h"
 
 namespace {
 
@@ -142,3 +143,58 @@ TEST(AppDraw, LongTextIsWrappedAndCutToTheWidth)
 }
 
 }  // namespace
+
+namespace help_fit {
+
+// A layout of a w x h screen without pixels: only its sizes are read.
+struct sized {
+    render::painter p;
+    app::layout l;
+    sized(int w, int h) : p(render::image_view{nullptr, w, h, w}), l(p) {}
+};
+
+// Every help page, wrapped at 320x240, keeps all its lines between the
+// heading and the footer (none is cut at the bottom, none is shortened
+// with "..."), and drawn there leaves nothing outside the picture.
+TEST(AppDraw, EveryHelpPageFitsAt320x240)
+{
+    const std::size_t pages = shell::help_pages().size();
+    for (std::size_t page = 0; page < pages; ++page) {
+        sized s(320, 240);
+        app::text_block body = app::help_body(s.l, page);
+        EXPECT_TRUE(body.fits(s.l.line_height()))
+            << "page " << page + 1 << " needs " << body.lines.size() << " lines, room for "
+            << (body.bottom - body.top) / s.l.line_height();
+        for (const std::string& line : body.lines)
+            EXPECT_LE(static_cast<int>(line.size()), s.l.columns(0)) << "page " << page + 1 << ": " << line;
+
+        app_fixture f;
+        for (int i = 0; i < 3; ++i) f.press(action::menu_down);
+        f.press(action::menu_ok);
+        for (std::size_t i = 0; i < page; ++i) f.press(action::menu_right);
+        ASSERT_EQ(f.app->current_view(), app::view::menu);
+        guarded_canvas g(320, 240);
+        render::painter p(g.picture());
+        f.app->draw(p);
+        EXPECT_TRUE(g.guard_intact()) << "help page " << page + 1;
+        EXPECT_GT(g.drawn(), 320L * 240 / 400) << "help page " << page + 1;
+    }
+}
+
+// The same on every screen from 320x240 up to 3840x2160, in steps of 32
+// columns and 24 rows (the text scale changes along the way).
+TEST(AppDraw, EveryHelpPageFitsEverySizeFrom320x240)
+{
+    const std::size_t pages = shell::help_pages().size();
+    int misses = 0;
+    for (int w = 320; w <= 3840; w += 32)
+        for (int h = 240; h <= 2160; h += 24) {
+            sized s(w, h);
+            for (std::size_t page = 0; page < pages; ++page)
+                if (!app::help_body(s.l, page).fits(s.l.line_height()) && ++misses <= 5)
+                    ADD_FAILURE() << "help page " << page + 1 << " is cut at " << w << "x" << h;
+        }
+    EXPECT_EQ(misses, 0);
+}
+
+}  // namespace help_fit

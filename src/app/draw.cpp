@@ -125,10 +125,11 @@ void title_screen(const layout& l, const shell::flow& f, int credits, bool kiosk
 void help_screen(const layout& l, std::size_t page)
 {
     const auto& pages = shell::help_pages();
-    const shell::help_page& hp = pages[page % pages.size()];
-    int y = l.heading(hp.title);
-    for (const std::string& line : layout::wrap(hp.text, l.columns(0))) {
-        if (y > l.height() - 2 * l.line_height()) break;
+    text_block body = help_body(l, page);
+    l.heading(pages[page % pages.size()].title);
+    int y = body.top;
+    for (const std::string& line : body.lines) {
+        if (y + l.line_height() > body.bottom) break;  // only below 240 rows, where the pages do not fit
         l.text(l.margin(), y, line, palette::text);
         y += l.line_height();
     }
@@ -248,6 +249,13 @@ void pause_screen(const layout& l, const shell::flow& f)
 }
 
 }  // namespace
+
+text_block help_body(const layout& l, std::size_t page)
+{
+    const auto& pages = shell::help_pages();
+    const shell::help_page& hp = pages[page % pages.size()];
+    return {layout::wrap(hp.text, l.columns(0)), l.body_top(hp.title), l.body_bottom()};
+}
 
 void draw_game_frame(render::painter& p, const shell::game& g)
 {

@@ -77,15 +77,26 @@ std::string layout::fit(std::string_view s, int columns)
     return std::string(s.substr(0, cols - 3)) + "...";
 }
 
-int layout::heading(std::string_view title) const
+int layout::heading_scale(std::string_view title) const
 {
     int big = scale_ * 2;
-    if (compact() || columns(big) < static_cast<int>(title.size())) big = scale_;
+    return compact() || columns(big) < static_cast<int>(title.size()) ? scale_ : big;
+}
+
+int layout::body_top(std::string_view title) const
+{
+    int y = (compact() ? 0 : line_ / 2) + font().height() * heading_scale(title) + (compact() ? 0 : scale_ * 4);
+    return y + (compact() ? 2 : line_ / 2);
+}
+
+int layout::heading(std::string_view title) const
+{
+    int big = heading_scale(title);
     int y = compact() ? 0 : line_ / 2;
     centred(y, title, palette::accent, big);
     y += font().height() * big + (compact() ? 0 : scale_ * 4);
     painter_.fill_rect(margin_, y, width_ - 2 * margin_, std::max(1, scale_), {palette::dim, 255});
-    return y + (compact() ? 2 : line_ / 2);
+    return body_top(title);
 }
 
 void layout::footer(std::string_view hint) const

@@ -47,6 +47,10 @@ public:
 
     // A heading at the top; returns the y where the body starts.
     int heading(std::string_view title) const;
+    // Where heading(title) would let the body start, without drawing it.
+    int body_top(std::string_view title) const;
+    // The first row of the footer: body text must end above it.
+    int body_bottom() const { return compact() ? height_ : height_ - line_; }
     // A hint line at the bottom (the keys of this screen).
     void footer(std::string_view hint) const;
     // A vertical menu from y; the item under the cursor is highlighted.
@@ -56,8 +60,19 @@ public:
     render::painter& painter() const { return painter_; }
 
 private:
+    int heading_scale(std::string_view title) const;
+
     render::painter& painter_;
     int width_, height_, scale_, line_, margin_;
 };
+
+// A page of help laid out on this screen: its text wrapped to the width
+// and the rows it may use between the heading and the footer.
+struct text_block {
+    std::vector<std::string> lines;
+    int top = 0, bottom = 0;
+    bool fits(int line_height) const { return top + static_cast<int>(lines.size()) * line_height <= bottom; }
+};
+text_block help_body(const layout& l, std::size_t page);
 
 }  // namespace app

@@ -149,17 +149,24 @@ const std::vector<help_page>& help_pages()
          "Pause (P, Esc, Start): the pause menu. Review replays the game so far. Menus: ok is Enter, A or "
          "fire; back is Esc or B."},
         {"Anti-de Sitter space",
-         "The world turns once around you every 2 pi of your proper time, and whatever you throw comes back. "
-         "Shoot the rocks, collect the resources they hold, find treasure. Your clock and every object's "
-         "clock run at different rates: each shows its own proper time."},
+         "The world turns once around you every 2 pi of your proper time, and whatever you throw comes back."},
+        {"Anti-de Sitter: play",
+         "Shoot the rocks, collect the resources they hold, find the treasure."},
+        {"Anti-de Sitter: clocks",
+         "Your clock and every object's clock run at different rates: each shows its own proper time."},
         {"De Sitter space",
          "Space expands: a body that drifts too far from the main star can never come back. Keep close to "
-         "the yellow star, dodge or shoot the white energy balls, catch the items that refill you. Your "
-         "score is the star's time you have seen."},
+         "the yellow star."},
+        {"De Sitter: play",
+         "Dodge or shoot the white energy balls, catch the items that refill you. Your score is the star's "
+         "time you have seen."},
         {"What you see",
-         "Nothing is faster than light, so you see objects as they were when their light left them. "
-         "Fast objects look contracted along their motion, and their clocks slow down. The views show the "
-         "same spacetime cut in different ways: the present as you define it, or what your eyes receive."},
+         "Nothing is faster than light, so you see objects as they were when their light left them."},
+        {"What you see: motion",
+         "Fast objects look contracted along their motion, and their clocks slow down."},
+        {"What you see: views",
+         "The views show the same spacetime cut in different ways: the present as you define it, or what "
+         "your eyes receive."},
     };
     return pages;
 }
