@@ -105,7 +105,7 @@ void define_shell(settings& s)
     s.define_choice("scores.sort_by", {"platinum", "plasteel", "uranium", "total"}, 3, view,
                     "AdS: which treasure orders the high-score table");
     s.define_real("kiosk.attract_after", 60, 5, 3600, view, "kiosk: seconds on the title before the attract mode");
-    s.define_real("kiosk.idle_timeout", 90, 10, 3600, view, "kiosk: seconds without input before a game returns to the title");
+    s.define_real("kiosk.idle_timeout", 90, 10, 3600, view, "kiosk: seconds idle before a game or the service screen ends");
     s.define_real("kiosk.scores_page", 10, 2, 120, view, "kiosk: seconds each high-score page shows in the attract mode");
     s.define_bool("kiosk.credits", false, view, "kiosk: a coin is needed to start a game");
     s.define_bool("kiosk.attract_tour", true, view, "kiosk: the guided tour is part of the attract mode");
