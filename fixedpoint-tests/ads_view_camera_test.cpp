@@ -67,6 +67,27 @@ TEST(AdsViewCamera, MovingTheCameraNeverChangesTheSimulation)
     EXPECT_FALSE(g.free_camera().active());
 }
 
+// The paused camera takes over from the picture on screen: under view.auto_angle that is the
+// ship's turned view, so the first camera frame neither jumps nor turns.
+TEST(AdsViewCamera, TheCameraStartsFromTheTurnedView)
+{
+    ads::game g;
+    g.reset(ads_test::game_settings({{"ads.rock_density", "0"}, {"view.auto_angle", "true"}}), 5);
+    g.step(ads_test::command({action::thrust_up, action::thrust_left}));  // heading 3 pi / 4
+    coast(g, 10);
+    ads::observer on_screen = ads::ship_observer(g.state(), g.view());
+    ads::observer unturned = ads::ship_observer(g.state());
+    double turn = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) turn = std::max(turn, std::abs(on_screen.frame.T[i][j] - unturned.frame.T[i][j]));
+    ASSERT_GT(turn, 0.1);  // the two differ, so the check below can tell them apart
+    g.camera_tick({});
+    const ads::observer& eye = g.free_camera().eye();
+    EXPECT_EQ(eye.tile, on_screen.tile);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) EXPECT_NEAR(eye.frame.T[i][j], on_screen.frame.T[i][j], 1e-12) << i << "," << j;
+}
+
 // Time moves are the camera's own clock R_34: forwards then back by as much is no move.
 TEST(AdsViewCamera, TheCameraMovesInItsOwnTimeAndBack)
 {
@@ -82,7 +103,9 @@ TEST(AdsViewCamera, TheCameraMovesInItsOwnTimeAndBack)
     EXPECT_NEAR(e.h.value(), 90 * dt, 1e-12);
     EXPECT_NEAR(std::hypot(e.y[0], e.y[1]), 0, 1e-12);
     for (int t = 0; t < 90; ++t) g.camera_tick(ads_test::command({action::rotate_left}));
-    math::mat4 d = math::wrapped(math::inverse(g.state().ship.at) * g.free_camera().eye().frame);
+    // Back where it started: the ship's view on screen (turned under view.auto_angle).
+    math::shift_matrix start = ads::ship_observer(g.state(), g.view()).frame;
+    math::mat4 d = math::wrapped(math::inverse(start) * g.free_camera().eye().frame);
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) EXPECT_NEAR(d[i][j], i == j ? 1 : 0, 1e-12);
 }

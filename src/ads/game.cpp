@@ -40,7 +40,7 @@ void game::step(const input::tick_command& command)
 void game::camera_tick(const input::tick_command& command)
 {
     if (!camera_.active()) {
-        camera_.start(world_);
+        camera_.start(world_, view_);  // from the picture on screen (turned when view.auto_angle is on)
         last_buttons_ = command.buttons;  // the key that handed over the controls is not a press
     }
     view_keys(command);
