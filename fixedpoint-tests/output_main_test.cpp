@@ -13,38 +13,13 @@
 
 #include "demo/scene.h"
 
+#include "run_program.h"
+
 namespace {
 
-// The programs are built beside the test binary (build/ or build/asan/).
-std::string beside_tests(const char* name)
-{
-    char self[PATH_MAX] = {};
-    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    std::string path(self, n > 0 ? static_cast<std::size_t>(n) : 0);
-    return path.substr(0, path.rfind('/') + 1) + name;
-}
-
-struct result {
-    int status = -1;
-    std::string out;
-};
-
-// Runs a shell command with no terminal anywhere: stdin from /dev/null,
-// output captured.
-result run(const std::string& command)
-{
-    result r;
-    FILE* p = popen((command + " </dev/null 2>&1").c_str(), "r");
-    if (p == nullptr)
-        return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-        r.out.append(buf, n);
-    int raw = pclose(p);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return r;
-}
+using test_run::beside_tests;
+using test_run::result;
+using test_run::run;
 
 TEST(OutputMain, ForcedSinkThatCannotStartIsOneLineAndStatus2)
 {

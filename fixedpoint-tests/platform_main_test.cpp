@@ -13,35 +13,13 @@
 #include <sstream>
 #include <string>
 
+#include "run_program.h"
+
 namespace {
 
-std::string relhell()
-{
-    char self[PATH_MAX] = {};
-    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    std::string path(self, n > 0 ? static_cast<std::size_t>(n) : 0);
-    return path.substr(0, path.rfind('/') + 1) + "relhell";
-}
+using test_run::result;
 
-struct result {
-    int status = -1;
-    std::string out;
-};
-
-result run(const std::string& args)
-{
-    result r;
-    std::string command = "XDG_CONFIG_HOME=/nonexistent XDG_DATA_HOME=/tmp/relhell-platform-test-data " + relhell() +
-                          " " + args + " </dev/null 2>&1";
-    FILE* p = popen(command.c_str(), "r");
-    if (p == nullptr) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    int raw = pclose(p);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return r;
-}
+result run(const std::string& args) { return test_run::run_relhell(args, "/tmp/relhell-platform-test-data"); }
 
 // A configuration file with a binding and a bad line in the input's own
 // sections: the binding shows in --list-inputs, the bad line is reported by

@@ -14,34 +14,13 @@
 
 #include "../platform/gif_export.h"
 
+#include "run_program.h"
+
 namespace {
 
-std::string relhell()
-{
-    char self[PATH_MAX] = {};
-    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    std::string path(self, n > 0 ? static_cast<std::size_t>(n) : 0);
-    return path.substr(0, path.rfind('/') + 1) + "relhell";
-}
+using test_run::result;
 
-struct result {
-    int status = -1;
-    std::string out;
-};
-
-result run(const std::string& args)
-{
-    result r;
-    FILE* p = popen(("XDG_CONFIG_HOME=/nonexistent XDG_DATA_HOME=/tmp/relhell-gif-test-data " + relhell() + " " + args +
-                     " </dev/null 2>&1").c_str(), "r");
-    if (p == nullptr) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    int raw = pclose(p);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return r;
-}
+result run(const std::string& args) { return test_run::run_relhell(args, "/tmp/relhell-gif-test-data"); }
 
 struct decoded {
     int width = 0, height = 0, frames = 0;
