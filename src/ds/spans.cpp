@@ -35,9 +35,12 @@ struct blend {
 
 // The row y covered over [x0, x1): full pixels as one run (opaque ones stored four at a
 // time), the partial ends by their coverage. Clipped to [0, width) unless the caller knows
-// the span lies inside.
+// the span lies inside. `line` is row y of the target, formed by the caller: a pointer held in
+// a local, since the stores (32-bit words) could alias the target's int stride and would make
+// the compiler reload it through the painter for every row.
 template <bool clip>
-[[gnu::always_inline]] inline void row(render::painter& p, int y, double x0, double x1, int width, render::colour c)
+[[gnu::always_inline]] inline void row(render::painter& p, std::uint32_t* line, int y, double x0, double x1, int width,
+                                       render::colour c)
 {
     if constexpr (clip) {
         x0 = std::max(x0, 0.0);
@@ -45,7 +48,6 @@ template <bool clip>
         if (!(x1 > x0)) return;
     }
     int first = static_cast<int>(x0), last = static_cast<int>(x1);  // x0, x1 >= 0: truncation is floor
-    std::uint32_t* line = p.target().row(y);
     if (first == last) {
         edge_pixel(line + first, x1 - x0, c);
         return;
@@ -71,7 +73,7 @@ void fill_ellipse(render::painter& p, double cx, double cy, double ax, double ay
     double inv = 1 / (det * det);
     double n11 = (ay * ay + by * by) * inv, n12 = -(ax * ay + bx * by) * inv, n22 = (ax * ax + bx * bx) * inv;
     double reach_y = std::sqrt(ay * ay + by * by);
-    const render::image_view& t = p.target();
+    const render::image_view t = p.target();
     int y0 = std::max(0, static_cast<int>(std::floor(cy - reach_y)));
     int y1 = std::min(t.height - 1, static_cast<int>(std::ceil(cy + reach_y)));
     double over = 1 / n11;
@@ -92,12 +94,13 @@ void fill_ellipse(render::painter& p, double cx, double cy, double ax, double ay
             lo[k] = cx + (-b - root) * over;
             hi[k] = cx + (-b + root) * over;
         }
+        std::uint32_t* line = t.row(y);
         if (inside) {
-            for (int k = 0; k < n; ++k)
-                if (hi[k] > lo[k]) row<false>(p, y + k, lo[k], hi[k], t.width, c);
+            for (int k = 0; k < n; ++k, line += t.stride)
+                if (hi[k] > lo[k]) row<false>(p, line, y + k, lo[k], hi[k], t.width, c);
         } else {
-            for (int k = 0; k < n; ++k)
-                if (hi[k] > lo[k]) row<true>(p, y + k, lo[k], hi[k], t.width, c);
+            for (int k = 0; k < n; ++k, line += t.stride)
+                if (hi[k] > lo[k]) row<true>(p, line, y + k, lo[k], hi[k], t.width, c);
         }
     }
 }
@@ -106,7 +109,7 @@ void fill_ellipse(render::painter& p, double cx, double cy, double ax, double ay
 // inner circle, else the two runs between the circles.
 void fill_ring(render::painter& p, double cx, double cy, double inner, double outer, render::colour c)
 {
-    const render::image_view& t = p.target();
+    const render::image_view t = p.target();
     int y0 = std::max(0, static_cast<int>(std::floor(cy - outer)));
     int y1 = std::min(t.height - 1, static_cast<int>(std::ceil(cy + outer)));
     for (int y = y0; y <= y1; ++y) {
@@ -114,12 +117,12 @@ void fill_ring(render::painter& p, double cx, double cy, double inner, double ou
         if (!(out2 > 0)) continue;
         double xo = std::sqrt(out2);
         if (!(in2 > 0)) {
-            row<true>(p, y, cx - xo, cx + xo, t.width, c);
+            row<true>(p, t.row(y), y, cx - xo, cx + xo, t.width, c);
             continue;
         }
         double xi = std::sqrt(in2);
-        row<true>(p, y, cx - xo, cx - xi, t.width, c);
-        row<true>(p, y, cx + xi, cx + xo, t.width, c);
+        row<true>(p, t.row(y), y, cx - xo, cx - xi, t.width, c);
+        row<true>(p, t.row(y), y, cx + xi, cx + xo, t.width, c);
     }
 }
 
