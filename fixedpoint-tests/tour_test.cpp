@@ -5,10 +5,13 @@
 
 #include <cstdlib>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "app/application.h"
 #include "app/games.h"
+#include "ads/game.h"
+#include "ads/turret.h"
 #include "app/tour.h"
 #include "host/files.h"
 #include "shell/game_settings.h"
@@ -169,4 +172,76 @@ TEST(TourPages, GoldenFrame)
     render::painter p(c.view());
     t.draw(p);
     spacetime_test::compare_with_golden(c, "tour_spacetime");
+}
+
+namespace {
+
+std::size_t page_seen_by_a_turret()
+{
+    const auto& pages = app::tour_pages();
+    for (std::size_t i = 0; i < pages.size(); ++i)
+        if (pages[i].turret.seen_by) return i;
+    return pages.size();
+}
+
+}  // namespace
+
+// The page "turrets see the past" holds a real turret of the simulation that has fired: the ship
+// state it aimed from lies on the past light cone of its firing event, before the ship's present,
+// and its last missile leaves on the intercept computed from that sighting alone.
+TEST(TourTurret, TheTurretAimsAtWhatItSawOnItsPastLightCone)
+{
+    shell::settings s = tour_settings(30);
+    std::size_t page = page_seen_by_a_turret();
+    ASSERT_LT(page, app::tour_pages().size()) << "no page is seen by a turret";
+    app::tour t(s, app::built_in_games(), 30, false);
+    for (std::size_t i = 0; i < page; ++i) t.tick({menu_key::right});
+    ASSERT_EQ(t.page(), page);
+    const auto* g = dynamic_cast<const ads::game*>(t.scene());
+    ASSERT_NE(g, nullptr);
+    ASSERT_TRUE(t.turret().has_value());
+    // Run the scene up to the tick in which the turret fires its first shot, and look at it then.
+    auto last_shot = [&] {
+        return dynamic_cast<const ads::game&>(*t.scene()).state().objects.at(*t.turret()).last_shot;
+    };
+    double first_shot = last_shot();
+    for (int i = 0; i < 30 * 8 && last_shot() == first_shot; ++i) t.tick({});
+    g = dynamic_cast<const ads::game*>(t.scene());
+    const ads::world& w = g->state();
+    const ads::object& turret = w.objects.at(*t.turret());
+    ASSERT_EQ(turret.what, ads::kind::turret);
+    ASSERT_NE(turret.last_shot, first_shot) << "the turret has not fired";
+    const math::shift_matrix* home = ads::near_frame(w, turret.where.tile);
+    ASSERT_NE(home, nullptr);
+    math::shift_matrix eye = *home * turret.where.at * math::time_shift(turret.last_shot);
+    auto seen = ads::latest_seen(w, eye);
+    ASSERT_TRUE(seen);
+    math::shift_point y = math::apply(math::inverse(eye), math::apply(seen->frame, math::shift_point{}));
+    EXPECT_NEAR(math::wrapped(y)[3], 1, 1e-9);  // null: on the turret's light cone
+    EXPECT_LT(y.h.value(), 0);                  // its past sheet
+    EXPECT_GT(y.h.value(), -std::numbers::pi / 2);
+    EXPECT_LT(seen->pt, w.ship_pt);  // the ship as it was, not as it is now
+    // The missile of that shot: its frame is the intercept's, from the sighting.
+    auto aim = ads::solve_intercept(eye, seen->frame, w.r.missile_rapidity);
+    ASSERT_TRUE(aim);
+    const ads::object* shot = nullptr;
+    for (const ads::object& o : w.objects)
+        if (o.what == ads::kind::turret_missile) shot = &o;
+    ASSERT_NE(shot, nullptr);
+    math::mat4 want = math::wrapped(eye * math::lift(ads::spin_to(aim->direction) * math::boost(0, 2, w.r.missile_rapidity)));
+    math::mat4 got = math::wrapped(*ads::near_frame(w, shot->where.tile) * shot->where.at);
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) EXPECT_NEAR(got[r][c], want[r][c], 1e-9) << r << "," << c;
+}
+
+TEST(TourTurret, GoldenFrame)
+{
+    shell::settings s = tour_settings(120);
+    app::tour t(s, app::built_in_games(), 120, false);
+    for (std::size_t i = 0; i < page_seen_by_a_turret(); ++i) t.tick({menu_key::right});
+    for (int i = 0; i < 480; ++i) t.tick({});
+    render::canvas c(640, 480);
+    render::painter p(c.view());
+    t.draw(p);
+    spacetime_test::compare_with_golden(c, "tour_turret");
 }

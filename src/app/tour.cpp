@@ -2,11 +2,13 @@
 #include "app/tour.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "ads/game.h"
 #include "app/layout.h"
 #include "ds/game.h"
+#include "math/ads.h"
 #include "shell/drawable.h"
 
 namespace app {
@@ -33,6 +35,23 @@ void select_view(shell::game& g, const tour_page& page)
     }
 }
 
+// Puts the page's turret into an AdS scene (what the War Zone's generator makes, without its
+// ring of resources) and returns its id.
+std::optional<std::size_t> place_turret(shell::game& g, const tour_turret& t)
+{
+    auto* a = dynamic_cast<ads::game*>(&g);
+    if (!a || t.distance <= 0) return std::nullopt;
+    ads::world& w = a->state();
+    ads::object turret;
+    turret.what = ads::kind::turret;
+    math::vec4 at{{std::sinh(t.distance) * std::cos(t.angle), std::sinh(t.distance) * std::sin(t.angle), 0,
+                   std::cosh(t.distance)}};
+    turret.where = {w.ship.tile, w.ship.at * math::lift(math::left_translation(at))};
+    std::int32_t k = ads::add_object(w, turret);
+    ads::refresh_near(w);
+    return w.objects[static_cast<std::size_t>(k)].id;
+}
+
 }  // namespace
 
 tour::tour(const shell::settings& s, shell::game_factory factory, int tick_rate, bool attract)
@@ -48,10 +67,12 @@ void tour::open(std::size_t page)
     const tour_page& p = pages[page_];
     scene_ = factory_(p.game);
     scene_ticks_ = 0;
+    turret_.reset();
     if (!scene_) return;
     shell::settings local = settings_;
     for (auto [key, value] : p.settings) local.set(key, value);
     scene_->reset(local, p.seed);
+    turret_ = place_turret(*scene_, p.turret);
     select_view(*scene_, p);
     for (int i = 0; i < p.warm_up_ticks; ++i) run_tick();
 }
@@ -108,7 +129,11 @@ void tour::draw(render::painter& p) const
     render::image_view above = p.target();
     above.height = top;
     render::painter scene_painter(above);
-    if (auto* d = dynamic_cast<const shell::drawable*>(scene_.get())) d->draw(scene_painter);
+    auto* watched = dynamic_cast<const shell::watchable*>(scene_.get());
+    if (watched && turret_ && page.turret.seen_by)
+        watched->draw_from(scene_painter, {shell::observer::kind::object, *turret_}, nullptr);
+    else if (auto* d = dynamic_cast<const shell::drawable*>(scene_.get()))
+        d->draw(scene_painter);
     p.fill_rect(0, top, l.width(), l.height() - top, {0x000000, 255});
     int y = top + l.margin() / 2;
     l.text(l.margin(), y, page.title, palette::accent, scale);

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,15 @@ enum class tour_script : std::uint8_t {
     dodge,          // gentle thrusts in slowly turning directions
 };
 
+// A turret the page puts into an AdS scene at its start, at rest in the ship's frame (slice
+// distance and direction from the ship), and whether the page is seen by it: the turret is then
+// the observer, riding its worldline, instead of the ship.
+struct tour_turret {
+    double distance = 0;  // 0: no turret
+    double angle = 0;
+    bool seen_by = false;
+};
+
 struct tour_page {
     const char* title;
     const char* caption;
@@ -42,6 +52,7 @@ struct tour_page {
     tour_script script = tour_script::coast;
     int warm_up_ticks = 0;     // ticks run before the page is shown
     int own_view = 0;          // the game's own view: 0 present slice, 1 past light cone, 2 future light cone
+    tour_turret turret{};
 };
 
 const std::vector<tour_page>& tour_pages();
@@ -59,6 +70,8 @@ public:
     bool done() const { return done_; }
     std::size_t page() const { return page_; }
     const shell::game* scene() const { return scene_.get(); }
+    // The id of the turret the page placed (shell::observer::object), if it has one.
+    std::optional<std::size_t> turret() const { return turret_; }
 
     static constexpr int scene_seconds = 24;
     static constexpr int attract_seconds = 14;
@@ -75,6 +88,7 @@ private:
     std::unique_ptr<shell::game> scene_;
     std::int64_t scene_ticks_ = 0, page_ticks_ = 0;
     bool done_ = false;
+    std::optional<std::size_t> turret_;
 };
 
 }  // namespace app

@@ -102,40 +102,52 @@ const std::vector<tour_page>& tour_pages()
          "The future light cone: where the ship's light will reach each worldline. Missiles fired a moment ago are "
          "stretched along their flight, since their front and back meet the cone at different times.",
          "ads", 9, {{"ads.rock_density", "0"}, {"ads.max_ammo", "20"}}, 0, false, tour_script::fire_around, 30, 2},
-        {"10. The ship's eye: a Klein disk of velocities",
+        {"10. Turrets see the past",
+         "Riding a turret, looking along its past light cone: all it knows of the ship is the light reaching it "
+         "now, so it sees the ship (grey) where it was a while ago. It fires where that ship would be if it "
+         "coasted on; a ship that has thrust since is missed.",
+         "ads", 11, {{"ads.rock_density", "0"}}, 0, false, tour_script::thrust_pulses,
+         0, 1, {0.9, 1.0, true}},
+        {"11. Where a turret aims",
+         "The same turret seen from the ship. Its barrel and its red missiles do not point at the ship now but at "
+         "where the ship it saw, coasting, would meet them. Light and missiles take time; the turret lives in the "
+         "ship's past.",
+         "ads", 11, {{"ads.rock_density", "0"}}, 0, false, tour_script::thrust_pulses,
+         240, 0, {0.9, 1.0, false}},
+        {"12. The ship's eye: a Klein disk of velocities",
          "Looking along its own time axis the ship sees a circle of radius 1: inside are the events it could "
          "reach. That disk is the hyperbolic plane of velocities in the Beltrami-Klein model; the green grid is "
          "the map's rest frame. Each thrust moves it by an isometry of the disk.",
          "ads", 5, {{"ads.rock_density", "1"}}, 1, false, tour_script::thrust_pulses, 0},
-        {"11. Dual spacetime",
+        {"13. Dual spacetime",
          "Anti-de Sitter spacetime is the group SL(2,R), which acts on itself from the left and from the right. "
          "Exchanging the two actions (swapping x1, x2 with x3, x4) gives another, equally valid picture of the same "
          "motions; the map, built from left actions, is not shown.",
          "ads", 5, {{"ads.rock_density", "1"}}, 2, true, tour_script::coast, 0},
-        {"12. de Sitter space: expansion and the horizon",
+        {"14. de Sitter space: expansion and the horizon",
          "In de Sitter space, space expands. The ship thrusts away from the yellow main star and coasts: the star "
          "recedes towards the ship's horizon (the thin circle), and the star time it shows slows down and freezes.",
          "ds", 3, {{"ds.waves", "false"}, {"ds.lost_after", "100"}}, 0, false, tour_script::drift_away, 0},
-        {"13. Equators of bullets",
+        {"15. Equators of bullets",
          "Every geodesic of the sphere comes close to the star once and then escapes towards an equator. The "
          "bullets already avoided lie along one great circle, those still to come along another: the equators of "
          "the star's frame and of the ship's.",
          "ds", 7, {{"ds.invincibility", "6"}}, 0, false, tour_script::dodge, 600},
-        {"14. Time dilation versus score",
+        {"16. Time dilation versus score",
          "The score is the main star's proper time as the ship sees it; the ship's own time is shown beside it. "
          "The star moves on a geodesic and the ship does not, so the score falls behind: that is time dilation, "
          "read off the two clocks.",
          "ds", 7, {{"ds.invincibility", "6"}}, 0, false, tour_script::dodge, 240},
-        {"15. de Sitter spacetime",
+        {"17. de Sitter spacetime",
          "The same spacetime view in de Sitter space: the main star's worldline in yellow, the bullets' in white, "
          "each as a stack of outlines, spread apart by the expansion. Time points up; the ship is at the centre.",
          "ds", 7, {{"ds.invincibility", "6"}}, 1, true, tour_script::dodge, 240},
-        {"16. The H3 dual view",
+        {"18. The H3 dual view",
          "de Sitter space and hyperbolic 3-space have the same isometries. Applied to H3, the ship's view moves a "
          "camera through the {4,3,5} honeycomb of cubes: time carries it forward, thrust sideways. Objects sit at "
          "H3 points; their positions on the slice are ghosts at infinity, in purple.",
          "ds", 7, {{"ds.invincibility", "6"}}, 2, false, tour_script::dodge, 240},
-        {"17. The Klein ball",
+        {"19. The Klein ball",
          "The same dual picture as a Klein ball seen from outside: the honeycomb near the ship inside the ball, the "
          "ghosts at the ideal points in their directions. Straight lines in the ball are the geodesics of H3.",
          "ds", 7, {{"ds.invincibility", "6"}}, 2, true, tour_script::dodge, 240},
