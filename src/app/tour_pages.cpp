@@ -105,14 +105,14 @@ const std::vector<tour_page>& tour_pages()
         {"10. Turrets see the past",
          "Riding a turret, looking along its past light cone: all it knows of the ship is the light reaching it "
          "now, so it sees the ship (grey) where it was a while ago. It fires where that ship would be if it "
-         "coasted on; a ship that has thrust since is missed.",
-         "ads", 11, {{"ads.rock_density", "0"}}, 0, false, tour_script::thrust_pulses,
+         "coasted on: this ship coasts and is hit; one that thrusts in time is missed.",
+         "ads", 11, {{"ads.rock_density", "0"}}, 0, false, tour_script::coast,
          0, 1, {0.9, 1.0, true}},
         {"11. Where a turret aims",
-         "The same turret seen from the ship. Its barrel and its red missiles do not point at the ship now but at "
-         "where the ship it saw, coasting, would meet them. Light and missiles take time; the turret lives in the "
-         "ship's past.",
-         "ads", 11, {{"ads.rock_density", "0"}}, 0, false, tour_script::thrust_pulses,
+         "The same turret seen from the ship, at the upper left. Its barrel and its red missiles do not point at "
+         "the ship now but at where the ship it saw, coasting on, will meet them. Light and missiles take time: "
+         "the turret lives in the ship's past.",
+         "ads", 11, {{"ads.rock_density", "0"}}, 0, false, tour_script::coast,
          240, 0, {0.9, 1.0, false}},
         {"12. The ship's eye: a Klein disk of velocities",
          "Looking along its own time axis the ship sees a circle of radius 1: inside are the events it could "
