@@ -11,7 +11,6 @@
 // vertex is counted once, a pixel centre on an edge goes to the polygon on its right): two
 // polygons sharing an edge (the same two points) cover its pixels exactly once between them.
 #include <algorithm>
-#include <cmath>
 
 #include "ads/draw_scene.h"
 #include "render/fill.h"
@@ -27,18 +26,22 @@ inline std::pair<int, int> rows_between(std::int32_t lo, std::int32_t hi, int he
     return {std::clamp(first_centre_from(lo), 0, height), std::clamp(first_centre_from(hi), 0, height)};
 }
 
-// The first column whose centre i + 1/2 is at or right of x, clamped to [0, width]: x lies
-// within the 26.6 range (|x| < 2^25), so adding 2^26 makes the truncation a floor.
-inline int first_column_from(double x, int width)
-{
-    constexpr double offset = 67108864.0;
-    double v = std::clamp(x - 0.5, -offset / 2, offset / 2);
-    auto f = static_cast<std::int64_t>(v + offset) - static_cast<std::int64_t>(offset);  // floor(v)
-    return static_cast<int>(std::clamp<std::int64_t>(f + (static_cast<double>(f) < v), 0, width));
-}
+// An edge's crossing x (26.6 raw) is stepped from row to row exactly, as a whole raw part and
+// a remainder over the edge's height (the classic exact line walk): no rounding at all, so a
+// pixel is filled exactly when its centre is inside, and both tiles of a shared edge (walked
+// from the same top point) agree on every crossing.
+struct exact_x {
+    std::int64_t whole, rem;  // x = whole + rem / dy, 0 <= rem < dy
+
+    // The first column whose centre, raw 64 i + 32, is at or right of x.
+    int first_column() const { return static_cast<int>((whole - 32 + 64 - (rem == 0)) >> 6); }
+};
+
+// floor(a / b) for b > 0.
+inline std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a / b - (a % b != 0 && a < 0); }
 
 // Sorts the few crossings of one row (usually two).
-void sort_small(double* x, int n)
+void sort_small(int* x, int n)
 {
     for (int i = 1; i < n; ++i)
         for (int k = i; k > 0 && x[k] < x[k - 1]; --k) std::swap(x[k], x[k - 1]);
@@ -78,19 +81,27 @@ void fill_centres(const render::image_view& t, std::span<const render::point> po
         if (top.y.raw > bottom.y.raw) std::swap(top, bottom);  // walked downwards, as its neighbour does
         auto [j0, j1] = rows_between(top.y.raw, bottom.y.raw, t.height);
         if (j0 >= j1) continue;
-        double x0 = top.x.to_double(), y0 = top.y.to_double();
-        double slope = (bottom.x.to_double() - x0) / (bottom.y.to_double() - y0);
+        // x at the centre of row j0, raw 64 j0 + 32, and its step per row of 64 raw. |raw| <=
+        // 2^30 (fixed.h), so every product here fits in 62 bits.
+        std::int64_t dx = std::int64_t{bottom.x.raw} - top.x.raw, dy = std::int64_t{bottom.y.raw} - top.y.raw;
+        std::int64_t product = dx * (64 * std::int64_t{j0} + 32 - top.y.raw), whole = floor_div(product, dy);
+        exact_x x{top.x.raw + whole, product - whole * dy};
+        std::int64_t step_whole = floor_div(64 * dx, dy), step_rem = 64 * dx - step_whole * dy;
         int* next = s.next.data() - r0;
-        for (int j = j0; j < j1; ++j) s.crossings[static_cast<std::size_t>(next[j]++)] = x0 + (j + 0.5 - y0) * slope;
+        for (int j = j0; j < j1; ++j) {
+            s.crossings[static_cast<std::size_t>(next[j]++)] = x.first_column();
+            x.whole += step_whole, x.rem += step_rem;
+            if (x.rem >= dy) ++x.whole, x.rem -= dy;
+        }
     }
     // Even-odd between the sorted crossings of each row (a tile is a simple polygon).
     for (int j = r0; j < r1; ++j) {
         int from = s.start[static_cast<std::size_t>(j - r0)], to = s.start[static_cast<std::size_t>(j - r0 + 1)];
-        double* x = s.crossings.data() + from;
+        int* x = s.crossings.data() + from;
         sort_small(x, to - from);
         std::uint32_t* row = t.row(j);
         for (int k = 0; k + 1 < to - from; k += 2) {
-            int i0 = first_column_from(x[k], t.width), i1 = first_column_from(x[k + 1], t.width);
+            int i0 = std::clamp(x[k], 0, t.width), i1 = std::clamp(x[k + 1], 0, t.width);
             if (i1 > i0) render::fill_pixels(row + i0, i1 - i0, rgb);
         }
     }

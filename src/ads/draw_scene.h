@@ -37,7 +37,7 @@ screen_map screen_of(const render::image_view& t, projection model);
 
 // Scratch memory of fill_centres.
 struct fill_scratch {
-    std::vector<double> x, y, crossings;
+    std::vector<int> crossings;  // the first column right of each edge crossing, by row
     std::vector<int> start, next;
 };
 
