@@ -139,7 +139,8 @@ const std::vector<math::vec4>& tile_corners()
 }
 
 // Nearest first by the slice distance of each tile centre from the observer (its crossing's
-// x3 is cosh of that distance), as the reference's breadth-first walk by distance does.
+// x3 is cosh of that distance, sorted as it: acosh is increasing, and only the ties at the
+// budget's end need the distance itself), as the reference's breadth-first walk by distance does.
 const std::vector<math::mat4>& wrapped_frames::of(const std::vector<tiling::placed_tile>& near)
 {
     auto same = [](const math::shift_matrix& a, const math::shift_matrix& b) {
@@ -176,13 +177,14 @@ void tiles_in_view(const world& w, const view_options& v, const observer& eye, s
     const std::vector<math::mat4>& frames = (cache ? *cache : own).of(w.near);
     for (std::size_t i = 0; i < w.near.size(); ++i) {
         const body_lines& b = lines.emplace_back(lines_of(eye_wrapped * frames[i]));
-        by_distance.push_back({std::acosh(cosh_distance(cross(b, math::ads_origin, v.mode))), i});
+        by_distance.push_back({cosh_distance(cross(b, math::ads_origin, v.mode)), i});  // sorts as the distance
     }
     std::sort(by_distance.begin(), by_distance.end());
     std::size_t budget = static_cast<std::size_t>(std::max<std::int64_t>(0, v.draw_per_frame));
     std::size_t limit = budget + static_cast<std::size_t>(std::max<std::int64_t>(0, v.draw_per_frame_equal));
     std::size_t n = std::min(budget, by_distance.size());
-    while (n > 0 && n < by_distance.size() && n < limit && by_distance[n].first - by_distance[n - 1].first < 1e-4) ++n;
+    auto distance = [&](std::size_t k) { return std::acosh(by_distance[k].first); };
+    while (n > 0 && n < by_distance.size() && n < limit && distance(n) - distance(n - 1) < 1e-4) ++n;
     for (std::size_t k = 0; k < n; ++k) out.push_back(by_distance[k].second);
 }
 
