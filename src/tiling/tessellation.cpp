@@ -101,6 +101,14 @@ std::int32_t tessellation::level(tile_id t, int e)
     return at(t).level[e];
 }
 
+tessellation::link_info tessellation::known_neighbour(tile_id t, int e) const
+{
+    if (!alive(t) || e < 0 || e >= sides) return {};
+    const tile& x = at(t);
+    if (x.nb[e] < 0) return {};
+    return {x.nb[e], x.back[e], x.level[e]};
+}
+
 std::string tessellation::address(tile_id t) const
 {
     std::vector<int> path;

@@ -71,6 +71,16 @@ public:
     int back_edge(tile_id t, int e);
     std::int32_t level(tile_id t, int e);
 
+    // The tile across edge e of t if it is known already (made and linked to t), with the edge
+    // of it that leads back to t and the level of t -> it; never generates (tile -1 when the
+    // neighbour is not known). For readers that must not grow the graph, such as a view.
+    struct link_info {
+        tile_id tile = -1;
+        int back = -1;
+        std::int32_t level = 0;
+    };
+    link_info known_neighbour(tile_id t, int e) const;
+
     int distance(tile_id t) const { return at(t).distance; }
     tile_kind kind(tile_id t) const { return at(t).kind; }
     // A token naming the tile by its tree path from the origin ("o", "o.0", "o.0.3", ...): equal
