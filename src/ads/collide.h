@@ -27,6 +27,14 @@ math::mat4 contact_rows(const math::mat4& body_inverse, const math::mat4& mover)
 // The proper time of the body A at the event F M^s O (the shift of A^-1 F M^s O), cover-exact.
 double body_time(const math::shift_matrix& a_inverse_f, double s);
 
+// q(s) = x2^2 + x3^2 of cos s P e3 + sin s P e2 for P = k b, written m + c cos 2s + d sin 2s:
+// the squared fibre coordinates of the geodesic F M^s O seen from a frame K (b = F's part). It
+// reads only rows 2, 3 of k and columns 2, 3 of b.
+struct fibre_quadratic {
+    double m = 0, c = 0, d = 0;
+};
+fibre_quadratic fibre_quadratic_of(const math::mat4& k, const math::mat4& b);
+
 }  // namespace ads
 
 namespace ads {

@@ -8,6 +8,22 @@
 #include "tiling/frames.h"
 
 namespace ads {
+
+fibre_quadratic fibre_quadratic_of(const math::mat4& k, const math::mat4& b)
+{
+    double p[2][2];  // p[row - 2][column - 2] of P = k b
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+            double sum = 0;
+            for (int l = 0; l < 4; ++l) sum += k[i + 2][l] * b[l][j + 2];
+            p[i][j] = sum;
+        }
+    double alpha = p[0][1] * p[0][1] + p[1][1] * p[1][1];  // s = 0: column 3
+    double beta = p[0][0] * p[0][0] + p[1][0] * p[1][0];   // s = pi/2: column 2
+    double gamma = p[0][1] * p[0][0] + p[1][1] * p[1][0];
+    return {(alpha + beta) / 2, (alpha - beta) / 2, gamma};
+}
+
 namespace {
 
 constexpr double two_pi = 2 * std::numbers::pi;
@@ -25,20 +41,10 @@ struct wave {
     wave operator-(const wave& o) const { return {m - o.m, c - o.c, d - o.d}; }
 };
 
-// Q(s) = x2^2 + x3^2 of cos s P e3 + sin s P e2, for P = k b (rows 2 and 3 of P are enough).
 wave fibre_wave(const math::mat4& k, const math::mat4& b)
 {
-    double p[2][2];  // p[row - 2][column - 2]
-    for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) {
-            double sum = 0;
-            for (int l = 0; l < 4; ++l) sum += k[i + 2][l] * b[l][j + 2];
-            p[i][j] = sum;
-        }
-    double alpha = p[0][1] * p[0][1] + p[1][1] * p[1][1];  // s = 0: column 3
-    double beta = p[0][0] * p[0][0] + p[1][0] * p[1][0];   // s = pi/2: column 2
-    double gamma = p[0][1] * p[0][0] + p[1][1] * p[1][0];
-    return {(alpha + beta) / 2, (alpha - beta) / 2, gamma};
+    fibre_quadratic q = fibre_quadratic_of(k, b);
+    return {q.m, q.c, q.d};
 }
 
 // The first s' >= s with w(s') >= floor (inside), or infinity.

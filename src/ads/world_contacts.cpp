@@ -47,17 +47,8 @@ struct reach_bound {
     // reach for s in [lo, hi].
     bool out_of_reach(const math::mat4& tile_inverse, const math::mat4& mover, double hi) const
     {
-        double e[2][2];
-        for (int i = 0; i < 2; ++i)
-            for (int j = 0; j < 2; ++j) {
-                double sum = 0;
-                for (int k = 0; k < 4; ++k) sum += tile_inverse[i + 2][k] * mover[k][j + 2];
-                e[i][j] = sum;
-            }
-        double at0 = e[0][1] * e[0][1] + e[1][1] * e[1][1];  // s = 0: column 3
-        double at90 = e[0][0] * e[0][0] + e[1][0] * e[1][0];  // s = pi/2: column 2
-        double c = e[0][1] * e[0][0] + e[1][1] * e[1][0];
-        double m = (at0 + at90) / 2, h = (at0 - at90) / 2;
+        fibre_quadratic q = fibre_quadratic_of(tile_inverse, mover);
+        double m = q.m, h = q.c, c = q.d;
         double q_lo = m + h * cos_lo + c * sin_lo;
         return q_lo - 2 * (std::fabs(h) + std::fabs(c)) * (hi - lo) > limit * (1 + 1e-9);
     }
