@@ -19,6 +19,7 @@
 #include "ds/waves.h"
 #include "render/convert.h"
 #include "../../platform/png.h"
+#include "../bench/callgrind_count.h"
 #include "../bench/memcpy_reference.h"
 
 namespace {
@@ -181,17 +182,7 @@ int counted_frames(int frames)
 // Runs this program under callgrind for `frames` frames; the instructions counted, or -1.
 double instructions_per_frame(const char* self, int frames)
 {
-    std::string cmd = std::string("valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file=/dev/null ") +
-                      self + " --count " + std::to_string(frames) + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return -1;
-    char line[512];
-    double collected = -1;
-    while (std::fgets(line, sizeof line, pipe)) {
-        const char* at = std::strstr(line, "Collected : ");
-        if (at) collected = std::atof(at + 12);
-    }
-    if (pclose(pipe) != 0) return -1;
+    double collected = bench::callgrind_instructions("--collect-atstart=no", self, "--count " + std::to_string(frames));
     return collected < 0 ? -1 : collected / frames;
 }
 

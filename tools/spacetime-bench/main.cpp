@@ -24,6 +24,7 @@
 #include "ds/game.h"
 #include "render/canvas.h"
 #include "shell/game_settings.h"
+#include "../bench/callgrind_count.h"
 
 namespace {
 
@@ -117,18 +118,8 @@ int counted(std::size_t which, int frames)
 
 double instructions_per_frame(const char* self, std::size_t which, int frames)
 {
-    std::string cmd = std::string("valgrind --tool=callgrind --instr-atstart=no "
-                                  "--callgrind-out-file=/dev/null ") +
-                      self + " --count " + std::to_string(which) + " " + std::to_string(frames) + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return -1;
-    char line[512];
-    double collected = -1;
-    while (std::fgets(line, sizeof line, pipe)) {
-        const char* at = std::strstr(line, "Collected : ");
-        if (at) collected = std::atof(at + 12);
-    }
-    if (pclose(pipe) != 0) return -1;
+    double collected = bench::callgrind_instructions("--instr-atstart=no", self,
+                                                     "--count " + std::to_string(which) + " " + std::to_string(frames));
     return collected < 0 ? -1 : collected / frames;
 }
 
