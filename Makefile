@@ -88,6 +88,10 @@ $(BUILD)/rhcalc: $(call obj,$(rhcalc_src)) $(core_lib)
 
 $(BUILD)/relhell-tests: $(call obj,$(test_src)) $(platform_lib) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS) $(GTEST_LIBS)
+# The command-line tests run these programs, so building the test binary
+# alone (make build/relhell-tests) brings them up to date too; order-only,
+# because a new program does not make the test binary stale.
+$(BUILD)/relhell-tests: | $(BUILD)/relhell $(BUILD)/relhell-restore-console
 
 $(BUILD)/relhell-bench: $(call obj,$(bench_src)) $(platform_lib) $(core_lib)
 	$(CXX) $(CXXFLAGS) $(SANITIZE) $(LDFLAGS) -o $@ $^ $(PKG_LIBS)
