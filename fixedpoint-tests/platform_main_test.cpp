@@ -87,7 +87,20 @@ TEST(PlatformMain, ConfigurationMessagesShareOnePrefixAndFormat)
     for (const char* at : {":2: ads.accel: ", ":3: unknown key 'ads.nosuch'", ":6: keys.view: no key named 'nosuchkey'",
                            ":7: unknown key 'keys.warp'", ":9: input.grab: expected yes or no"})
         EXPECT_NE(out.find("relhell: " + conf + at), std::string::npos) << at << "\n" << out;
-    EXPECT_EQ(reported, 5) << out;
+    // Five lines from the headless run (it checks the input mapping too),
+    // the input layer's three from --list-inputs.
+    EXPECT_EQ(reported, 8) << out;
+    std::remove(conf.c_str());
+}
+
+// A headless run reads the input mapping as an interactive one does, so a
+// bad binding in the configuration file is reported there too.
+TEST(PlatformMain, HeadlessRunsReportBadBindings)
+{
+    std::string conf = write_config("-headless.conf");
+    result r = run("--headless --game ads --ticks 1 --config " + conf);
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("relhell: " + conf + ":5: keys.view: no key named 'nosuchkey'"), std::string::npos) << r.out;
     std::remove(conf.c_str());
 }
 
@@ -101,10 +114,17 @@ TEST(PlatformMain, NullAndDumpRunsOpenNoInputDevice)
         for (const char* mode : {"", " --demo"}) {
             result r = run(sink + mode + " --frames 2 --size 32x24 --config " + conf);
             EXPECT_EQ(r.status, 0) << sink << mode << ": " << r.out;
-            // The input layer would report the bad [keys] line and every source
-            // it opens or fails to open (evdev, hid, usb, gpio).
-            for (const char* source : {"nosuchkey", "evdev:", "hid", "usb", "gpio"})
+            // The input layer would report every source it opens or fails to
+            // open (evdev, hid, usb, gpio); the bad [keys] line is still
+            // reported, once, since the mapping is read without opening anything.
+            for (const char* source : {"evdev:", "hid", "usb", "gpio"})
                 EXPECT_EQ(r.out.find(source), std::string::npos) << sink << mode << ": " << r.out;
+            const std::string bad = "relhell: " + conf + ":5: keys.view: no key named 'nosuchkey'\n";
+            const std::size_t at = r.out.find(bad);
+            EXPECT_NE(at, std::string::npos) << sink << mode << ": " << r.out;
+            if (at != std::string::npos) {
+                EXPECT_EQ(r.out.find(bad, at + 1), std::string::npos) << r.out;
+            }
         }
     }
     std::system(("rm -rf '" + std::string(dir) + "'").c_str());

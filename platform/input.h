@@ -24,6 +24,11 @@ struct input_options {
 // Returns false only when the configuration file exists but is unreadable.
 bool input_open(const input_options& options, std::FILE* log);
 
+// For runs that open no device (headless, null and dump sinks): reads the
+// same configuration and GameControllerDB texts as input_open and reports
+// their errors the same way, so a bad binding is never silently ignored.
+bool input_check(const input_options& options, std::FILE* log);
+
 // Called by the game loop once per simulation tick, before stepping. Reads
 // whatever the devices sent since the last call (never blocks), handles
 // hotplug, and returns this tick's commands. now_ns: the loop's monotonic

@@ -165,6 +165,12 @@ void input_close()
     terminal.reset();
 }
 
+bool input_check(const input_options& options, std::FILE* log)
+{
+    input_context c;
+    return load(c, options, log);
+}
+
 int list_inputs(std::FILE* out, const input_options& options)
 {
     input_context c;

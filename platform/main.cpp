@@ -356,7 +356,10 @@ int main(int argc, char** argv)
         return fail("--export needs --replay FILE (and writes PNG frames)");
     if (!p.export_gif.empty() && (so.replay_file.empty() || p.dump_given))
         return fail("--export FILE.gif needs --replay FILE (and no --dump)");
-    if (so.headless || !p.export_dir.empty() || !p.export_gif.empty()) return run_headless(so, p, o, settings);
+    if (so.headless || !p.export_dir.empty() || !p.export_gif.empty()) {
+        platform::input_check(inputs, stderr);
+        return run_headless(so, p, o, settings);
+    }
 
     std::optional<shell::replay> replay;
     if (!so.replay_file.empty()) {
@@ -381,6 +384,7 @@ int main(int argc, char** argv)
     // no input device (no evdev, hotplug watch, hidraw, USB or GPIO).
     bool devices = !platform::is_headless(out.kind);
     if (devices) platform::input_open(inputs, stderr);
+    else platform::input_check(inputs, stderr);
     if (p.demo) {
         run_demo(o, out);
     } else {
