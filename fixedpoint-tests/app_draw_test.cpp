@@ -140,6 +140,16 @@ TEST(AppDraw, LongTextIsWrappedAndCutToTheWidth)
     EXPECT_EQ(app::layout::wrap("abcdefghijkl", 5).size(), 3u);
     EXPECT_EQ(app::layout::fit("abcdefghij", 6), "abc...");
     EXPECT_EQ(app::layout::fit("abc", 6), "abc");
+    // The tail always shows, after as much of the text as leaves it room.
+    std::vector<std::string> note = app::layout::wrap_with_tail("one two three four five six", "tail end", 9, 3);
+    ASSERT_EQ(note.size(), 3u);
+    EXPECT_EQ(note[0], "one two");
+    EXPECT_EQ(note[1], "three...");
+    EXPECT_EQ(note[2], "tail end");
+    note = app::layout::wrap_with_tail("one two", "a tail too long", 9, 3);
+    ASSERT_EQ(note.size(), 2u);
+    EXPECT_EQ(note[1], "a tail...");
+    EXPECT_EQ(app::layout::wrap_with_tail("abcdefghi jklmnopqr", "t", 9, 2), (std::vector<std::string>{"abcdef...", "t"}));
 }
 
 }  // namespace

@@ -190,9 +190,8 @@ void settings_screen(const layout& l, const shell::settings_menu& m)
     if (rows.empty()) return;
     const auto& r = rows[m.cursor()];
     int hy = l.height() - (help_lines + 1) * l.line_height();
-    std::vector<std::string> help = layout::wrap(r.help, l.columns(0));
-    help.push_back("default " + r.default_value + ", range " + r.range);
-    for (std::size_t i = 0; i < help.size() && i < static_cast<std::size_t>(help_lines); ++i, hy += l.line_height())
+    std::vector<std::string> help = layout::wrap_with_tail(r.help, "default " + r.default_value + ", range " + r.range, l.columns(0), help_lines);
+    for (std::size_t i = 0; i < help.size(); ++i, hy += l.line_height())
         l.text(l.margin(), hy, help[i], i + 1 == help.size() ? palette::dim : palette::text);
     l.footer("left/right change, ok default, back saves");
 }

@@ -77,6 +77,22 @@ std::string layout::fit(std::string_view s, int columns)
     return std::string(s.substr(0, cols - 3)) + "...";
 }
 
+std::vector<std::string> layout::wrap_with_tail(std::string_view s, std::string_view tail, int columns, int lines)
+{
+    std::vector<std::string> out = wrap(s, columns);
+    std::size_t room = static_cast<std::size_t>(std::max(0, lines - 1));
+    if (out.size() > room) {
+        out.resize(room);
+        // "..." marks the cut, after the last word kept or over its end.
+        if (!out.empty()) {
+            std::string& last = out.back();
+            last = static_cast<int>(last.size()) + 3 <= columns ? last + "..." : fit(last + "...", columns);
+        }
+    }
+    if (lines > 0) out.push_back(fit(tail, columns));
+    return out;
+}
+
 int layout::heading_scale(std::string_view title) const
 {
     int big = scale_ * 2;

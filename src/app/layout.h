@@ -44,6 +44,10 @@ public:
     static std::vector<std::string> wrap(std::string_view s, int columns);
     // Cuts s to `columns` glyphs, ending in "..." when it was longer.
     static std::string fit(std::string_view s, int columns);
+    // s wrapped into at most `lines` - 1 lines (the last cut with "..." when
+    // more would follow), then `tail` fitted on one line of its own: a
+    // note that must always show its last line whatever the text before it.
+    static std::vector<std::string> wrap_with_tail(std::string_view s, std::string_view tail, int columns, int lines);
 
     // A heading at the top; returns the y where the body starts.
     int heading(std::string_view title) const;
