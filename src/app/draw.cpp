@@ -256,9 +256,9 @@ text_block help_body(const layout& l, std::size_t page)
     return {layout::wrap(hp.text, l.columns(0)), l.body_top(hp.title), l.body_bottom()};
 }
 
-void draw_game_frame(render::painter& p, const shell::game& g)
+void draw_game_frame(render::painter& p, const shell::game& g, bool cleared)
 {
-    p.clear(palette::background);
+    if (!cleared) p.clear(palette::background);
     layout l(p);
     draw_game(l, g);
 }

@@ -204,7 +204,7 @@ void application::draw_replay(const layout& l) const
     bool gone = w && d.seen_by.what == shell::observer::kind::object && !riding_now(*w, d.seen_by);
     if (gone && d.last_seen) w->draw_from(l.painter(), {shell::observer::kind::free_camera, 0}, d.last_seen.get());
     else if (w && d.seen_by.what != shell::observer::kind::ship) w->draw_from(l.painter(), d.seen_by, d.camera.get());
-    else draw_game_frame(l.painter(), g);
+    else draw_game_frame(l.painter(), g, true);  // application::draw has cleared the frame
     int bottom = l.height() - l.line_height();
     if (d.attract) {
         l.text(l.margin(), bottom, "DEMO - press any button", palette::accent);
