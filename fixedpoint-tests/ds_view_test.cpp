@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <random>
 
 #include "ds/draw.h"
 #include "ds/game.h"
@@ -144,4 +145,45 @@ TEST(DsView, BulletRunsCoverTheirShapes)
     EXPECT_NEAR(y0, py0, 1.5);
     EXPECT_NEAR(y1 + 1, py1, 1.5);
     EXPECT_LT((py1 - py0) * 2.5, px1 - px0);  // contracted along its motion (y), cosh 2 = 3.76
+}
+
+// Hairlines (ellipses whose rows are all narrower than a pixel: bullets contracted by their
+// speed, most of a heavy frame) go a branch-free way of their own; their pixels are those of the
+// general row loop exactly, for every direction, length, width and sub-pixel position, opaque and
+// translucent, blended over a background that is not black; and they cover their areas.
+TEST(DsView, HairlinesAreTheRowLoopsPixels)
+{
+    const double pi = std::acos(-1.0);
+    std::mt19937 gen(77);
+    auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * (gen() / 4294967296.0); };
+    render::canvas fast(200, 160), rows(200, 160);
+    for (int y = 0; y < 160; ++y)
+        for (int x = 0; x < 200; ++x) fast.row(y)[x] = rows.row(y)[x] = static_cast<std::uint32_t>(gen()) & 0xFFFFFFu;
+    render::painter pf(fast.view()), pr(rows.view());
+    int hairlines = 0;
+    for (int i = 0; i < 400; ++i) {
+        double len = uniform(0.5, 60), wid = uniform(0.005, 0.5), th = uniform(0, 2 * pi), skew = uniform(-0.5, 0.5);
+        double ax = len * std::cos(th), ay = len * std::sin(th);
+        double bx = -wid * std::sin(th) + skew * wid * std::cos(th), by = wid * std::cos(th) + skew * wid * std::sin(th);
+        double cx = uniform(-10, 210), cy = uniform(-10, 170);
+        render::colour c{static_cast<std::uint32_t>(gen()) & 0xFFFFFFu, static_cast<std::uint8_t>(i % 2 ? 255 : 140)};
+        double det = ax * by - ay * bx, n11 = (ay * ay + by * by) / (det * det);
+        double reach_x = std::hypot(ax, bx);
+        hairlines += n11 > 4 && cx - reach_x >= 1 && cx + reach_x <= 199 ? 1 : 0;  // inside the columns
+        fill_ellipse(pf, cx, cy, ax, ay, bx, by, c);
+        fill_ellipse_by_rows(pr, cx, cy, ax, ay, bx, by, c);
+    }
+    EXPECT_GT(hairlines, 150);  // and the others, near-horizontal or clipped
+    int differ = 0;
+    for (int y = 0; y < 160; ++y)
+        for (int x = 0; x < 200; ++x) differ += fast.row(y)[x] != rows.row(y)[x] ? 1 : 0;
+    EXPECT_EQ(differ, 0);
+
+    // A hairline 40 px long and 0.1 px wide at 30 degrees covers its area, 4 pi.
+    render::canvas one(120, 100);
+    render::painter po(one.view());
+    po.clear(0);
+    double s30 = 0.5, c30 = std::sqrt(0.75);
+    fill_ellipse(po, 60.3, 50.6, 40 * c30, 40 * s30, -0.1 * s30, 0.1 * c30, {0xFFFFFF, 255});
+    EXPECT_NEAR(coverage(one), 4 * pi, 0.05 * 4 * pi);
 }

@@ -191,8 +191,10 @@ double instructions_per_frame(const char* self, int frames)
 int main(int argc, char** argv)
 {
     if (argc == 3 && std::strcmp(argv[1], "--count") == 0) return counted_frames(std::max(1, std::atoi(argv[2])));
-    if (argc > 1) {
-        std::fprintf(stderr, "ds-bench: unknown option %s (only --count N)\n", argv[1]);
+    // --frames: the frame figures alone, quickly, to compare two builds run one after another.
+    bool frames_only = argc == 2 && std::strcmp(argv[1], "--frames") == 0;
+    if (argc > 1 && !frames_only) {
+        std::fprintf(stderr, "ds-bench: unknown option %s (--count N or --frames)\n", argv[1]);
         return 2;
     }
     scene s = heavy_scene();
@@ -213,6 +215,11 @@ int main(int argc, char** argv)
     std::sort(frame_ms.begin(), frame_ms.end());
     std::sort(tick_ms.begin(), tick_ms.end());
     double median = frame_ms[frame_ms.size() / 2], p99 = frame_ms[frame_ms.size() * 99 / 100];
+    if (frames_only) {
+        std::printf("memcpy %.3f ms  frame median %.3f ms %.2fx  p99 %.3f ms %.2fx\n", copy, median, median / copy, p99,
+                    p99 / copy);
+        return 0;
+    }
     // The same frames with the game's default background, and the cost of a per-pixel mapping
     // of that picture alone (exact, and interpolated over 16 x 16 blocks).
     ds::texture background = default_background();
