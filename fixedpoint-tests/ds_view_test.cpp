@@ -187,3 +187,32 @@ TEST(DsView, HairlinesAreTheRowLoopsPixels)
     fill_ellipse(po, 60.3, 50.6, 40 * c30, 40 * s30, -0.1 * s30, 0.1 * c30, {0xFFFFFF, 255});
     EXPECT_NEAR(coverage(one), 4 * pi, 0.05 * 4 * pi);
 }
+
+// The game draws over the frame background the shell starts every frame from (the screen's
+// last copy leaves it in the canvas) and does not clear it again; draw_view left to itself
+// clears to its colour of space.
+TEST(DsView, TheGameDrawsOverTheFrameBackground)
+{
+    shell::settings s;
+    shell::define_game_settings(s);
+    ASSERT_EQ(s.set("view.ds_texture", "off"), "");
+    auto g = make_game();
+    g->reset(s, 7);
+    render::canvas frame(320, 240);
+    render::painter p(frame.view());
+    p.clear(shell::frame_background);
+    frame.row(239)[319] = 0x123456;  // far from everything drawn: left as it is
+    dynamic_cast<shell::drawable*>(g.get())->draw(p);
+    EXPECT_EQ(frame.row(239)[319], 0x123456u);
+    EXPECT_EQ(frame.row(235)[4], shell::frame_background);
+    int yellow = 0;
+    for (int y = 0; y < 240; ++y)
+        for (int x = 0; x < 320; ++x) yellow += yellowish(frame.row(y)[x]) ? 1 : 0;
+    EXPECT_GT(yellow, 10);  // the star
+
+    const world& w = static_cast<game*>(g.get())->state();
+    view_options v;
+    v.space = 0x203040;
+    draw_view(p, w, {}, v, {w.ship, true});
+    EXPECT_EQ(frame.row(239)[319], 0x203040u);
+}

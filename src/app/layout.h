@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "render/painter.h"
+#include "shell/game.h"
 
 namespace app {
 
 // The palette of every screen.
 namespace palette {
-inline constexpr std::uint32_t background = 0x0b0d1a;
+inline constexpr std::uint32_t background = shell::frame_background;
 inline constexpr std::uint32_t text = 0xd8dce8;
 inline constexpr std::uint32_t dim = 0x7d8499;
 inline constexpr std::uint32_t accent = 0xffc84a;  // the main star's yellow

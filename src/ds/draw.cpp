@@ -367,13 +367,13 @@ void draw_view(render::painter& p, const world& w, const params& prm, const view
     const render::image_view& target = p.target();
     double width = target.width, height = target.height;
     painter_state ps{p, {width / 2, height / 2, 0.95 * std::fmin(width, height) / 2, width, height}, {}, {}};
-    p.clear(0x000000);
+    if (!v.cleared) p.clear(v.space);
     // The frame's polygons (the star, pickups, missiles, the ship) are small: a dense buffer of
     // 4096 slots holds any of them, and a painter made for the frame then zeroes 32 KiB for it
     // instead of the rasterizer's first 1 MiB (larger shapes take its sorted cells, the same runs).
     p.begin_path().set_dense_limit(4096);
-    if (v.background)  // straight after the clear: over black
-        draw_texture(p, *v.background, eye.frame.T, eye.frame.tb, v.which, ps.s.cx, ps.s.cy, ps.s.r, true);
+    if (v.background)  // first, over the plain colour of space
+        draw_texture(p, *v.background, eye.frame.T, eye.frame.tb, v.which, ps.s.cx, ps.s.cy, ps.s.r, v.space);
     // The observer's horizon (distance pi/2 on its slice) is the unit circle.
     fill_ring(p, ps.s.cx, ps.s.cy, ps.s.r - 0.5, ps.s.r + 0.5, {0x304060, 255});
     shapes sh = make_shapes(prm);

@@ -17,6 +17,10 @@ struct view_options {
     double time_unit = 1;       // view.ds_time_unit: labels show proper time / time_unit
     double label_scale = 0.5;   // view.label_scale
     const texture* background = nullptr;  // nothing: no background
+    // The colour of space, and whether the target already holds it: the game draws over the
+    // shell's frame background, which every frame starts from, and does not clear it again.
+    std::uint32_t space = 0x000000;
+    bool cleared = false;
 };
 
 // Who looks: a frame relative to the main star (like the ship's), and whether it is the ship

@@ -42,6 +42,7 @@ params params_from(const shell::settings& s)
 view_options view_from(const shell::settings& s)
 {
     view_options v;
+    v.space = shell::frame_background, v.cleared = true;
     v.labels = s.find("view.proper_times") ? s.flag("view.proper_times") : v.labels;
     v.time_unit = real_or(s, "view.ds_time_unit", v.time_unit);
     v.label_scale = real_or(s, "view.label_scale", v.label_scale);

@@ -8,6 +8,15 @@
 
 #include "render/fill.h"
 
+// On x86-64 the row loops are also compiled for AVX2 (four doubles to a vector instead of two),
+// the one run chosen when the program starts; the arithmetic is the same (no FMA), so are the
+// pixels.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DS_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define DS_VECTOR_CLONES
+#endif
+
 namespace ds {
 
 namespace {
@@ -139,7 +148,7 @@ using u16x8 = std::uint16_t __attribute__((vector_size(16)));
 // the second with cover hi - (first + 1) or none, so every row is the same few operations, two
 // pixels blended at once, without a branch (a cover of 0 leaves its pixel as it is). The rows
 // are those whose centres lie within the ellipse's height. The weights are edge_pixel's.
-void fill_hairline(const render::image_view& t, int y0, int y1, double cx, double cy, double n11, double n12,
+DS_VECTOR_CLONES void fill_hairline(const render::image_view& t, int y0, int y1, double cx, double cy, double n11, double n12,
                    double n22, render::colour c)
 {
     double over = 1 / n11, alpha = c.alpha;
@@ -195,7 +204,7 @@ bool inside_columns(const render::image_view& t, double cx, const quadratic& q)
 // Any ellipse, row by row. The rows' ends and weights are computed a chunk at a time apart from
 // the stores, so that the square roots and conversions run as vector loops (a row the ellipse
 // misses gets an empty span).
-void fill_rows(render::painter& p, double cx, double cy, const quadratic& q, render::colour c)
+DS_VECTOR_CLONES void fill_rows(render::painter& p, double cx, double cy, const quadratic& q, render::colour c)
 {
     const render::image_view t = p.target();
     int y0 = std::max(0, static_cast<int>(std::floor(cy - q.reach_y)));

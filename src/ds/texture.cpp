@@ -40,10 +40,10 @@ struct noise {
 };
 
 // A convex polygon (screen pixels) filled at the pixel centres, blended at `alpha`: shared
-// edges of neighbouring quads cover each pixel once. Over black the blend is the colour
-// scaled by the weight, the same for every pixel: the rows are then stored, never read.
+// edges of neighbouring quads cover each pixel once. Over a known plain colour the blend is the
+// same for every pixel: the rows are then stored, never read.
 void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_t rgb, std::uint32_t alpha,
-                 bool over_black)
+                 std::optional<std::uint32_t> over)
 {
     double xs[8], ys[8];
     double top = 1e30, bottom = -1e30;
@@ -54,7 +54,10 @@ void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_
     const render::image_view& t = p.target();
     int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5))), y1 = std::min(t.height - 1, static_cast<int>(std::ceil(bottom - 0.5)) - 1);
     std::uint32_t w = alpha + (alpha >> 7), v = 256 - w, srb = (rgb & 0xFF00FFu) * w, sg = (rgb & 0xFF00u) * w;
-    std::uint32_t on_black = (srb >> 8 & 0xFF00FFu) | (sg >> 8 & 0xFF00u);
+    auto blended = [&](std::uint32_t d) {
+        return ((srb + (d & 0xFF00FFu) * v) >> 8 & 0xFF00FFu) | ((sg + (d & 0xFF00u) * v) >> 8 & 0xFF00u);
+    };
+    std::uint32_t on_plain = blended(over.value_or(0));
     for (int y = y0; y <= y1; ++y) {
         double yc = y + 0.5, left = 1e30, right = -1e30;
         for (int i = 0; i < n; ++i) {
@@ -65,14 +68,11 @@ void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_
         }
         int a = std::max(0, static_cast<int>(std::ceil(left - 0.5))), b = std::min(t.width, static_cast<int>(std::ceil(right - 0.5)));
         std::uint32_t* row = t.row(y);
-        if (over_black) {
-            if (b > a) render::fill_pixels(row + a, b - a, on_black);
+        if (over) {
+            if (b > a) render::fill_pixels(row + a, b - a, on_plain);
             continue;
         }
-        for (int x = a; x < b; ++x) {
-            std::uint32_t d = row[x];
-            row[x] = ((srb + (d & 0xFF00FFu) * v) >> 8 & 0xFF00FFu) | ((sg + (d & 0xFF00u) * v) >> 8 & 0xFF00u);
-        }
+        for (int x = a; x < b; ++x) row[x] = blended(row[x]);
     }
 }
 
@@ -144,7 +144,7 @@ double texture_fade(const std::vector<texture_window>& w, double now, std::size_
 }
 
 void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T, double eye_tb, slice which,
-                  double cx, double cy, double r, bool over_black)
+                  double cx, double cy, double r, std::optional<std::uint32_t> over)
 {
     std::size_t index = 0;
     double fade = texture_fade(t.windows, eye_tb, &index);
@@ -190,7 +190,7 @@ void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T,
             // The grid runs clockwise on the screen where the sphere is seen from the front:
             // a quad turned over (folded by a light-cone view) is culled.
             if (!(area > 0)) continue;
-            fill_convex(p, q, 4, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha, over_black);
+            fill_convex(p, q, 4, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha, over);
         }
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "ds/view.h"
@@ -56,9 +57,9 @@ double texture_fade(const std::vector<texture_window>& w, double now, std::size_
 
 // Draws the texture as flat-coloured quads (pixel runs, alpha blended) seen from an observer
 // with frame `eye_T` at star time `eye_tb` (relative to the star), on slice `which`, into a
-// screen of centre (cx, cy) and unit radius r. With over_black the target is known to be black
-// (just cleared): the same pixels are then stored without reading the target.
+// screen of centre (cx, cy) and unit radius r. With `over` the target is known to hold that one
+// colour (the plain background): the same pixels are then stored without reading the target.
 void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T, double eye_tb, slice which,
-                  double cx, double cy, double r, bool over_black = false);
+                  double cx, double cy, double r, std::optional<std::uint32_t> over = std::nullopt);
 
 }  // namespace ds

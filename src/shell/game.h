@@ -15,6 +15,11 @@
 
 namespace shell {
 
+// The colour every frame starts from: the shell clears the canvas to it before a game draws
+// (or the screen's last copy of the previous frame left it so, host::frame_sink::
+// present_and_clear), so a game drawn over it needs no clear of its own.
+inline constexpr std::uint32_t frame_background = 0x0b0d1a;
+
 class game {
 public:
     virtual ~game() = default;

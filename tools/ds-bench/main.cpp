@@ -17,6 +17,7 @@
 #include "ds/draw.h"
 #include "ds/texture.h"
 #include "ds/waves.h"
+#include "shell/game.h"
 #include "render/convert.h"
 #include "../../platform/png.h"
 #include "../bench/callgrind_count.h"
@@ -143,18 +144,23 @@ void per_pixel_background(render::canvas& c, const ds::texture& t, const ds::wor
         }
 }
 
+// A frame as the game's loop makes it on a framebuffer or DRM screen: the view drawn over the
+// frame background, which the last copy of the frame before (convert_and_clear) left in the
+// canvas, and that copy.
 struct frame_target {
     render::canvas frame{width, height};
     std::vector<std::uint8_t> out = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 4);
 
+    frame_target() { render::painter(frame.view()).clear(shell::frame_background); }
     void draw(const scene& s, const ds::texture* background = nullptr)
     {
         render::painter p(frame.view());
         ds::view_options v;
         v.background = background;
+        v.space = shell::frame_background, v.cleared = true;
         ds::draw_view(p, s.w, s.p, v, {s.w.ship, true});
-        render::convert(frame.view(), render::pixel_format::xrgb8888, out.data(), static_cast<std::size_t>(width) * 4,
-                        false);
+        render::convert_and_clear(frame.view(), render::pixel_format::xrgb8888, out.data(),
+                                  static_cast<std::size_t>(width) * 4, false, shell::frame_background);
     }
 };
 
@@ -172,9 +178,11 @@ int counted_frames(int frames)
     }
     std::printf("%d frames drawn\n", frames);
     if (const char* png = std::getenv("DS_BENCH_FRAME")) {  // the last frame, to look at the scene
-        f.draw(s);
+        f.draw(s);  // the canvas is cleared behind the copy: the picture is the XRGB8888 copy
+        render::canvas copy(width, height);
+        render::unpack(f.out.data(), static_cast<std::size_t>(width) * 4, render::pixel_format::xrgb8888, copy.view());
         std::string error;
-        if (!platform::write_png(png, f.frame.view(), error)) std::fprintf(stderr, "ds-bench: %s\n", error.c_str());
+        if (!platform::write_png(png, copy.view(), error)) std::fprintf(stderr, "ds-bench: %s\n", error.c_str());
     }
     return 0;
 }
