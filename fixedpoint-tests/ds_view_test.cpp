@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <string_view>
 
 #include "ds/draw.h"
 #include "ds/game.h"
 #include "ds/spans.h"
 #include "ds/view.h"
+#include "ds/waves.h"
 #include "../platform/png.h"
 #include "shell/game_settings.h"
 
@@ -215,4 +217,92 @@ TEST(DsView, TheGameDrawsOverTheFrameBackground)
     v.space = 0x203040;
     draw_view(p, w, {}, v, {w.ship, true});
     EXPECT_EQ(frame.row(239)[319], 0x203040u);
+}
+
+namespace {
+
+// What one bullet 0.3 to the ship's right, moving right at `rapidity`, adds to a present-slice
+// frame (its channel sum over 255 around it), and whether it changes any pixel at all.
+std::pair<double, bool> drawn_bullet(double rapidity)
+{
+    params prm;
+    world w = new_world(prm, 1);
+    w.objects.clear();
+    auto frame_of = [&](bool with_bullet) {
+        world v = w;
+        if (with_bullet) {
+            object o;
+            o.T = math::rotation(0, 2, prm.start_offset + 0.3) * math::boost(0, 3, rapidity);
+            v.objects.push_back(o);
+        }
+        render::canvas frame(640, 480);
+        render::painter p(frame.view());
+        draw_view(p, v, prm, {}, {v.ship, true});
+        return frame;
+    };
+    render::canvas with = frame_of(true), without = frame_of(false);
+    double added = 0;
+    bool changed = false;
+    for (int y = 0; y < 480; ++y)
+        for (int x = 0; x < 640; ++x) {
+            changed |= with.row(y)[x] != without.row(y)[x];
+            if (x >= 340 && x < 500) added += ((with.row(y)[x] & 255) - (without.row(y)[x] & 255)) / 255.0;
+        }
+    return {added, changed};
+}
+
+}  // namespace
+
+// A moving bullet's image is contracted along its motion by its Lorentz factor against the
+// observer: it covers pi rad^2 / gamma. At rapidity 4 it is a hairline (under a pixel wide) of
+// that area; at rapidity 28 (gamma 7e11, as far in star time near the horizon) its area is a
+// tiny fraction of a pixel and it changes no pixel at all.
+TEST(DsView, ContractedBulletsCoverTheirArea)
+{
+    auto [at_rest, rest_changed] = drawn_bullet(0);
+    ASSERT_TRUE(rest_changed);
+    ASSERT_GT(at_rest, 200);  // a disc of radius about 10 px
+    for (double r : {2.0, 4.0, 6.0}) {
+        auto [area, changed] = drawn_bullet(r);
+        EXPECT_TRUE(changed);
+        EXPECT_NEAR(area, at_rest / std::cosh(r), 0.1 * at_rest / std::cosh(r)) << "rapidity " << r;
+    }
+    auto [far, far_changed] = drawn_bullet(28);
+    EXPECT_FALSE(far_changed);
+    EXPECT_EQ(far, 0);
+}
+
+// A static starry field 29.5 units of star time ahead of the ship: its bullets cross the ship's
+// present slice near the horizon, on the screen, contracted by gamma ~ 1e12 to images a tiny
+// fraction of a pixel in area. They change no pixel (the width the four vertex images would
+// give them there is round-off of products with cosh 29.5 ~ 3e12, up to a tenth of a pixel).
+TEST(DsView, BulletsContractedToNothingChangeNoPixel)
+{
+    params prm;
+    world w = new_world(prm, 1);
+    w.objects.clear();
+    w.pickup_cursor = 1e9;
+    const pattern* field = nullptr;
+    for (const pattern& p : default_patterns())
+        if (std::string_view(p.name) == "static starry field") field = &p;
+    ASSERT_TRUE(field);
+    shell::rng r(5, shell::gameplay_stream);
+    emit(*field, 0, w.ship.tb + 29.5, 1, r, w.objects);
+    int on_screen = 0;
+    for (const object& o : w.objects) {
+        auto x = math::ds_slice_crossing(relative_to_ship(w, o.T, o.tb));
+        auto f = x ? stereographic(x->event) : std::nullopt;
+        on_screen += in_window(o, w.ship.tb) && f && std::fabs(f->x) < 1.3 && std::fabs(f->y) < 1 ? 1 : 0;
+    }
+    EXPECT_GT(on_screen, 20);
+    world empty = w;
+    empty.objects.clear();
+    render::canvas with(640, 480), without(640, 480);
+    render::painter pw(with.view()), po(without.view());
+    draw_view(pw, w, prm, {}, {w.ship, true});
+    draw_view(po, empty, prm, {}, {empty.ship, true});
+    int changed = 0;
+    for (int y = 0; y < 480; ++y)
+        for (int x = 0; x < 640; ++x) changed += with.row(y)[x] != without.row(y)[x] ? 1 : 0;
+    EXPECT_EQ(changed, 0);
 }
