@@ -6,6 +6,7 @@
 
 #include "ds/collide.h"
 #include "ds/game.h"
+#include "ds/pilot.h"
 #include "ds/world.h"
 #include "math/ds.h"
 #include "shell/game_settings.h"
@@ -255,32 +256,10 @@ TEST(DsWorld, PickupIsCollectedAndCapped)
     EXPECT_EQ(w.crashes, 0);
 }
 
-namespace {
-
-// A pilot that keeps the home star close: it thrusts along (star velocity + 2 x star position)
-// as seen from the ship (so the star comes back towards the ship and then stays), and fires a
-// missile every 0.75 s. Its commands are a function of the state, so a run is a function of
-// (settings, seed).
-input::tick_command pilot(const world& w, std::int64_t t)
-{
-    input::tick_command c;
-    math::mat4 star = relative_to_ship(w, math::mat4::identity(), w.ship.tb);
-    if (auto x = math::ds_slice_crossing(star)) {
-        double ch = std::cosh(x->t), sh = std::sinh(x->t);
-        double ax = sh * star[0][2] + ch * star[0][3] + 2 * x->event[0];
-        double ay = sh * star[1][2] + ch * star[1][3] + 2 * x->event[1];
-        double n = std::hypot(ax, ay), k = 32000 * std::min(1.0, n) / n;
-        if (n > 0.05) c.stick_x = static_cast<std::int16_t>(k * ax), c.stick_y = static_cast<std::int16_t>(k * ay);
-    }
-    if (t % 90 < 3) c.buttons |= input::bit(input::action::fire);
-    return c;
-}
-
-}  // namespace
-
 // A seeded 10-minute game (72,000 ticks at 120 per second) through shell::game, with thrust,
 // missiles, crashes and pickups, is bit-identical twice; another seed is not. Hull and oxygen
-// are raised so that the game lasts the ten minutes.
+// are raised so that the game lasts the ten minutes. The pilot (keep_the_star) keeps the home
+// star close and fires.
 TEST(DsWorld, SeededTenMinuteGameIsBitIdentical)
 {
     shell::settings s;
@@ -297,7 +276,7 @@ TEST(DsWorld, SeededTenMinuteGameIsBitIdentical)
         g.reset(s, seed);
         outcome o;
         for (std::int64_t t = 0; t < ticks && !g.over(); ++t) {
-            g.step(pilot(g.state(), t));
+            g.step(keep_the_star(g.state(), t));
             if (t % 600 == 599) o.hashes.push_back(g.state_hash());
         }
         o.end = g.state();

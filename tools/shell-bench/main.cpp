@@ -23,6 +23,8 @@
 #include "present.h"
 #include "app/frame.h"
 #include "app/games.h"
+#include "ds/game.h"
+#include "ds/pilot.h"
 #include "render/painter.h"
 #include "shell/game_settings.h"
 #include "shell/input_script.h"
@@ -88,7 +90,9 @@ shell::input_script player_script(std::int64_t ticks)
 // One game, recorded as the application records it, for `minutes`
 // simulated minutes; prints the CPU time per tick of the first minute and
 // of the last whole minute played (before the game ended, if it did) and
-// the replay's size.
+// the replay's size. The dS ship flies ds::keep_the_star (the home star kept
+// close, a missile every 90 ticks): on the bursts of the script it loses the
+// star and the game ends within the hour.
 void history(const std::string& id, int minutes)
 {
     shell::settings s = endurance_settings(id, true);
@@ -102,8 +106,9 @@ void history(const std::string& id, int minutes)
     std::vector<std::int64_t> objects(static_cast<std::size_t>(minutes), 0);
     std::int64_t over_at = -1, start = wall_ns();
     shell::trace_record r;
+    const auto* ds_game = dynamic_cast<const ds::game*>(g.get());
     for (std::int64_t t = 0; t < ticks; ++t) {
-        input::tick_command c = script.at(t);
+        input::tick_command c = ds_game ? ds::keep_the_star(ds_game->state(), t) : script.at(t);
         std::int64_t t0 = thread_cpu_ns();
         g->step(c);
         recorder.record(c);
