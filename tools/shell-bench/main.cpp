@@ -307,7 +307,8 @@ int main(int argc, char** argv)
     }
     std::printf("shell benchmark\n");
     std::printf("history: %d simulated minutes of each game at 120 ticks/s, thread CPU time of game step plus "
-                "replay recording;\n  a 1/3 s burst of thrust every 2.5 s turning through four directions, a shot every 5 s; resources and hull at their "
+                "replay recording;\n  a 1/3 s burst of thrust every 2.5 s turning through four directions, a shot every 5 s (the dS ship: a "
+                "pilot that keeps the home star, a shot every 0.75 s); resources and hull at their "
                 "maxima and simspeed at 1/4 of the default so that the game lasts the hour\n",
                 minutes);
     for (const char* id : {"ads", "ds"}) history(id, minutes);
