@@ -4,6 +4,15 @@
 
 #include "render/painter.h"
 
+// On x86-64 the pixel loops are also compiled for AVX2 (four doubles to a vector instead of two,
+// rounding in one instruction), the one run chosen when the program starts; the arithmetic is
+// the same (no FMA), so are the pixels.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DS_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define DS_VECTOR_CLONES
+#endif
+
 namespace ds {
 
 // The ellipse {c + a cos t + b sin t} (screen pixels; a, b conjugate semi-diameters), filled

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ds/spans.h"
 #include "render/fill.h"
 #include "shell/random.h"
 
@@ -42,15 +43,17 @@ struct noise {
 // A convex polygon (screen pixels) filled at the pixel centres, blended at `alpha`: shared
 // edges of neighbouring quads cover each pixel once. Over a known plain colour the blend is the
 // same for every pixel: the rows are then stored, never read.
-void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_t rgb, std::uint32_t alpha,
+DS_VECTOR_CLONES void fill_convex(render::painter& p, const render::point (&q)[4], std::uint32_t rgb, std::uint32_t alpha,
                  std::optional<std::uint32_t> over)
 {
-    double xs[8], ys[8];
+    constexpr int n = 4;
+    double xs[n + 1], ys[n + 1];  // the first vertex again at the end: edge i runs from i to i + 1
     double top = 1e30, bottom = -1e30;
     for (int i = 0; i < n; ++i) {
         xs[i] = q[i].x.to_double(), ys[i] = q[i].y.to_double();
         top = std::min(top, ys[i]), bottom = std::max(bottom, ys[i]);
     }
+    xs[n] = xs[0], ys[n] = ys[0];
     const render::image_view& t = p.target();
     int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5))), y1 = std::min(t.height - 1, static_cast<int>(std::ceil(bottom - 0.5)) - 1);
     std::uint32_t w = alpha + (alpha >> 7), v = 256 - w, srb = (rgb & 0xFF00FFu) * w, sg = (rgb & 0xFF00u) * w;
@@ -61,7 +64,7 @@ void fill_convex(render::painter& p, const render::point* q, int n, std::uint32_
     for (int y = y0; y <= y1; ++y) {
         double yc = y + 0.5, left = 1e30, right = -1e30;
         for (int i = 0; i < n; ++i) {
-            double ax = xs[i], ay = ys[i], bx = xs[(i + 1) % n], by = ys[(i + 1) % n];
+            double ax = xs[i], ay = ys[i], bx = xs[i + 1], by = ys[i + 1];
             if ((ay <= yc) == (by <= yc)) continue;
             double x = ax + (yc - ay) * (bx - ax) / (by - ay);
             left = std::min(left, x), right = std::max(right, x);
@@ -123,15 +126,29 @@ std::vector<texture_window> texture_schedule(double aspect, std::uint64_t seed, 
     return w;
 }
 
-worldline texture_point(double theta, double phi, double s)
+namespace {
+
+// texture_point for the direction n = (n0, n1, n2) and tanh, cosh, sinh of s, which a frame's
+// grid shares.
+struct offset {
+    double th, cs, ss;
+    explicit offset(double s) : th(std::tanh(s)), cs(std::cosh(s)), ss(std::sinh(s)) {}
+};
+worldline point_at(double n0, double n1, double n2, const offset& o)
 {
-    double n0 = std::sin(theta) * std::cos(phi), n1 = std::sin(theta) * std::sin(phi), n2 = std::cos(theta);
-    double th = std::tanh(s), cs = std::cosh(s), ss = std::sinh(s);
+    double th = o.th, cs = o.cs, ss = o.ss;
     double ct = 1 / std::sqrt(1 - n2 * n2 * th * th);
     worldline w;
     w.p = {{n0 * ct, n1 * ct, n2 / cs * ct, 0}};
     w.q = {{ct * n0 * n2 * th, ct * n1 * n2 * th, ct * (n2 * n2 - 1) * ss, ct * (cs - n2 * n2 * ss * th)}};
     return w;
+}
+
+}  // namespace
+
+worldline texture_point(double theta, double phi, double s)
+{
+    return point_at(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta), offset(s));
 }
 
 double texture_fade(const std::vector<texture_window>& w, double now, std::size_t* window)
@@ -155,15 +172,23 @@ void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T,
     int cols = t.columns, rows = t.rows;
     // Grid corner (i, j): longitude 2 pi i / cols, polar angle pi j / rows; each seen from the
     // observer (its worldline carried by the observer's inverse frame) and met with the slice.
+    // The sines and cosines of the grid's angles and the offset's terms are computed once.
     std::vector<std::optional<flat>> at(static_cast<std::size_t>((cols + 1) * (rows + 1)));
-    for (int j = 0; j <= rows; ++j)
+    std::vector<double> cos_phi(static_cast<std::size_t>(cols + 1)), sin_phi(cos_phi.size());
+    for (int i = 0; i <= cols; ++i)
+        cos_phi[static_cast<std::size_t>(i)] = std::cos(2 * pi * i / cols), sin_phi[static_cast<std::size_t>(i)] = std::sin(2 * pi * i / cols);
+    const offset terms(s);
+    for (int j = 0; j <= rows; ++j) {
+        double sin_theta = std::sin(pi * j / rows), cos_theta = std::cos(pi * j / rows);
         for (int i = 0; i <= cols; ++i) {
-            worldline w = texture_point(pi * j / rows, 2 * pi * i / cols, s);
+            worldline w = point_at(sin_theta * cos_phi[static_cast<std::size_t>(i)],
+                                   sin_theta * sin_phi[static_cast<std::size_t>(i)], cos_theta, terms);
             auto m = meet({to_eye * w.p, to_eye * w.q}, which);
             std::optional<flat> f = m ? stereographic(m->event) : std::nullopt;
             if (f && !(std::fabs(f->x) < 30 && std::fabs(f->y) < 30)) f.reset();
             at[static_cast<std::size_t>(j * (cols + 1) + i)] = f;
         }
+    }
     const render::image_view& target = p.target();
     for (int j = 0; j < rows; ++j)
         for (int i = 0; i < cols; ++i) {
@@ -190,7 +215,7 @@ void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T,
             // The grid runs clockwise on the screen where the sphere is seen from the front:
             // a quad turned over (folded by a light-cone view) is culled.
             if (!(area > 0)) continue;
-            fill_convex(p, q, 4, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha, over);
+            fill_convex(p, q, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha, over);
         }
 }
 
