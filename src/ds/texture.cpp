@@ -61,14 +61,35 @@ DS_VECTOR_CLONES void fill_convex(render::painter& p, const render::point (&q)[4
         return ((srb + (d & 0xFF00FFu) * v) >> 8 & 0xFF00FFu) | ((sg + (d & 0xFF00u) * v) >> 8 & 0xFF00u);
     };
     std::uint32_t on_plain = blended(over.value_or(0));
-    for (int y = y0; y <= y1; ++y) {
-        double yc = y + 0.5, left = 1e30, right = -1e30;
+    // Each row's ends are where the edges crossing its centre line yc (lo <= yc < hi for the
+    // edge's lower and upper y) meet it: each edge walks its own rows, y from ceil(lo - 0.5) to
+    // ceil(hi - 0.5) - 1, instead of every row testing every edge. The vertices are fixed-point
+    // values, so lo - 0.5 and hi - 0.5 are exact.
+    constexpr int tall = 64;
+    double lefts[tall], rights[tall];
+    bool walked = y1 - y0 < tall;
+    if (walked) {
+        for (int k = 0; k <= y1 - y0; ++k) lefts[k] = 1e30, rights[k] = -1e30;
         for (int i = 0; i < n; ++i) {
             double ax = xs[i], ay = ys[i], bx = xs[i + 1], by = ys[i + 1];
-            if ((ay <= yc) == (by <= yc)) continue;
-            double x = ax + (yc - ay) * (bx - ax) / (by - ay);
-            left = std::min(left, x), right = std::max(right, x);
+            int from = std::max(y0, static_cast<int>(std::ceil(std::min(ay, by) - 0.5)));
+            int to = std::min(y1, static_cast<int>(std::ceil(std::max(ay, by) - 0.5)) - 1);
+            for (int y = from; y <= to; ++y) {
+                double x = ax + (y + 0.5 - ay) * (bx - ax) / (by - ay);
+                lefts[y - y0] = std::min(lefts[y - y0], x), rights[y - y0] = std::max(rights[y - y0], x);
+            }
         }
+    }
+    for (int y = y0; y <= y1; ++y) {
+        double yc = y + 0.5, left = 1e30, right = -1e30;
+        if (walked) left = lefts[y - y0], right = rights[y - y0];
+        else
+            for (int i = 0; i < n; ++i) {
+                double ax = xs[i], ay = ys[i], bx = xs[i + 1], by = ys[i + 1];
+                if ((ay <= yc) == (by <= yc)) continue;
+                double x = ax + (yc - ay) * (bx - ax) / (by - ay);
+                left = std::min(left, x), right = std::max(right, x);
+            }
         int a = std::max(0, static_cast<int>(std::ceil(left - 0.5))), b = std::min(t.width, static_cast<int>(std::ceil(right - 0.5)));
         std::uint32_t* row = t.row(y);
         if (over) {
