@@ -40,56 +40,77 @@ struct noise {
     }
 };
 
-// A convex polygon (screen pixels) filled at the pixel centres, blended at `alpha`: shared
-// edges of neighbouring quads cover each pixel once. Over a known plain colour the blend is the
-// same for every pixel: the rows are then stored, never read.
-DS_VECTOR_CLONES void fill_convex(render::painter& p, const render::point (&q)[4], std::uint32_t rgb, std::uint32_t alpha,
-                 std::optional<std::uint32_t> over)
+// A quad (screen pixels, fixed-point vertices) and the rows y0..y1 whose centre lines it crosses.
+struct quad_edges {
+    double xs[5], ys[5];  // the first vertex again at the end: edge i runs from i to i + 1
+    int y0, y1;
+};
+[[gnu::always_inline]] inline quad_edges edges_of(const render::point (&q)[4], int height)
 {
-    constexpr int n = 4;
-    double xs[n + 1], ys[n + 1];  // the first vertex again at the end: edge i runs from i to i + 1
+    quad_edges e;
     double top = 1e30, bottom = -1e30;
-    for (int i = 0; i < n; ++i) {
-        xs[i] = q[i].x.to_double(), ys[i] = q[i].y.to_double();
-        top = std::min(top, ys[i]), bottom = std::max(bottom, ys[i]);
+    for (int i = 0; i < 4; ++i) {
+        e.xs[i] = q[i].x.to_double(), e.ys[i] = q[i].y.to_double();
+        top = std::min(top, e.ys[i]), bottom = std::max(bottom, e.ys[i]);
     }
-    xs[n] = xs[0], ys[n] = ys[0];
+    e.xs[4] = e.xs[0], e.ys[4] = e.ys[0];
+    e.y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5)));
+    e.y1 = std::min(height - 1, static_cast<int>(std::ceil(bottom - 0.5)) - 1);
+    return e;
+}
+
+// Each row's ends are where the edges crossing its centre line yc (lo <= yc < hi for the edge's
+// lower and upper y) meet it. Each edge walks its own rows, y from ceil(lo - 0.5) to
+// ceil(hi - 0.5) - 1, instead of every row testing every edge; the vertices are fixed-point
+// values, so lo - 0.5 and hi - 0.5 are exact. For quads of up to `tall` rows.
+constexpr int tall = 64;
+[[gnu::always_inline]] inline void walk_edges(const quad_edges& e, double (&left)[tall], double (&right)[tall])
+{
+    for (int k = 0; k <= e.y1 - e.y0; ++k) left[k] = 1e30, right[k] = -1e30;
+    for (int i = 0; i < 4; ++i) {
+        double ax = e.xs[i], ay = e.ys[i], bx = e.xs[i + 1], by = e.ys[i + 1];
+        int from = std::max(e.y0, static_cast<int>(std::ceil(std::min(ay, by) - 0.5)));
+        int to = std::min(e.y1, static_cast<int>(std::ceil(std::max(ay, by) - 0.5)) - 1);
+        for (int y = from; y <= to; ++y) {
+            double x = ax + (y + 0.5 - ay) * (bx - ax) / (by - ay);
+            left[y - e.y0] = std::min(left[y - e.y0], x), right[y - e.y0] = std::max(right[y - e.y0], x);
+        }
+    }
+}
+
+// The same for one row of a taller quad, testing every edge.
+[[gnu::always_inline]] inline void row_ends(const quad_edges& e, int y, double& left, double& right)
+{
+    double yc = y + 0.5;
+    left = 1e30, right = -1e30;
+    for (int i = 0; i < 4; ++i) {
+        double ax = e.xs[i], ay = e.ys[i], bx = e.xs[i + 1], by = e.ys[i + 1];
+        if ((ay <= yc) == (by <= yc)) continue;
+        double x = ax + (yc - ay) * (bx - ax) / (by - ay);
+        left = std::min(left, x), right = std::max(right, x);
+    }
+}
+
+// A quad filled at the pixel centres, blended at `alpha`: shared edges of neighbouring quads
+// cover each pixel once. Over a known plain colour the blend is the same for every pixel: the
+// rows are then stored, never read.
+DS_VECTOR_CLONES void fill_quad(render::painter& p, const render::point (&q)[4], std::uint32_t rgb, std::uint32_t alpha,
+                                std::optional<std::uint32_t> over)
+{
     const render::image_view& t = p.target();
-    int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5))), y1 = std::min(t.height - 1, static_cast<int>(std::ceil(bottom - 0.5)) - 1);
+    quad_edges e = edges_of(q, t.height);
     std::uint32_t w = alpha + (alpha >> 7), v = 256 - w, srb = (rgb & 0xFF00FFu) * w, sg = (rgb & 0xFF00u) * w;
     auto blended = [&](std::uint32_t d) {
         return ((srb + (d & 0xFF00FFu) * v) >> 8 & 0xFF00FFu) | ((sg + (d & 0xFF00u) * v) >> 8 & 0xFF00u);
     };
     std::uint32_t on_plain = blended(over.value_or(0));
-    // Each row's ends are where the edges crossing its centre line yc (lo <= yc < hi for the
-    // edge's lower and upper y) meet it: each edge walks its own rows, y from ceil(lo - 0.5) to
-    // ceil(hi - 0.5) - 1, instead of every row testing every edge. The vertices are fixed-point
-    // values, so lo - 0.5 and hi - 0.5 are exact.
-    constexpr int tall = 64;
     double lefts[tall], rights[tall];
-    bool walked = y1 - y0 < tall;
-    if (walked) {
-        for (int k = 0; k <= y1 - y0; ++k) lefts[k] = 1e30, rights[k] = -1e30;
-        for (int i = 0; i < n; ++i) {
-            double ax = xs[i], ay = ys[i], bx = xs[i + 1], by = ys[i + 1];
-            int from = std::max(y0, static_cast<int>(std::ceil(std::min(ay, by) - 0.5)));
-            int to = std::min(y1, static_cast<int>(std::ceil(std::max(ay, by) - 0.5)) - 1);
-            for (int y = from; y <= to; ++y) {
-                double x = ax + (y + 0.5 - ay) * (bx - ax) / (by - ay);
-                lefts[y - y0] = std::min(lefts[y - y0], x), rights[y - y0] = std::max(rights[y - y0], x);
-            }
-        }
-    }
-    for (int y = y0; y <= y1; ++y) {
-        double yc = y + 0.5, left = 1e30, right = -1e30;
-        if (walked) left = lefts[y - y0], right = rights[y - y0];
-        else
-            for (int i = 0; i < n; ++i) {
-                double ax = xs[i], ay = ys[i], bx = xs[i + 1], by = ys[i + 1];
-                if ((ay <= yc) == (by <= yc)) continue;
-                double x = ax + (yc - ay) * (bx - ax) / (by - ay);
-                left = std::min(left, x), right = std::max(right, x);
-            }
+    bool walked = e.y1 - e.y0 < tall;
+    if (walked) walk_edges(e, lefts, rights);
+    for (int y = e.y0; y <= e.y1; ++y) {
+        double left = 0, right = 0;
+        if (walked) left = lefts[y - e.y0], right = rights[y - e.y0];
+        else row_ends(e, y, left, right);
         int a = std::max(0, static_cast<int>(std::ceil(left - 0.5))), b = std::min(t.width, static_cast<int>(std::ceil(right - 0.5)));
         std::uint32_t* row = t.row(y);
         if (over) {
@@ -236,7 +257,7 @@ void draw_texture(render::painter& p, const texture& t, const math::mat4& eye_T,
             // The grid runs clockwise on the screen where the sphere is seen from the front:
             // a quad turned over (folded by a light-cone view) is culled.
             if (!(area > 0)) continue;
-            fill_convex(p, q, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha, over);
+            fill_quad(p, q, t.image->at((i + 0.5) / cols, (j + 0.5) / rows), alpha, over);
         }
 }
 
