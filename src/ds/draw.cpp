@@ -187,8 +187,8 @@ void draw_bullet(painter_state& ps, const seen_object& o, const shapes& sh, slic
     // Contracted along its motion to rad / gamma, the image has the area pi rad^2 / gamma: under
     // 1/512 of a pixel it gives no pixel a weight (the least is 1/255), and it is not drawn. Near
     // the horizon, far in star time, gamma reaches 1e12: the width the four vertex images would
-    // give there is the round-off of products with the cosh of the star-time offset (1e13), a
-    // hundredth of a pixel where the image is 1e-11 of one.
+    // give there is the round-off of products with the cosh of the star-time offset (1e13), up
+    // to a tenth of a pixel where the image is 1e-11 of one.
     if (present && pi * rad * rad < gamma / 512) return;
     if (present && rad * (1 - 1 / gamma) < 0.5) {
         fill_ellipse(ps.p, s.cx + s.r * image->centre.x, s.cy - s.r * image->centre.y, rad, 0, 0, rad, c);
