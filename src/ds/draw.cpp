@@ -184,6 +184,12 @@ void draw_bullet(painter_state& ps, const seen_object& o, const shapes& sh, slic
     const screen& s = ps.s;
     double rad = image->radius * s.r;
     if (!s.visible(image->centre, present ? rad + 1 : 3 * rad + 2)) return;
+    // Contracted along its motion to rad / gamma, the image has the area pi rad^2 / gamma: under
+    // 1/512 of a pixel it gives no pixel a weight (the least is 1/255), and it is not drawn. Near
+    // the horizon, far in star time, gamma reaches 1e12: the width the four vertex images would
+    // give there is the round-off of products with the cosh of the star-time offset (1e13), up
+    // to a tenth of a pixel where the image is 1e-11 of one.
+    if (present && pi * rad * rad < gamma / 512) return;
     if (present && rad * (1 - 1 / gamma) < 0.5) {
         fill_ellipse(ps.p, s.cx + s.r * image->centre.x, s.cy - s.r * image->centre.y, rad, 0, 0, rad, c);
         return;
@@ -367,13 +373,13 @@ void draw_view(render::painter& p, const world& w, const params& prm, const view
     const render::image_view& target = p.target();
     double width = target.width, height = target.height;
     painter_state ps{p, {width / 2, height / 2, 0.95 * std::fmin(width, height) / 2, width, height}, {}, {}};
-    p.clear(0x000000);
+    if (!v.cleared) p.clear(v.space);
     // The frame's polygons (the star, pickups, missiles, the ship) are small: a dense buffer of
     // 4096 slots holds any of them, and a painter made for the frame then zeroes 32 KiB for it
     // instead of the rasterizer's first 1 MiB (larger shapes take its sorted cells, the same runs).
     p.begin_path().set_dense_limit(4096);
-    if (v.background)  // straight after the clear: over black
-        draw_texture(p, *v.background, eye.frame.T, eye.frame.tb, v.which, ps.s.cx, ps.s.cy, ps.s.r, true);
+    if (v.background)  // first, over the plain colour of space
+        draw_texture(p, *v.background, eye.frame.T, eye.frame.tb, v.which, ps.s.cx, ps.s.cy, ps.s.r, v.space);
     // The observer's horizon (distance pi/2 on its slice) is the unit circle.
     fill_ring(p, ps.s.cx, ps.s.cy, ps.s.r - 0.5, ps.s.r + 0.5, {0x304060, 255});
     shapes sh = make_shapes(prm);
