@@ -35,10 +35,12 @@ TEST(RenderMemory, CanvasAndCoverageBufferUseTheInstalledMemory)
         render::canvas c(64, 32);
         EXPECT_EQ(allocated_bytes, 64u * 32u * 4u);
         render::painter p(c.view());
-        const render::point square[] = {render::pt(4, 4), render::pt(40, 4), render::pt(40, 20), render::pt(4, 20)};
-        p.fill_polygon(square, render::colour{0xffffff});
+        // A zigzag (y turns four times) takes the dense accumulation; a
+        // convex shape would be walked a row at a time without it.
+        const render::point zigzag[] = {render::pt(4, 4), render::pt(20, 12), render::pt(36, 4), render::pt(52, 12), render::pt(28, 28)};
+        p.fill_polygon(zigzag, render::colour{0xffffff});
         EXPECT_GT(allocated_bytes, 64u * 32u * 4u);  // the dense coverage buffer
-        EXPECT_EQ(c.row(10)[20], 0xffffffu);
+        EXPECT_EQ(c.row(16)[28], 0xffffffu);
     }
     EXPECT_EQ(released_bytes, allocated_bytes);
     render::use_buffer_memory(before);

@@ -28,8 +28,21 @@ void blend_span(std::uint32_t* p, int length, std::uint32_t rgb, std::uint32_t a
         fill_pixels(p, length, rgb);
         return;
     }
+    // Two pixels per 64-bit word: the red+blue lanes and the green lanes of
+    // both hold at most 255*256 and never carry into each other, so this is
+    // blend() on each pixel, exactly.
+    constexpr std::uint64_t rb_mask = 0x00ff00ff00ff00ffu, g_mask = 0x0000ff000000ff00u;
     const std::uint32_t a = weight(alpha);
-    for (int i = 0; i < length; ++i)
+    const std::uint64_t na = 256 - a, pair = rgb | std::uint64_t{rgb} << 32;
+    const std::uint64_t src_rb = (pair & rb_mask) * a, src_g = (pair & g_mask) * a;
+    int i = 0;
+    for (; i + 2 <= length; i += 2) {
+        std::uint64_t d;
+        std::memcpy(&d, p + i, sizeof d);
+        d = (((src_rb + (d & rb_mask) * na) >> 8) & rb_mask) | (((src_g + (d & g_mask) * na) >> 8) & g_mask);
+        std::memcpy(p + i, &d, sizeof d);
+    }
+    if (i < length)
         p[i] = blend(p[i], rgb, a);
 }
 
@@ -105,6 +118,9 @@ void painter::fill_bits(int x, int y, std::uint64_t bits, int length, colour c)
     }
     int i = 0;
     for (; i + 4 <= length; i += 4, bits <<= 4) {
+        // Text rows are mostly background: an empty nibble costs a test.
+        if ((bits >> 60) == 0)
+            continue;
         std::uint32_t m[4], q[4];  // copies: the compiler need not fear aliasing
         std::memcpy(m, nibbles.m[bits >> 60], sizeof m);
         std::memcpy(q, p + i, sizeof q);
@@ -143,7 +159,14 @@ struct span_painter {
         {
             return static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
         }
-        void pixel(int x, std::int32_t coverage) const { p[x] = blend(p[x], rgb, weight(alpha(coverage))); }
+        void pixel(int x, std::int32_t coverage) const
+        {
+            const std::uint32_t a = alpha(coverage);
+            if (a >= 255)
+                p[x] = rgb;
+            else if (a)
+                p[x] = blend(p[x], rgb, weight(a));
+        }
         void run(int x, int length, std::int32_t coverage) const
         {
             const std::uint32_t a = alpha(coverage);

@@ -42,6 +42,9 @@ public:
     // Strokes of `width` pixels with round caps and joins.
     void line(point a, point b, fixed width, colour c);
     void polyline(std::span<const point> points, fixed width, colour c, bool closed = false);
+    // The outline line() fills: a capsule around ab, its half circles
+    // flattened to within 0.06 px. Valid until the next drawing call.
+    std::span<const point> capsule_outline(point a, point b, fixed width);
 
     // Circles: filled discs, rings, and arcs from angle `from` to `to`
     // (increasing; a span of 2*pi or more is the whole circle). Only the part
@@ -66,10 +69,16 @@ public:
 
 private:
     void add_capsule(point a, point b, double radius);
+    void build_capsule(point a, point b, double radius);  // into scratch_
+    const std::vector<double>& half_turn(int n);
+    // Half circles of up to this many steps (radii up to some 500 px) use
+    // cached tables of directions.
+    static constexpr std::size_t max_cached_turn = 128;
 
     image_view target_;
     rasterizer raster_;
     std::vector<point> scratch_;
+    std::vector<std::vector<double>> half_turns_;  // by step count, see half_turn
 };
 
 }  // namespace render

@@ -13,15 +13,6 @@ constexpr int grid_bits = 16;                      // internal 16.16 grid
 constexpr std::int64_t grid_one = std::int64_t{1} << grid_bits;
 constexpr int up_shift = grid_bits - fixed::frac_bits;  // 26.6 -> 16.16
 
-// Floor division for a positive denominator.
-inline std::int64_t floor_div(std::int64_t num, std::int64_t den)
-{
-    std::int64_t q = num / den;
-    if ((num % den) < 0)
-        --q;
-    return q;
-}
-
 // u0 + (u1 - u0) * (t - t0) / (t1 - t0), the coordinates in 26.6 and the
 // result in 16.16: the 26.6 product is below 2^62 (fixed.h's overflow rule)
 // and the remainder is refined separately so no product exceeds 2^42.
@@ -45,6 +36,8 @@ void rasterizer::reset(int width, int height)
     width_ = width;
     height_ = height;
     edges_.clear();
+    inputs_ = 0;
+    monotone_ = false;
 }
 
 // A contour inside the canvas (the usual case) needs no clipping: its edges
@@ -53,6 +46,7 @@ void rasterizer::reset(int width, int height)
 void rasterizer::add_contour(std::span<const point> contour)
 {
     const std::size_t n = contour.size();
+    monotone_ = inputs_++ == 0 && is_y_monotone(contour);
     if (n < 2)
         return;
     const std::int32_t right = width_ << fixed::frac_bits, bottom = height_ << fixed::frac_bits;
@@ -61,7 +55,7 @@ void rasterizer::add_contour(std::span<const point> contour)
         inside &= p.x.raw >= 0 && p.x.raw <= right && p.y.raw >= 0 && p.y.raw <= bottom;
     if (!inside) {
         for (std::size_t i = 0; i < n; ++i)
-            add_edge(contour[i], contour[i + 1 == n ? 0 : i + 1]);
+            cut_edge(contour[i], contour[i + 1 == n ? 0 : i + 1]);
         return;
     }
     bool any = !edges_.empty();
@@ -92,10 +86,17 @@ void rasterizer::add_contour(std::span<const point> contour)
     max_y_ = y_hi;
 }
 
+void rasterizer::add_edge(point a, point b)
+{
+    ++inputs_;
+    monotone_ = false;
+    cut_edge(a, b);
+}
+
 // Cuts the edge to the rows of the canvas and splits it where it crosses the
 // left and right borders; the pieces outside are then flattened onto those
 // borders by clamping x.
-void rasterizer::add_edge(point a, point b)
+void rasterizer::cut_edge(point a, point b)
 {
     std::int64_t x0 = a.x.raw, y0 = a.y.raw, x1 = b.x.raw, y1 = b.y.raw;
     if (y0 == y1)
@@ -155,33 +156,6 @@ void rasterizer::add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, 
     edges_.push_back({x0, y0, x1, y1, sign});
 }
 
-namespace {
-
-// An exact floor((num + k * step) / den) for k = 0, 1, 2..., den > 0,
-// advanced by additions only.
-struct stepper {
-    std::int64_t q = 0, r = 0, dq = 0, dr = 0, den = 1;
-
-    void start(std::int64_t num, std::int64_t step, std::int64_t denominator)
-    {
-        den = denominator;
-        q = floor_div(num, den);
-        r = num - q * den;
-        dq = floor_div(step, den);
-        dr = step - dq * den;
-    }
-    void next()
-    {
-        q += dq;
-        r += dr;
-        if (r >= den) {
-            ++q;
-            r -= den;
-        }
-    }
-};
-
-}  // namespace
 
 // Walks a top-to-bottom edge (16.16, inside the canvas) through the pixel
 // cells it crosses, in order, one row at a time. The crossings with row
@@ -204,7 +178,7 @@ void walk_edge(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y
     std::int64_t row = y0 >> grid_bits;
     const std::int64_t last_row = (y1 - 1) >> grid_bits;
     std::int64_t col, last_col, boundary = 0;  // the next column boundary crossed
-    stepper ycross, xcross;                    // their q include y0 and x0
+    exact_stepper ycross, xcross;                    // their q include y0 and x0
     // (A stepper is started only when its crossings exist: the divisions
     // are the costly part of short edges.)
     if constexpr (dir == heading::right) {

@@ -29,15 +29,17 @@
 // left (right) border, where their cover still reaches the pixels inside.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstddef>
 #include <span>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
-#include "render/memory.h"
-
+#include "render/convex.h"
 #include "render/fixed.h"
+#include "render/memory.h"
 
 namespace render {
 
@@ -78,13 +80,14 @@ public:
     // dense buffer, larger ones in sorted cells; both give identical runs
     // (the limit is settable so tests can compare the two).
     void set_dense_limit(std::size_t pixels) { dense_limit_ = pixels; }
+    // A path of one y-monotone contour (convex.h) is walked a row at a time,
+    // both chains together, with the same coverage bit for bit; tests turn
+    // this off to compare.
+    void set_row_walk(bool on) { row_walk_ = on; }
 
 private:
     // A clipped edge in the 16.16 grid, top to bottom, with its winding sign.
-    struct edge {
-        std::int64_t x0, y0, x1, y1;
-        int sign;
-    };
+    using edge = clipped_edge;
     struct cell {
         std::int32_t x;
         std::int32_t row;
@@ -95,6 +98,7 @@ private:
     struct cell_list;
     struct dense_grid;
 
+    void cut_edge(point a, point b);
     void add_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int sign);
     template <class Target>
     static void walk_line(const edge& e, Target& target);
@@ -115,10 +119,21 @@ private:
     template <class RunSink>
     struct runs_of_rows;
     static std::int32_t coverage(std::int64_t v, fill_rule rule);
+    template <class Sink>
+    void sweep_monotone(fill_rule rule, Sink& sink);
+    template <fill_rule rule, class Sink>
+    void sweep_monotone_rows(Sink& sink);
+    template <fill_rule rule, class Line>
+    static void sweep_cells(Line& line, std::int64_t* slots, int from, int to, std::int64_t& v);
 
     int width_ = 0;
     int height_ = 0;
     std::vector<edge> edges_;
+    int inputs_ = 0;         // contours and edges added since reset
+    bool monotone_ = false;  // one y-monotone contour (convex.h)
+    bool row_walk_ = true;
+    convex_chains chains_;
+    std::vector<std::int64_t> row_slots_;  // width + 2, all zero between rows
     std::int64_t min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0;  // box of edges_ (16.16)
 
     int min_row_ = 0;
@@ -161,6 +176,11 @@ void rasterizer::sweep(fill_rule rule, Sink&& sink)
 {
     if (edges_.empty())
         return;
+    if (monotone_ && row_walk_) {
+        runs_of_rows<std::remove_reference_t<Sink>> rows{sink};
+        sweep_monotone(rule, rows);
+        return;
+    }
     if (build_dense()) {
         runs_of_rows<std::remove_reference_t<Sink>> rows{sink};
         sweep_dense(rule, rows);
@@ -193,6 +213,10 @@ void rasterizer::sweep_spans(fill_rule rule, Sink&& sink)
 {
     if (edges_.empty())
         return;
+    if (monotone_ && row_walk_) {
+        sweep_monotone(rule, sink);
+        return;
+    }
     if (build_dense()) {
         sweep_dense(rule, sink);
         return;
@@ -246,6 +270,72 @@ void rasterizer::sweep_dense_rows(Sink& sink)
         const std::int32_t tail = coverage(v, rule);
         if (tail && px < width_)
             line.run(px, width_ - px, tail);
+    }
+}
+
+template <class Sink>
+void rasterizer::sweep_monotone(fill_rule rule, Sink& sink)
+{
+    if (rule == fill_rule::nonzero)
+        sweep_monotone_rows<fill_rule::nonzero>(sink);
+    else
+        sweep_monotone_rows<fill_rule::even_odd>(sink);
+}
+
+template <fill_rule rule, class Line>
+void rasterizer::sweep_cells(Line& line, std::int64_t* slots, int from, int to, std::int64_t& v)
+{
+    for (int x = from; x <= to; ++x) {
+        v += slots[x];
+        slots[x] = 0;
+        line.pixel(x, coverage(v, rule));
+    }
+}
+
+// Each row: the two chains' pieces into row_slots_, then their columns
+// pixel by pixel and the columns between them (and right of them, where a
+// chain was clamped onto the left border) as runs. The two column ranges
+// merge when they touch.
+template <fill_rule rule, class Sink>
+void rasterizer::sweep_monotone_rows(Sink& sink)
+{
+    chains_.start(edges_, width_);
+    const auto slots_needed = static_cast<std::size_t>(width_) + 2;
+    if (row_slots_.size() < slots_needed)
+        row_slots_.assign(slots_needed, 0);
+    std::int64_t* slots = row_slots_.data();
+    const int first_row = static_cast<int>(min_y_ >> 16), last_row = static_cast<int>((max_y_ - 1) >> 16);
+    for (int y = first_row; y <= last_row; ++y) {
+        column_range a, b;
+        chains_.walk_row(y, slots, a, b);
+        if (a.empty())
+            std::swap(a, b);
+        if (a.empty())
+            continue;
+        if (!b.empty() && b.lo < a.lo)
+            std::swap(a, b);
+        if (!b.empty() && b.lo <= a.hi + 1) {
+            a.hi = std::max(a.hi, b.hi);
+            b = {};
+        }
+        auto line = sink.row(y);
+        std::int64_t v = 0;
+        sweep_cells<rule>(line, slots, a.lo, a.hi, v);
+        int x = a.hi + 1;
+        if (!b.empty()) {
+            v += slots[x];
+            slots[x] = 0;
+            const std::int32_t inside = coverage(v, rule);
+            if (inside)
+                line.run(x, b.lo - x, inside);
+            sweep_cells<rule>(line, slots, b.lo, b.hi, v);
+            x = b.hi + 1;
+        }
+        v += slots[x];
+        slots[x] = 0;
+        const std::int32_t tail = coverage(v, rule);
+        if (tail && x < width_)
+            line.run(x, width_ - x, tail);
     }
 }
 

@@ -2,6 +2,7 @@
 // pixel), flattened to a fixed deviation, clipped to the canvas's neighbourhood
 // before flattening so huge radii cost only what is visible.
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -98,7 +99,23 @@ bool visible_arcs(double cx, double cy, double r, const box& b, std::vector<inte
     return true;
 }
 
-void push(std::vector<point>& pts, double x, double y) { pts.push_back(pt(x, y)); }
+// fixed::from_double's rounding (to nearest, ties to even) without its
+// library call, for the usual coordinates; others take from_double.
+fixed rounded(double v)
+{
+    const double t = v * fixed::one;
+    if (!(t > -fixed::limit && t < fixed::limit))
+        return fixed::from_double(v);
+    std::int64_t r = static_cast<std::int64_t>(t);  // towards zero, then fixed below
+    const double d = t - static_cast<double>(r);    // exact: |t| < 2^31
+    if (d > 0.5 || (d == 0.5 && (r & 1)))
+        ++r;
+    else if (d < -0.5 || (d == -0.5 && (r & 1)))
+        --r;
+    return fixed{static_cast<std::int32_t>(r)};
+}
+
+void push(std::vector<point>& pts, double x, double y) { pts.push_back({rounded(x), rounded(y)}); }
 
 // Points of the arc from `from` to `to` (either direction), ends included.
 // The point is rotated by the step's (cos, sin) rather than recomputed: two
@@ -163,16 +180,60 @@ void append_corners(std::vector<point>& pts, const box& b, double from, double t
 // A stroke of radius r around segment ab: a half circle around a on the side
 // away from b, then one around b, both traversed with increasing angle so
 // every capsule (and so every piece of a polyline) has the same orientation.
-void painter::add_capsule(point a, point b, double radius)
+// The half circles are the n-step arcs append_arc would give, their points
+// the unit direction of ab turned by the table of k*pi/n (no trigonometry
+// per stroke once a table is made).
+void painter::build_capsule(point a, point b, double radius)
 {
     const double ax = a.x.to_double(), ay = a.y.to_double(), bx = b.x.to_double(), by = b.y.to_double();
     const double dx = bx - ax, dy = by - ay;
-    const double len = std::hypot(dx, dy);
-    const double dir = len > 1e-9 ? std::atan2(dy, dx) : 0.0;
+    const double len = std::sqrt(dx * dx + dy * dy);
+    const double ux = len > 1e-9 ? dx / len : 1.0, uy = len > 1e-9 ? dy / len : 0.0;
+    const int n = steps_for(pi, radius);
     scratch_.clear();
-    append_arc(scratch_, ax, ay, radius, dir + pi / 2, dir + 3 * pi / 2);
-    append_arc(scratch_, bx, by, radius, dir - pi / 2, dir + pi / 2);
+    if (n >= static_cast<int>(max_cached_turn)) {
+        const double dir = std::atan2(uy, ux);
+        append_arc(scratch_, ax, ay, radius, dir + pi / 2, dir + 3 * pi / 2);
+        append_arc(scratch_, bx, by, radius, dir - pi / 2, dir + pi / 2);
+        return;
+    }
+    const std::vector<double>& turn = half_turn(n);
+    const double px = -uy * radius, py = ux * radius;  // radius towards dir + pi/2
+    for (int k = 0; k <= n; ++k) {
+        const double c = turn[2 * k], s = turn[2 * k + 1];
+        push(scratch_, ax + px * c - py * s, ay + px * s + py * c);
+    }
+    for (int k = 0; k <= n; ++k) {  // from dir - pi/2: the opposite radius
+        const double c = turn[2 * k], s = turn[2 * k + 1];
+        push(scratch_, bx - px * c + py * s, by - px * s - py * c);
+    }
+}
+
+void painter::add_capsule(point a, point b, double radius)
+{
+    build_capsule(a, b, radius);
     raster_.add_contour(scratch_);
+}
+
+std::span<const point> painter::capsule_outline(point a, point b, fixed width)
+{
+    build_capsule(a, b, 0.5 * width.to_double());
+    return scratch_;
+}
+
+// cos and sin of k*pi/n for k = 0..n, interleaved, made on first use.
+const std::vector<double>& painter::half_turn(int n)
+{
+    if (half_turns_.size() <= static_cast<std::size_t>(n))
+        half_turns_.resize(static_cast<std::size_t>(n) + 1);
+    std::vector<double>& t = half_turns_[static_cast<std::size_t>(n)];
+    if (t.empty()) {
+        for (int k = 0; k <= n; ++k) {
+            t.push_back(std::cos(k * pi / n));
+            t.push_back(std::sin(k * pi / n));
+        }
+    }
+    return t;
 }
 
 void painter::line(point a, point b, fixed width, colour c)

@@ -1,0 +1,133 @@
+// The row-by-row walk of a y-monotone path (used by rasterizer, raster.h).
+//
+// A contour that changes vertical direction only twice (every convex one,
+// many star-shaped ones), clipped like any path (rows cut, x clamped onto
+// the canvas borders, see raster.cpp), has its downward edges in one chain
+// and its upward edges in another, each crossing every row at most once.
+// So instead of walking each edge over the whole path box into a dense
+// buffer, the two chains are walked together, a row at a time, into one row
+// of slots; the row is summed and painted at once, and the columns between
+// the chains' pieces (the inside) become one run without being read. The
+// cells are those of the general walk (the same signed cover and area), the
+// row crossings exact, the column crossings within a row stepped by the
+// edge's rounded rise per column (see edge_cursor): the coverage agrees
+// with the general path's to a few 2^-16 px per pixel.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace render {
+
+// An edge clipped to the canvas, in the 16.16 grid, top to bottom, with the
+// winding sign of its original direction (+1 downward).
+struct clipped_edge {
+    std::int64_t x0, y0, x1, y1;
+    int sign;
+};
+
+// Floor division for a positive denominator.
+inline std::int64_t floor_div(std::int64_t num, std::int64_t den)
+{
+    std::int64_t q = num / den;
+    if ((num % den) < 0)
+        --q;
+    return q;
+}
+
+// An exact floor((num + k * step) / den) for k = 0, 1, 2..., den > 0,
+// advanced by additions only.
+struct exact_stepper {
+    std::int64_t q = 0, r = 0, dq = 0, dr = 0, den = 1;
+
+    void start(std::int64_t num, std::int64_t step, std::int64_t denominator);
+    void next()
+    {
+        q += dq;
+        r += dr;
+        if (r >= den) {
+            ++q;
+            r -= den;
+        }
+    }
+};
+
+// The columns whose pixels received pieces on a row (empty: lo > hi).
+struct column_range {
+    int lo = INT32_MAX, hi = -1;
+    bool empty() const { return lo > hi; }
+};
+
+// An edge walked a row at a time. Where it crosses a row boundary is exact
+// (the floor stepped by additions, as in raster.cpp's walk_edge); within a
+// row, each column it crosses whole gets the edge's rise per column and the
+// last one the rest, so a row's pieces add up to its exact height and the
+// run right of them is exact. (Rounding the rise per column moves an
+// edge pixel's area by at most 2^-16 px per column crossed.)
+struct edge_cursor {
+    std::int64_t x = 0, y = 0, x1 = 0, y1 = 0;
+    std::int64_t col = 0;
+    std::int64_t row = 0, last_row = 0, next_y = 0;
+    std::int64_t rise = 0;  // y advance per whole column crossed (16.16)
+    int inc = 0;            // +1 heading right, -1 left, 0 vertical
+    int sign = 1;
+    exact_stepper xcross;
+
+    void start(const clipped_edge& e);
+    // Adds the current row's pieces to slots (slot col gets 2*ONE*cover -
+    // area, slot col+1 area) and widens `cols`; returns true when the edge
+    // ends on this row, else steps to the next.
+    bool walk_row(std::int64_t* slots, column_range& cols);
+};
+
+class convex_chains {
+public:
+    // Splits the edges into the two chains (by sign) and orders each by y;
+    // edges that deposit nothing (vertical ones on the right border) are
+    // left out.
+    void start(std::span<const clipped_edge> edges, int width);
+    // The pieces of row y of each chain into slots; a and b receive the
+    // columns touched by each.
+    void walk_row(int y, std::int64_t* slots, column_range& a, column_range& b);
+
+private:
+    struct chain {
+        std::vector<clipped_edge> edges;
+        std::size_t next = 0;  // index of the edge after the one in `at`
+        bool active = false;
+        edge_cursor at;
+    };
+    static void walk_chain_row(chain& c, int y, std::int64_t* slots, column_range& cols);
+
+    chain chains_[2];
+};
+
+// Whether a closed contour is y-monotone: going round it, y changes
+// direction at most twice (horizontal edges aside), so its downward edges
+// form one chain and its upward edges another, each crossing a row at most
+// once. Convex contours are; so are many star-shaped ones. Nothing else is
+// required: the row walk sums the same pieces as the general one whatever
+// the chains do between them.
+template <class Point>
+bool is_y_monotone(std::span<const Point> contour)
+{
+    int flips = 0, dir = 0, first = 0;
+    const std::size_t n = contour.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::int32_t y0 = contour[k].y.raw, y1 = contour[k + 1 == n ? 0 : k + 1].y.raw;
+        const int d = y1 > y0 ? 1 : y1 < y0 ? -1 : 0;
+        if (d == 0)
+            continue;
+        if (first == 0)
+            first = d;
+        else if (d != dir)
+            ++flips;
+        dir = d;
+    }
+    if (first != 0 && dir != first)
+        ++flips;  // the turn from the last edge back to the first
+    return flips <= 2;
+}
+
+}  // namespace render
