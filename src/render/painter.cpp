@@ -85,26 +85,27 @@ void painter::fill_mask(int x, int y, const std::uint8_t* mask, int length, colo
 
 namespace {
 
-// The pixel masks of the 16 patterns of four bits, the top bit leftmost.
-struct nibble_masks {
-    std::uint32_t m[16][4];
+// The pixel masks of the 256 patterns of eight bits, the top bit leftmost.
+struct byte_masks {
+    std::uint32_t m[256][8];
 };
 
-constexpr nibble_masks make_nibble_masks()
+constexpr byte_masks make_byte_masks()
 {
-    nibble_masks t{};
-    for (int n = 0; n < 16; ++n)
-        for (int k = 0; k < 4; ++k)
-            t.m[n][k] = (n >> (3 - k)) & 1 ? 0xffffffffu : 0;
+    byte_masks t{};
+    for (int n = 0; n < 256; ++n)
+        for (int k = 0; k < 8; ++k)
+            t.m[n][k] = (n >> (7 - k)) & 1 ? 0xffffffffu : 0;
     return t;
 }
 
-constexpr nibble_masks nibbles = make_nibble_masks();
+constexpr byte_masks byte_patterns = make_byte_masks();
 
 }  // namespace
 
-// Four pixels at a time: a nibble of the row picks the mask of four pixels,
-// and (p & ~m) | (colour & m) is one vector select once compiled.
+// Eight pixels at a time: a byte of the row picks the masks of eight pixels,
+// and (p & ~m) | (colour & m) is two vector selects once compiled. Text rows
+// are mostly background, so an empty byte costs one test.
 void painter::fill_bits(int x, int y, std::uint64_t bits, int length, colour c)
 {
     std::uint32_t* p = target_.row(y) + x;
@@ -117,14 +118,14 @@ void painter::fill_bits(int x, int y, std::uint64_t bits, int length, colour c)
         return;
     }
     int i = 0;
-    for (; i + 4 <= length; i += 4, bits <<= 4) {
-        // Text rows are mostly background: an empty nibble costs a test.
-        if ((bits >> 60) == 0)
+    for (; i + 8 <= length; i += 8, bits <<= 8) {
+        const auto byte = static_cast<std::size_t>(bits >> 56);
+        if (byte == 0)
             continue;
-        std::uint32_t m[4], q[4];  // copies: the compiler need not fear aliasing
-        std::memcpy(m, nibbles.m[bits >> 60], sizeof m);
+        std::uint32_t m[8], q[8];  // copies: the compiler need not fear aliasing
+        std::memcpy(m, byte_patterns.m[byte], sizeof m);
         std::memcpy(q, p + i, sizeof q);
-        for (int k = 0; k < 4; ++k)
+        for (int k = 0; k < 8; ++k)
             q[k] = (q[k] & ~m[k]) | (rgb & m[k]);
         std::memcpy(p + i, q, sizeof q);
     }
