@@ -198,7 +198,8 @@ TEST(RenderRowWalk, PainterStrokesMatchTheGeneralFill)
     q.clear(0x102030);
     for (const segment& s : random_segments(3, 200)) {
         p.line(s.a, s.b, s.w, {0xffc040, 200});
-        const std::vector<point> outline(p.capsule_outline(s.a, s.b, s.w).begin(), p.capsule_outline(s.a, s.b, s.w).end());
+        const std::span<const point> drawn_outline = p.capsule_outline(s.a, s.b, s.w);
+        const std::vector<point> outline(drawn_outline.begin(), drawn_outline.end());
         render::rasterizer& path = q.begin_path();
         path.set_row_walk(false);
         path.add_contour(outline);
