@@ -53,7 +53,10 @@ namespace {
 // stay in registers.
 inline bool walk_cursor_row(edge_cursor& e, std::int64_t* __restrict slots, column_range& cols)
 {
-    auto& [x, y, x1, y1, col, row, last_row, next_y, rise, inc, sign, xcross] = e;
+    std::int64_t &x = e.x, &y = e.y, &col = e.col, &row = e.row, &next_y = e.next_y, &rise = e.rise;
+    const std::int64_t x1 = e.x1, y1 = e.y1, last_row = e.last_row;
+    const int inc = e.inc, sign = e.sign;
+    exact_stepper& xcross = e.xcross;
     const std::int64_t sg = sign, step = inc, x0 = x, y0 = y;
     auto deposit = [slots, sg](std::int64_t c, std::int64_t fx0, std::int64_t fx1, std::int64_t dy) {
         const std::int64_t cover = sg * dy, area = cover * (fx0 + fx1);

@@ -13,11 +13,14 @@
 // shared by two polygons produces bit-identical, opposite cells: a tiling
 // sums to full coverage with no seam and no double coverage.
 //
-// Small paths (the usual case) need no cells at all: pieces are added into a
-// dense buffer over the path's box as two slot increments whose prefix sum
-// along the row is v (the signed-area accumulation of font rasterizers).
-// Integer sums do not depend on order, so both accumulations give the same
-// v, bit for bit.
+// A path of one y-monotone contour (strokes, convex and most star-shaped
+// polygons) is walked a row at a time from its two chains of edges instead
+// (convex.h), into one row of slots painted at once. Other small paths need
+// no cells either: pieces are added into a dense buffer over the path's box
+// as two slot increments whose prefix sum along the row is v (the
+// signed-area accumulation of font rasterizers). Integer sums do not depend
+// on order, so the dense and the cell accumulations give the same v, bit
+// for bit.
 //
 // Fill rules act on v per pixel: nonzero takes min(|v|, 1); even-odd folds
 // |v| with period 2 into a triangle wave (1 for odd windings, 0 for even).
