@@ -28,8 +28,21 @@ void blend_span(std::uint32_t* p, int length, std::uint32_t rgb, std::uint32_t a
         fill_pixels(p, length, rgb);
         return;
     }
+    // Two pixels per 64-bit word: the red+blue lanes and the green lanes of
+    // both hold at most 255*256 and never carry into each other, so this is
+    // blend() on each pixel, exactly.
+    constexpr std::uint64_t rb_mask = 0x00ff00ff00ff00ffu, g_mask = 0x0000ff000000ff00u;
     const std::uint32_t a = weight(alpha);
-    for (int i = 0; i < length; ++i)
+    const std::uint64_t na = 256 - a, pair = rgb | std::uint64_t{rgb} << 32;
+    const std::uint64_t src_rb = (pair & rb_mask) * a, src_g = (pair & g_mask) * a;
+    int i = 0;
+    for (; i + 2 <= length; i += 2) {
+        std::uint64_t d;
+        std::memcpy(&d, p + i, sizeof d);
+        d = (((src_rb + (d & rb_mask) * na) >> 8) & rb_mask) | (((src_g + (d & g_mask) * na) >> 8) & g_mask);
+        std::memcpy(p + i, &d, sizeof d);
+    }
+    if (i < length)
         p[i] = blend(p[i], rgb, a);
 }
 
@@ -72,26 +85,27 @@ void painter::fill_mask(int x, int y, const std::uint8_t* mask, int length, colo
 
 namespace {
 
-// The pixel masks of the 16 patterns of four bits, the top bit leftmost.
-struct nibble_masks {
-    std::uint32_t m[16][4];
+// The pixel masks of the 256 patterns of eight bits, the top bit leftmost.
+struct byte_masks {
+    std::uint32_t m[256][8];
 };
 
-constexpr nibble_masks make_nibble_masks()
+constexpr byte_masks make_byte_masks()
 {
-    nibble_masks t{};
-    for (int n = 0; n < 16; ++n)
-        for (int k = 0; k < 4; ++k)
-            t.m[n][k] = (n >> (3 - k)) & 1 ? 0xffffffffu : 0;
+    byte_masks t{};
+    for (int n = 0; n < 256; ++n)
+        for (int k = 0; k < 8; ++k)
+            t.m[n][k] = (n >> (7 - k)) & 1 ? 0xffffffffu : 0;
     return t;
 }
 
-constexpr nibble_masks nibbles = make_nibble_masks();
+constexpr byte_masks byte_patterns = make_byte_masks();
 
 }  // namespace
 
-// Four pixels at a time: a nibble of the row picks the mask of four pixels,
-// and (p & ~m) | (colour & m) is one vector select once compiled.
+// Eight pixels at a time: a byte of the row picks the masks of eight pixels,
+// and (p & ~m) | (colour & m) is two vector selects once compiled. Text rows
+// are mostly background, so an empty byte costs one test.
 void painter::fill_bits(int x, int y, std::uint64_t bits, int length, colour c)
 {
     std::uint32_t* p = target_.row(y) + x;
@@ -104,11 +118,14 @@ void painter::fill_bits(int x, int y, std::uint64_t bits, int length, colour c)
         return;
     }
     int i = 0;
-    for (; i + 4 <= length; i += 4, bits <<= 4) {
-        std::uint32_t m[4], q[4];  // copies: the compiler need not fear aliasing
-        std::memcpy(m, nibbles.m[bits >> 60], sizeof m);
+    for (; i + 8 <= length; i += 8, bits <<= 8) {
+        const auto byte = static_cast<std::size_t>(bits >> 56);
+        if (byte == 0)
+            continue;
+        std::uint32_t m[8], q[8];  // copies: the compiler need not fear aliasing
+        std::memcpy(m, byte_patterns.m[byte], sizeof m);
         std::memcpy(q, p + i, sizeof q);
-        for (int k = 0; k < 4; ++k)
+        for (int k = 0; k < 8; ++k)
             q[k] = (q[k] & ~m[k]) | (rgb & m[k]);
         std::memcpy(p + i, q, sizeof q);
     }
@@ -143,7 +160,14 @@ struct span_painter {
         {
             return static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
         }
-        void pixel(int x, std::int32_t coverage) const { p[x] = blend(p[x], rgb, weight(alpha(coverage))); }
+        void pixel(int x, std::int32_t coverage) const
+        {
+            const std::uint32_t a = alpha(coverage);
+            if (a >= 255)
+                p[x] = rgb;
+            else if (a)
+                p[x] = blend(p[x], rgb, weight(a));
+        }
         void run(int x, int length, std::int32_t coverage) const
         {
             const std::uint32_t a = alpha(coverage);
