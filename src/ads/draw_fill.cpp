@@ -49,16 +49,109 @@ void sort_small(int* x, int n)
 
 }  // namespace
 
-void fill_centres(const render::image_view& t, std::span<const render::point> poly, std::uint32_t rgb, fill_scratch& s)
+namespace {
+
+// The pixels [a, b) of row j, clamped to the target.
+inline void span(const render::image_view& t, int j, int a, int b, std::uint32_t rgb)
+{
+    int i0 = std::clamp(a, 0, t.width), i1 = std::clamp(b, 0, t.width);
+    if (i1 > i0) render::fill_pixels(t.row(j) + i0, i1 - i0, rgb);
+}
+
+// An edge walked downwards from `top`, from row j0 on (its first row, clamped): its crossing at
+// the centre of each row, exactly. |raw| <= 2^30 (fixed.h), so every product fits in 62 bits.
+struct edge_walk {
+    exact_x x{0, 0};
+    std::int64_t step_whole = 0, step_rem = 0, dy = 1;
+
+    edge_walk() = default;
+    edge_walk(render::point top, render::point bottom, int j0)
+    {
+        std::int64_t dx = std::int64_t{bottom.x.raw} - top.x.raw;
+        dy = std::int64_t{bottom.y.raw} - top.y.raw;
+        std::int64_t product = dx * (64 * std::int64_t{j0} + 32 - top.y.raw), whole = floor_div(product, dy);
+        x = {top.x.raw + whole, product - whole * dy};
+        step_whole = floor_div(64 * dx, dy), step_rem = 64 * dx - step_whole * dy;
+    }
+    // The crossing's column at this row; then on to the next row.
+    int column_then_step()
+    {
+        int c = x.first_column();
+        x.whole += step_whole, x.rem += step_rem;
+        if (x.rem >= dy) ++x.whole, x.rem -= dy;
+        return c;
+    }
+};
+
+// Whether every row is crossed by one edge going down and one going up: the edges that cross
+// rows, taken cyclically, change direction exactly twice (edges between two rows, such as the
+// small zigzags rounding leaves on a nearly level edge, cross none and do not count); and the
+// top vertex, from which both sides go down.
+bool two_sided(std::span<const render::point> poly, int height, std::size_t& top)
 {
     std::size_t n = poly.size();
-    if (n < 3) return;
-    std::int32_t lo = poly[0].y.raw, hi = lo;
-    for (const render::point& q : poly) lo = std::min(lo, q.y.raw), hi = std::max(hi, q.y.raw);
-    auto [r0, r1] = rows_between(lo, hi, t.height);
-    if (r0 >= r1) return;
-    // Counting sort of the edge crossings by row: the number of edges crossing each row
-    // (a difference array over each edge's rows), then their x where they cross it.
+    int turns = 0, first = 0, last = 0;
+    top = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        if (poly[k].y.raw < poly[top].y.raw) top = k;
+        std::int32_t a = poly[k].y.raw, b = poly[k + 1 < n ? k + 1 : 0].y.raw;
+        auto [j0, j1] = rows_between(std::min(a, b), std::max(a, b), height);
+        if (j0 >= j1) continue;
+        int sign = b > a ? 1 : -1;
+        if (last == 0) first = sign;
+        else turns += sign != last;
+        last = sign;
+    }
+    turns += last != first;
+    return turns == 2;
+}
+
+// One side of a two-sided outline, from the top vertex down, edge after edge (forward or
+// backward through the vertices).
+struct side {
+    std::span<const render::point> poly;
+    std::size_t at;
+    bool forward;
+    int end = 0;  // the row after the current edge's last
+    edge_walk walk;
+
+    // The next edge that crosses a row; its first row is `j` (the sides partition the rows).
+    void next_edge(int height)
+    {
+        std::size_t n = poly.size();
+        for (std::size_t tries = 0; tries < n; ++tries) {
+            std::size_t to = forward ? (at + 1) % n : (at + n - 1) % n;
+            render::point top = poly[at], bottom = poly[to];
+            at = to;
+            auto [j0, j1] = rows_between(top.y.raw, bottom.y.raw, height);
+            if (j0 >= j1) continue;
+            walk = edge_walk(top, bottom, j0);
+            end = j1;
+            return;
+        }
+        end = height;  // not reached for a two-sided outline
+    }
+};
+
+void fill_monotone(const render::image_view& t, std::span<const render::point> poly, std::size_t top, int r0, int r1,
+                   std::uint32_t rgb)
+{
+    side a{poly, top, true, r0, {}}, b{poly, top, false, r0, {}};
+    for (int j = r0; j < r1; ++j) {
+        if (j == a.end) a.next_edge(t.height);
+        if (j == b.end) b.next_edge(t.height);
+        int xa = a.walk.column_then_step(), xb = b.walk.column_then_step();
+        span(t, j, std::min(xa, xb), std::max(xa, xb), rgb);
+    }
+}
+
+// Any outline: the crossings of each row by a counting sort, filled between pairs.
+void fill_sorted(const render::image_view& t, std::span<const render::point> poly, int r0, int r1, std::uint32_t rgb,
+                 fill_scratch& s)
+{
+    std::size_t n = poly.size();
+    // The number of edges crossing each row (a difference array over each edge's rows), then
+    // their x where they cross it.
     std::size_t rows = static_cast<std::size_t>(r1 - r0);
     s.start.assign(rows + 1, 0);
     for (std::size_t k = 0; k < n; ++k) {
@@ -81,30 +174,31 @@ void fill_centres(const render::image_view& t, std::span<const render::point> po
         if (top.y.raw > bottom.y.raw) std::swap(top, bottom);  // walked downwards, as its neighbour does
         auto [j0, j1] = rows_between(top.y.raw, bottom.y.raw, t.height);
         if (j0 >= j1) continue;
-        // x at the centre of row j0, raw 64 j0 + 32, and its step per row of 64 raw. |raw| <=
-        // 2^30 (fixed.h), so every product here fits in 62 bits.
-        std::int64_t dx = std::int64_t{bottom.x.raw} - top.x.raw, dy = std::int64_t{bottom.y.raw} - top.y.raw;
-        std::int64_t product = dx * (64 * std::int64_t{j0} + 32 - top.y.raw), whole = floor_div(product, dy);
-        exact_x x{top.x.raw + whole, product - whole * dy};
-        std::int64_t step_whole = floor_div(64 * dx, dy), step_rem = 64 * dx - step_whole * dy;
+        edge_walk walk(top, bottom, j0);
         int* next = s.next.data() - r0;
-        for (int j = j0; j < j1; ++j) {
-            s.crossings[static_cast<std::size_t>(next[j]++)] = x.first_column();
-            x.whole += step_whole, x.rem += step_rem;
-            if (x.rem >= dy) ++x.whole, x.rem -= dy;
-        }
+        for (int j = j0; j < j1; ++j) s.crossings[static_cast<std::size_t>(next[j]++)] = walk.column_then_step();
     }
-    // Even-odd between the sorted crossings of each row (a tile is a simple polygon).
+    // Even-odd between the sorted crossings of each row.
     for (int j = r0; j < r1; ++j) {
         int from = s.start[static_cast<std::size_t>(j - r0)], to = s.start[static_cast<std::size_t>(j - r0 + 1)];
         int* x = s.crossings.data() + from;
         sort_small(x, to - from);
-        std::uint32_t* row = t.row(j);
-        for (int k = 0; k + 1 < to - from; k += 2) {
-            int i0 = std::clamp(x[k], 0, t.width), i1 = std::clamp(x[k + 1], 0, t.width);
-            if (i1 > i0) render::fill_pixels(row + i0, i1 - i0, rgb);
-        }
+        for (int k = 0; k + 1 < to - from; k += 2) span(t, j, x[k], x[k + 1], rgb);
     }
+}
+
+}  // namespace
+
+void fill_centres(const render::image_view& t, std::span<const render::point> poly, std::uint32_t rgb, fill_scratch& s)
+{
+    if (poly.size() < 3) return;
+    std::int32_t lo = poly[0].y.raw, hi = lo;
+    for (const render::point& q : poly) lo = std::min(lo, q.y.raw), hi = std::max(hi, q.y.raw);
+    auto [r0, r1] = rows_between(lo, hi, t.height);
+    if (r0 >= r1) return;
+    std::size_t top = 0;
+    if (two_sided(poly, t.height, top)) fill_monotone(t, poly, top, r0, r1, rgb);
+    else fill_sorted(t, poly, r0, r1, rgb, s);
 }
 
 }  // namespace ads

@@ -6,6 +6,8 @@
 // costs two blended pixels per pixel of length.
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstring>
 #include <cmath>
 
 #include "ads/draw_scene.h"
@@ -38,11 +40,51 @@ inline std::uint32_t blend_lanes(std::uint32_t dst, std::uint64_t src_spread, st
     return static_cast<std::uint32_t>(v & 0xFF00FF) | static_cast<std::uint32_t>(v >> 24);
 }
 
+// The two pixels of a hairline step blended at once, each byte in a 16-bit lane of one 128-bit
+// vector, with blend_lanes' arithmetic lane by lane: the same bytes. The unused top byte of
+// each pixel is computed too and then set to 0, as blend_lanes leaves it. GCC's vector types
+// compile to the target's SIMD (SSE2, NEON) or to plain code.
+using u16x8 = std::uint16_t __attribute__((vector_size(16)));
+using u8x8 = std::uint8_t __attribute__((vector_size(8)));
+using u32x2 = std::uint32_t __attribute__((vector_size(8)));
+
+inline u16x8 widen(std::uint32_t p0, std::uint32_t p1)
+{
+    return __builtin_convertvector(std::bit_cast<u8x8>(u32x2{p0, p1}), u16x8);
+}
+
+// dst over src with weights a0 (first pixel) and a1 (second), top bytes 0.
+inline u8x8 blend_pair(u8x8 dst, u16x8 src, std::uint32_t a0, std::uint32_t a1)
+{
+    auto w0 = static_cast<std::uint16_t>(a0), w1 = static_cast<std::uint16_t>(a1);
+    u16x8 w = {w0, w0, w0, w0, w1, w1, w1, w1};
+    u16x8 v = __builtin_convertvector(dst, u16x8) * (255 - w) + src * w + 0x80;
+    v = ((v + (v >> 8)) >> 8) & u16x8{0xFF, 0xFF, 0xFF, 0, 0xFF, 0xFF, 0xFF, 0};
+    return __builtin_convertvector(v, u8x8);
+}
+
+// The pixels at p and p + across; side by side (across 1) they are one 8-byte load and store.
+template <bool side_by_side>
+inline void blend_step(std::uint32_t* p, std::ptrdiff_t across, u16x8 src, std::uint32_t a0, std::uint32_t a1)
+{
+    if constexpr (side_by_side) {
+        u8x8 both;
+        std::memcpy(&both, p, sizeof both);
+        both = blend_pair(both, src, a0, a1);
+        std::memcpy(p, &both, sizeof both);
+    } else {
+        u32x2 out = std::bit_cast<u32x2>(blend_pair(std::bit_cast<u8x8>(u32x2{p[0], p[across]}), src, a0, a1));
+        p[0] = out[0];
+        p[across] = out[1];
+    }
+}
+
 struct canvas_ref {
     const render::image_view& t;
     std::uint32_t rgb;
     const std::uint8_t* alpha = once_table.data();
     std::uint64_t src = spread(rgb);
+    u16x8 src_lanes = widen(rgb, rgb);
 
     // a in 0..255 (255: opaque); the blend is exact at 0 and 255.
     void plot(int x, int y, std::uint32_t a) const
@@ -90,8 +132,9 @@ void steps_inside(const canvas_ref& c, int from, int end, std::int64_t m, std::i
     for (int i = from; i < end; ++i, m += dm) {
         std::uint32_t* px = origin + i * along + (m >> 16) * across;
         auto below = static_cast<std::uint32_t>((m & 0xFFFF) * 255 >> 16);
-        c.plot_at<mapped>(px, 255 - below);
-        c.plot_at<mapped>(px + across, below);
+        std::uint32_t a0 = 255 - below, a1 = below;
+        if (mapped) a0 = c.alpha[a0], a1 = c.alpha[a1];
+        blend_step<steep>(px, across, c.src_lanes, a0, a1);
     }
 }
 
