@@ -80,7 +80,7 @@ TEST(AdsWatch, ARocksFrameDiffersFromTheShipsAndHasTheRockAtTheCentre)
     ASSERT_TRUE(eye);
     render::canvas c(320, 240);
     render::painter p(c.view());
-    ads::draw_view(p, without, g.view(), *eye, {false, false, true, true, "seen by " + g.observer_name(rock)});
+    ads::draw_view(p, without, g.view(), *eye, {false, false, true, true, {}, g.observer_name(rock)});
     auto empty = pixels(c);
     std::size_t centre = 120 * 320 + 160;
     EXPECT_NE(empty[centre], from_rock[centre]);

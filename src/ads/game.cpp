@@ -133,13 +133,13 @@ void game::draw(render::painter& p) const
         return draw_spacetime(p, world_, added_.opts, added_.shown() == 2);
     }
     if (camera_.active()) {
-        view_marks marks{false, true, true, true, camera_.status(camera_rules_)};
+        view_marks marks{false, true, true, true, camera_.status(camera_rules_), "the camera"};
         draw_view(p, world_, view_, camera_.eye(), marks);
         return;
     }
     if (watching_ >= 0)
         if (std::optional<observer> eye = object_observer(world_, watching_)) {
-            draw_view(p, world_, view_, *eye, {false, false, false, true, "watching object " + std::to_string(watching_)});
+            draw_view(p, world_, view_, *eye, {false, false, false, true, {}, "object " + std::to_string(watching_)});
             return;
         }
     draw_world(p, world_, view_);

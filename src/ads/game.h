@@ -62,7 +62,8 @@ public:
 
 private:
     void view_keys(const input::tick_command& command);
-    void draw_seen_by(render::painter& p, const observer& eye, const std::string& status) const;
+    void draw_seen_by(render::painter& p, const observer& eye, const std::string& status,
+                      const std::string& seer) const;
 
     ads::world world_;
     view_options view_;

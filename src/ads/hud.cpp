@@ -73,7 +73,24 @@ int hud_scale(const render::image_view& t)
     return std::max(1, std::min(t.height / 360, t.width / 640));
 }
 
-void draw_hud(render::painter& p, const world& w, const view_options& v, const std::string& status)
+std::string view_name(const view_options& v, const std::string& seer, bool brief)
+{
+    std::string name = v.model == projection::klein ? "Klein" : "Poincare";
+    if (brief) {
+        name += v.mode == view_mode::present ? "" : v.mode == view_mode::past_cone ? ", past" : ", future";
+        return seer.empty() ? name : name + ": " + seer;
+    }
+    std::string who = seer.empty() ? "the ship" : seer;
+    switch (v.mode) {
+    case view_mode::present: return name + (seer.empty() ? ", present" : ", present slice of " + who);
+    case view_mode::past_cone: return name + ", past light cone: what " + who + " sees";
+    case view_mode::future_cone: break;
+    }
+    return name + ", future light cone" + (seer.empty() ? "" : " of " + who);
+}
+
+void draw_hud(render::painter& p, const world& w, const view_options& v, const std::string& status,
+              const std::string& seer)
 {
     const render::image_view& t = p.target();
     const render::font& f = render::builtin_font();
@@ -99,6 +116,7 @@ void draw_hud(render::painter& p, const world& w, const view_options& v, const s
         std::snprintf(text, sizeof text, "%s %.0f ", name, value);
         tx += render::draw_text(p, f, tx, y, text, {rgb, 255}, s);
     }
+    int top_end = y + line;  // below the bars and the treasures
     int my = t.height / 2 - 3 * line;
     if (w.game_over) {
         centred(p, my, w.reason, 0xFFFFFF, s);
@@ -107,16 +125,16 @@ void draw_hud(render::painter& p, const world& w, const view_options& v, const s
         centred(p, my, m, 0xFF8040, s);
         my += line;
     }
-    if (!status.empty()) centred(p, t.height - 2 * line - margin, status, 0xFFFFFF, s);
-    // Which view this is, at the bottom left.
-    const char* mode = v.mode == view_mode::present     ? "present"
-                       : v.mode == view_mode::past_cone ? "past light cone: what the ship sees"
-                                                        : "future light cone";
-    std::string name = std::string(v.model == projection::klein ? "Klein" : "Poincare") + ", " + mode;
+    // The view's name at the bottom left, the status centred on the line above it while that
+    // line stays clear of the treasures (on a low view, e.g. above a caption, it follows the name).
+    int name_y = t.height - line - margin, status_y = name_y - line;
+    bool status_line = !status.empty() && status_y >= top_end;
+    if (status_line) centred(p, status_y, status, 0xFFFFFF, s);
+    std::string tail = status.empty() || status_line ? "" : "  " + status;
+    std::string name = view_name(v, seer, false) + tail;
     if (render::text_extent(f, name, s).first > t.width - 2 * margin)  // small screens: the short name
-        name = std::string(v.model == projection::klein ? "Klein" : "Poincare") +
-               (v.mode == view_mode::present ? "" : v.mode == view_mode::past_cone ? ", past" : ", future");
-    render::draw_text(p, f, margin, t.height - line - margin, name, {0xA0A0A0, 255}, s);
+        name = view_name(v, seer, true) + tail;
+    render::draw_text(p, f, margin, name_y, name, {0xA0A0A0, 255}, s);
 }
 
 }  // namespace ads

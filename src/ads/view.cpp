@@ -243,7 +243,7 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
         draw_objects(s);
         draw_marks(s, marks);
     }
-    if (marks.hud) draw_hud(p, w, v, marks.status);
+    if (marks.hud) draw_hud(p, w, v, marks.status, marks.seer);
     return s.drawn;
 }
 

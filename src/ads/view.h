@@ -76,6 +76,7 @@ struct view_marks {
     bool ghosts = false;          // the ship's recorded past (world::history) where it meets the view
     bool hud = true;
     std::string status;  // a line the HUD shows (e.g. what the camera is doing)
+    std::string seer;    // who looks, for the view's name ("turret 3"); empty: the ship
 };
 
 // What a frame drew (after culling).
