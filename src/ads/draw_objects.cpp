@@ -177,7 +177,7 @@ void draw_objects(scene& s)
 {
     const world& w = s.w;
     const body_shapes& sh = shapes_of(s);
-    for (const world::near_body& n : w.bodies_near) {
+    auto bodies = [&](const world::near_body& n) {
         const object& o = w.objects[n.index];
         switch (o.what) {
         case kind::rock:
@@ -190,18 +190,20 @@ void draw_objects(scene& s)
         case kind::missile:
         case kind::turret_missile: break;
         }
-    }
+    };
+    for (const world::near_body& n : w.bodies_near) bodies(n);
+    for (const world::near_body& n : s.beyond.bodies) bodies(n);
     // Every missile, not only those in flight: a cone view or a camera moved in time sees
     // missiles that have ended (or not started) for the ship's present.
     for (std::int32_t k : w.missiles) {
         const object& o = w.objects[k];
-        const math::shift_matrix* tile = near_frame(w, o.where.tile);
+        const math::shift_matrix* tile = s.beyond.frame_of(w, o.where.tile);
         if (!tile) continue;
         bool enemy = o.what == kind::turret_missile;
         draw_body(s, o, *tile * o.where.at, {&sh.missile, 0.05 * w.r.scale, 0xFF0000, enemy ? 0xFF8000u : 0xFF4040u});
     }
     for (const particle& q : w.particles) {
-        const math::shift_matrix* tile = near_frame(w, q.where.tile);
+        const math::shift_matrix* tile = s.beyond.frame_of(w, q.where.tile);
         if (!tile) continue;
         seen_body b;
         if (!seen(s, *tile * q.where.at, 0, q.life_end, 0.02, b)) continue;

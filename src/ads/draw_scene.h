@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ads/view.h"
+#include "ads/view_beyond.h"
 #include "render/painter.h"
 
 namespace ads {
@@ -68,8 +69,10 @@ struct wrapped_frames {
     const std::vector<math::mat4>& of(const std::vector<tiling::placed_tile>& near);
 };
 
-// tiles_in_view (view.h) with the wrapped tile frames kept in `cache`.
-void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
+// tiles_in_view (view.h) over the tiles `placed` (world::near, then those beyond it), with the
+// wrapped tile frames kept in `cache`.
+void tiles_in_view(const std::vector<tiling::placed_tile>& placed, const world& w, const view_options& v,
+                   const observer& eye, std::vector<std::size_t>& out,
                    std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines,
                    wrapped_frames* cache);
 
@@ -89,6 +92,8 @@ struct frame_scratch {
     std::vector<std::pair<std::size_t, std::uint32_t>> outline_ends;
     fill_scratch fill;
     segment_table segments;
+    beyond_tiles beyond;                      // what an observer away from the ship sees beyond world::near
+    std::vector<tiling::placed_tile> placed;  // world::near and then beyond.tiles, when there are any
 };
 
 struct scene {
@@ -101,8 +106,12 @@ struct scene {
     math::shift_matrix eye_inverse;
     math::mat4 eye_wrapped;
     std::vector<render::point>& points;  // scratch
-    std::vector<std::size_t>& tiles;     // world::near indices drawn this frame
-    const std::vector<body_lines>& near_lines;
+    // The tiles the view may draw (world::near, then the tiles beyond it), and the indices into
+    // them drawn this frame.
+    const std::vector<tiling::placed_tile>& placed;
+    const beyond_tiles& beyond;
+    std::vector<std::size_t>& tiles;
+    const std::vector<body_lines>& near_lines;  // of each of `placed`
     view_stats drawn;
     // Tile outlines, drawn over all the fills: the points of each and its colour.
     std::vector<render::point>& outline_points;

@@ -206,7 +206,7 @@ void draw_tiles(scene& s)
 {
     const std::vector<math::vec4>& outline = outline_points();
     for (std::size_t i : s.tiles) {
-        const tiling::placed_tile& t = s.w.near[i];
+        const tiling::placed_tile& t = s.placed[i];
         const tile_state& st = tile_at(s.w, t.tile);
         if (!st.generated) continue;  // as the reference: a tile is drawn once it is made
         const body_lines& lines = s.near_lines[i];
@@ -233,7 +233,7 @@ void draw_tiles(scene& s)
     // Labels only where they fit: on tiles at least one and a half labels high.
     double least = 1.5 * label_height(s);
     for (std::size_t i : s.tiles) {
-        const tiling::placed_tile& t = s.w.near[i];
+        const tiling::placed_tile& t = s.placed[i];
         if (!tile_at(s.w, t.tile).generated) continue;
         slice_ray centre = cross(s.near_lines[i], math::ads_origin, s.v);
         auto [x, y] = s.screen.xy(centre);

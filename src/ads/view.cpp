@@ -178,10 +178,11 @@ const std::vector<math::mat4>& wrapped_frames::of(const std::vector<tiling::plac
 void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
                    std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines)
 {
-    tiles_in_view(w, v, eye, out, by_distance, lines, nullptr);
+    tiles_in_view(w.near, w, v, eye, out, by_distance, lines, nullptr);
 }
 
-void tiles_in_view(const world& w, const view_options& v, const observer& eye, std::vector<std::size_t>& out,
+void tiles_in_view(const std::vector<tiling::placed_tile>& placed, const world& w, const view_options& v,
+                   const observer& eye, std::vector<std::size_t>& out,
                    std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines,
                    wrapped_frames* cache)
 {
@@ -192,8 +193,8 @@ void tiles_in_view(const world& w, const view_options& v, const observer& eye, s
     math::mat4 eye_wrapped = math::wrapped(math::inverse(*home * eye.frame));
     by_distance.clear();
     wrapped_frames own;
-    const std::vector<math::mat4>& frames = (cache ? *cache : own).of(w.near);
-    for (std::size_t i = 0; i < w.near.size(); ++i) {
+    const std::vector<math::mat4>& frames = (cache ? *cache : own).of(placed);
+    for (std::size_t i = 0; i < placed.size(); ++i) {
         const body_lines& b = lines.emplace_back(lines_of(eye_wrapped * frames[i]));
         by_distance.push_back({cosh_distance(cross(b, math::ads_origin, v.mode)), i});  // sorts as the distance
     }
@@ -225,13 +226,22 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
     frame_scratch& f = v.scratch.get();
     f.outline_points.clear();
     f.outline_ends.clear();
-    scene s{p, w, v, screen_of(t, v.model), {}, {}, f.points, f.tiles, f.near_lines, {}, f.outline_points, f.outline_ends, f.fill,
-            f.segments, f.shapes, f.shapes_for};
     const math::shift_matrix* home = tile_frame(w, eye.tile);
+    // An observer other than the ship may look beyond the tiles simulated around the ship.
+    f.beyond.clear();
+    if (home && !marks.ship_at_centre) find_tiles_beyond(w, *home * eye.frame, f.beyond);
+    const std::vector<tiling::placed_tile>* placed = &w.near;
+    if (!f.beyond.tiles.empty()) {
+        f.placed.assign(w.near.begin(), w.near.end());
+        f.placed.insert(f.placed.end(), f.beyond.tiles.begin(), f.beyond.tiles.end());
+        placed = &f.placed;
+    }
+    scene s{p, w, v, screen_of(t, v.model), {}, {}, f.points, *placed, f.beyond, f.tiles, f.near_lines, {},
+            f.outline_points, f.outline_ends, f.fill, f.segments, f.shapes, f.shapes_for};
     if (home) {
         s.eye_inverse = math::inverse(*home * eye.frame);
         s.eye_wrapped = math::wrapped(s.eye_inverse);
-        tiles_in_view(w, v, eye, f.tiles, f.by_distance, f.near_lines, &f.near_wrapped);
+        tiles_in_view(*placed, w, v, eye, f.tiles, f.by_distance, f.near_lines, &f.near_wrapped);
     } else {
         f.tiles.clear(), f.near_lines.clear();
     }
