@@ -1,4 +1,4 @@
-// The paused camera (or any observer away from the ship) beyond the ship's neighbourhood: it
+// The paused camera (and a replay's free camera) beyond the ship's neighbourhood: it
 // sees the tiles the map already holds out there, found through known links only, and drawing
 // them never makes a tile or changes the simulation.
 #include <gtest/gtest.h>
@@ -87,7 +87,7 @@ TEST(AdsViewBeyond, ACameraSixStepsAwayDrawsTheTilesThere)
     render::canvas c(320, 240);
     render::painter p(c.view());
     ads::observer eye{w.ship.tile, far.frame, 0};
-    ads::view_stats st = ads::draw_view(p, w, g.view(), eye, {false, false, false, false, {}, "the camera"});
+    ads::view_stats st = ads::draw_view(p, w, g.view(), eye, {false, false, false, false, {}, "the camera", true});
     EXPECT_GT(st.tiles, 100u);
     std::uint32_t fill = land_fill(ads::tile_at(w, far.tile).where);
     int inside = 0;

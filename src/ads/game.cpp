@@ -133,7 +133,7 @@ void game::draw(render::painter& p) const
         return draw_spacetime(p, world_, added_.opts, added_.shown() == 2);
     }
     if (camera_.active()) {
-        view_marks marks{false, true, true, true, camera_.status(camera_rules_), "the camera"};
+        view_marks marks{false, true, true, true, camera_.status(camera_rules_), "the camera", true};
         draw_view(p, world_, view_, camera_.eye(), marks);
         return;
     }

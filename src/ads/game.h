@@ -63,7 +63,7 @@ public:
 private:
     void view_keys(const input::tick_command& command);
     void draw_seen_by(render::painter& p, const observer& eye, const std::string& status,
-                      const std::string& seer) const;
+                      const std::string& seer, bool camera) const;
 
     ads::world world_;
     view_options view_;

@@ -227,9 +227,9 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
     f.outline_points.clear();
     f.outline_ends.clear();
     const math::shift_matrix* home = tile_frame(w, eye.tile);
-    // An observer other than the ship may look beyond the tiles simulated around the ship.
+    // A camera may look beyond the tiles simulated around the ship.
     f.beyond.clear();
-    if (home && !marks.ship_at_centre) find_tiles_beyond(w, *home * eye.frame, f.beyond);
+    if (home && marks.beyond) find_tiles_beyond(w, *home * eye.frame, f.beyond);
     const std::vector<tiling::placed_tile>* placed = &w.near;
     if (!f.beyond.tiles.empty()) {
         f.placed.assign(w.near.begin(), w.near.end());

@@ -77,6 +77,7 @@ struct view_marks {
     bool hud = true;
     std::string status;  // a line the HUD shows (e.g. what the camera is doing)
     std::string seer;    // who looks, for the view's name ("turret 3"); empty: the ship
+    bool beyond = false; // a camera: it also sees the tiles beyond the ship's neighbourhood (view_beyond.h)
 };
 
 // What a frame drew (after culling).

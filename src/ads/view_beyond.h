@@ -1,7 +1,7 @@
 // The tiles an observer away from the ship sees beyond the ship's neighbourhood.
 //
 // The simulation holds the tiles within near_radius steps of the ship (world::near); a paused
-// camera moved farther, or a watched object far out, looks at tiles the map made earlier (the
+// camera (or a replay's free camera) moved farther looks at tiles the map made earlier (the
 // ship passed by them, or the generator looked at them) but that are no longer simulated. They
 // are found by walking the links the tessellation already knows (known_neighbour, which never
 // makes a tile): from the ship's tile towards the observer, to the tile whose centre is nearest

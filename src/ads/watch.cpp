@@ -116,12 +116,12 @@ void game::draw_from(render::painter& p, const shell::observer& o, const shell::
     if (o.what == what::object)
         if (std::optional<std::int32_t> k = ridden(o.object))
             if (std::optional<observer> eye = object_observer(world_, *k))
-                return draw_seen_by(p, *eye, {}, observer_name(o));  // the view's name says who looks
+                return draw_seen_by(p, *eye, {}, observer_name(o), false);  // the view's name says who looks
     if (o.what == what::free_camera)
         if (auto cam = dynamic_cast<const flying_camera*>(c); cam && near_frame(world_, cam->eye().tile)) {
             char text[96];
             std::snprintf(text, sizeof text, "free camera: proper time %.2f", cam->eye().proper_time / (view_.time_unit > 0 ? view_.time_unit : 1));
-            return draw_seen_by(p, cam->eye(), text, "the free camera");
+            return draw_seen_by(p, cam->eye(), text, "the free camera", true);
         }
     draw(p);
 }
@@ -129,11 +129,11 @@ void game::draw_from(render::painter& p, const shell::observer& o, const shell::
 // The present slice (or light cone, or the added spacetime views) of `eye`, with the ship's
 // recorded worldline drawn where it meets that slice.
 void game::draw_seen_by(render::painter& p, const observer& eye, const std::string& status,
-                        const std::string& seer) const
+                        const std::string& seer, bool camera) const
 {
     const math::shift_matrix* tile = near_frame(world_, eye.tile);
     if (added_.shown() && tile) return draw_spacetime(p, world_, added_.opts, added_.shown() == 2, *tile * eye.frame, false);
-    draw_view(p, world_, view_, eye, {false, false, true, true, status, seer});
+    draw_view(p, world_, view_, eye, {false, false, true, true, status, seer, camera});
 }
 
 }  // namespace ads
