@@ -11,9 +11,9 @@
 // vertex is counted once, a pixel centre on an edge goes to the polygon on its right): two
 // polygons sharing an edge (the same two points) cover its pixels exactly once between them.
 #include <algorithm>
+#include <cstring>
 
 #include "ads/draw_scene.h"
-#include "render/fill.h"
 
 namespace ads {
 namespace {
@@ -51,11 +51,24 @@ void sort_small(int* x, int n)
 
 namespace {
 
+// n pixels in 16-byte stores, the last one ending at the run's end (overlapping the one before
+// it) in place of a tail loop: one loop exit per run for the branch predictor to miss, not two.
+inline void fill_run(std::uint32_t* p, int n, std::uint32_t rgb)
+{
+    if (n < 4) {
+        for (int i = 0; i < n; ++i) p[i] = rgb;
+        return;
+    }
+    const std::uint32_t quad[4] = {rgb, rgb, rgb, rgb};
+    for (int i = 0; i + 4 < n; i += 4) std::memcpy(p + i, quad, sizeof quad);
+    std::memcpy(p + n - 4, quad, sizeof quad);
+}
+
 // The pixels [a, b) of row j, clamped to the target.
 inline void span(const render::image_view& t, int j, int a, int b, std::uint32_t rgb)
 {
     int i0 = std::clamp(a, 0, t.width), i1 = std::clamp(b, 0, t.width);
-    if (i1 > i0) render::fill_pixels(t.row(j) + i0, i1 - i0, rgb);
+    if (i1 > i0) fill_run(t.row(j) + i0, i1 - i0, rgb);
 }
 
 // An edge walked downwards from `top`, from row j0 on (its first row, clamped): its crossing at
@@ -78,7 +91,8 @@ struct edge_walk {
     {
         int c = x.first_column();
         x.whole += step_whole, x.rem += step_rem;
-        if (x.rem >= dy) ++x.whole, x.rem -= dy;
+        std::int64_t carry = x.rem >= dy;  // 0 or 1, without a branch: the carries follow the slope
+        x.whole += carry, x.rem -= dy & -carry;
         return c;
     }
 };
