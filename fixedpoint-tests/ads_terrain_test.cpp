@@ -312,3 +312,67 @@ TEST(AdsTerrain, GenerationIsBudgetedNearestFirst)
 }
 
 }  // namespace
+
+namespace {
+
+// Whether the disk of `radius` about a rock's centre ever enters the tube of the tile placed at
+// `frame` (relative to the origin tile).
+bool rock_enters(ads::world& w, const ads::object& rock, const math::shift_matrix& frame, double radius)
+{
+    math::shift_matrix rel = math::inverse(frame) * tiling::frame_from_origin(w.tiles, rock.where.tile) * rock.where.at;
+    return ads::first_pass(math::wrapped(rel), radius, 0, pi).has_value();
+}
+
+// Rocks stop at Great Walls and gates as in the reference: a rock whose centre would ever enter
+// a Great Wall is never made (so none comes out on the other side), and a gate that a rock's
+// body passes through is left open land. Checked on every (wall or gate tile, rock) pair; the
+// rolled rocks that would have crossed a Great Wall are counted, so the test sees them dropped.
+TEST(AdsTerrain, NoRockEverCrossesAGreatWallOrAGate)
+{
+    int pairs = 0, walls = 0, gates = 0, dropped = 0;
+    for (std::uint64_t seed : {9u, 10u, 11u, 12u}) {
+        ads::world w;
+        ads_test::start(w, {}, seed, false);
+        auto tiles = tiling::tiles_around(w.tiles, tiling::origin_tile, 6);
+        for (const tiling::placed_tile& p : tiles) ads::generate_tile(w, p.tile);
+        std::vector<ads::object> rocks;
+        for (const ads::object& o : w.objects)
+            if (o.what == ads::kind::rock && w.tiles.distance(o.where.tile) <= 5) rocks.push_back(o);
+        for (const tiling::placed_tile& p : tiles) {
+            ads::wall k = ads::tile_at(w, p.tile).kind;
+            if (k != ads::wall::great_wall && k != ads::wall::gate) continue;
+            k == ads::wall::gate ? ++gates : ++walls;
+            for (const ads::object& rock : rocks) {
+                double radius = k == ads::wall::gate ? w.r.rock_radius() : 0;
+                EXPECT_FALSE(rock_enters(w, rock, p.frame, radius)) << seed << " tile " << w.tiles.address(p.tile);
+                ++pairs;
+            }
+        }
+        // The rolled rocks of Asteroid Field tiles within 5 steps that would enter a Great Wall
+        // tile within 4 steps of their home: none of them was made, every other one was.
+        for (const tiling::placed_tile& h : tiles) {
+            if (h.steps > 5 || ads::tile_at(w, h.tile).where != ads::land::asteroid_field) continue;
+            std::int64_t kept = 0;
+            for (const ads::object& rolled : ads::rocks_of(w, h.tile)) {
+                bool crosses = false;
+                for (const tiling::placed_tile& p : tiling::tiles_around(w.tiles, h.tile, 4)) {
+                    ads::generate_tile(w, p.tile);
+                    math::shift_matrix rel = math::inverse(p.frame) * rolled.where.at;
+                    if (ads::tile_at(w, p.tile).kind == ads::wall::great_wall &&
+                        ads::first_pass(math::wrapped(rel), 0, 0, pi))
+                        crosses = true;
+                }
+                crosses ? ++dropped : ++kept;
+            }
+            std::int64_t made = 0;
+            for (std::int32_t i : w.at_tile[h.tile]) made += w.objects[i].what == ads::kind::rock;
+            EXPECT_EQ(made, kept) << seed << " tile " << w.tiles.address(h.tile);
+        }
+    }
+    EXPECT_GT(walls, 100);
+    EXPECT_GT(gates, 50);
+    EXPECT_GT(pairs, 10000);
+    EXPECT_GT(dropped, 5);  // rolled rocks that would have crossed a Great Wall
+}
+
+}  // namespace

@@ -93,8 +93,8 @@ TEST(AdsWatch, ARocksFrameDiffersFromTheShipsAndHasTheRockAtTheCentre)
 TEST(AdsWatch, WatchingFromAnObjectKeepsTheEventsTheirProperTimesAndTheHash)
 {
     ads::game from_ship, from_object;
-    from_ship.reset(busy(), 9);
-    from_object.reset(busy(), 9);
+    from_ship.reset(busy(), 5);
+    from_object.reset(busy(), 5);
     std::unique_ptr<shell::camera> cam = from_object.make_camera({kind::object, 0});
     render::canvas frame(160, 120);
     render::painter p(frame.view());
@@ -148,7 +148,7 @@ namespace {
 TEST(AdsWatch, ARockDestroyedForTheShipIsStillAliveForAnotherObserver)
 {
     ads::game g;
-    g.reset(busy(), 9);
+    g.reset(busy(), 5);
     const ads::world& w = g.state();
     auto time_on_slice = [&](const ads::observer& eye, const ads::object& o) {
         math::shift_matrix f = *ads::near_frame(w, o.where.tile) * o.where.at;

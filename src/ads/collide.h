@@ -63,3 +63,27 @@ std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double l
 std::optional<double> when_tile_time(const math::shift_matrix& a_inverse_f, double when, double lo, double hi);
 
 }  // namespace ads
+
+#include <functional>
+
+#include "tiling/tessellation.h"
+
+namespace ads {
+
+// One tile on the way of a geodesic's centre: the tile, its frame relative to the start tile's,
+// and the stretch of s during which the centre is inside it.
+struct path_tile {
+    tiling::tile_id tile;
+    math::shift_matrix frame;
+    double enter, leave;
+};
+
+// Follows the centre of F M^s O (F relative to the tile `start`) for s in [lo, hi] through the
+// tiles it crosses, in order, calling `visit` for each stretch until it returns true or the path
+// ends. The tiles are found by crossing the exit edge (tiling::reanchor), so only the tiles on
+// the way are made, whatever the speed; the stretches come from first_pass and join up. This is
+// the reference's cell-by-cell trace of a worldline, exact in the cover.
+void walk_path(tiling::tessellation& tiles, tiling::tile_id start, const math::shift_matrix& f, double lo, double hi,
+               const std::function<bool(const path_tile&)>& visit);
+
+}  // namespace ads

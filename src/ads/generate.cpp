@@ -85,9 +85,11 @@ std::vector<object> rocks_of(const world& w, tiling::tile_id t)
 
 namespace {
 
+// Without terrain (physics tests) there are no Great Walls to stop a rock.
 void add_rocks(world& w, tiling::tile_id t)
 {
-    for (const object& rock : rocks_of(w, t)) add_object(w, rock);
+    for (const object& rock : rocks_of(w, t))
+        if (!w.r.terrain || !meets_great_wall(w, rock)) add_object(w, rock);
 }
 
 void add_gate_resource(world& w, tiling::tile_id t)

@@ -26,14 +26,17 @@ land land_of(world& w, tiling::tile_id t);
 //    the body of any rock passes through (rocks of Asteroid Field tiles within 4 steps, over a
 //    whole period of their geodesics) is left clear: rocks carve their tunnels, as in the
 //    reference, so no rock ever meets a wall;
-//  - Gate Zone: a gate on half of the tiles;
+//  - Gate Zone: a gate on half of the tiles, except where the body of a rock passes (rocks of
+//    an Asteroid Field can reach a gate through Space Roads): the reference clears the cells on
+//    a rock's path whatever their wall, gates included;
 //  - the start tile and its neighbours are always empty.
 wall wall_of(world& w, tiling::tile_id t);
 
 // Generates a tile's contents the first time it is asked (land, wall, gate, objects):
-//  - Asteroid Field: Poisson(rock_density) rocks, each placed uniformly by area inside the
-//    heptagon, with a uniform phase, orientation and rapidity below ads.rock_rapidity, holding
-//    none, hull, ammo, fuel, oxygen or platinum (1/6 each);
+//  - Asteroid Field: Poisson(rock_density) rocks, less those that would meet a Great Wall
+//    (meets_great_wall), each placed uniformly by area inside the heptagon, with a uniform
+//    phase, orientation and rapidity below ads.rock_rapidity, holding none, hull, ammo, fuel,
+//    oxygen or platinum (1/6 each);
 //  - Gate Zone: one resource on 20% of the gates (rapidity below rock_rapidity / 100);
 //  - War Zone: Poisson(0.02 rock_density) turrets on tiles whose whole 2-neighbourhood is War
 //    Zone (the reference meant that and checked only 1 step), rapidity below rock_rapidity / 10,
@@ -42,7 +45,20 @@ wall wall_of(world& w, tiling::tile_id t);
 //  - every rock, turret and resource gets the expiry threshold 20/U - 15 in its land's treasure.
 void generate_tile(world& w, tiling::tile_id t);
 
-// The rocks an Asteroid Field tile makes (whatever its land: the caller checks), from its address.
+// The rocks an Asteroid Field tile rolls (whatever its land: the caller checks), from its
+// address, before the Great Wall test: generate_tile keeps those for which meets_great_wall is
+// false.
 std::vector<object> rocks_of(const world& w, tiling::tile_id t);
+
+// Whether a rock's centre (over a whole period of its geodesic) ever enters a Great Wall tile
+// within 4 steps of its home. Such a rock is never made, as in the reference (which drops rocks
+// whose worldline touches a barrier cell): a rock lives for all time and comes back every pi,
+// so one that met a Great Wall once would have met it at every pass, from the infinite past on.
+// Its body may still graze a Great Wall's edge by up to its radius (rocks do not collide with
+// walls: nothing in the simulation changes, only the picture).
+bool meets_great_wall(world& w, const object& rock);
+
+// Whether a tile is a Great Wall by the land rule alone (the start tiles are kept clear apart).
+bool is_great_wall(world& w, tiling::tile_id t);
 
 }  // namespace ads

@@ -44,6 +44,8 @@ bool region_later(world& w, tiling::tile_id a, tiling::tile_id b)
     return w.tiles.address(ra) > w.tiles.address(rb);
 }
 
+}  // namespace
+
 bool is_great_wall(world& w, tiling::tile_id t)
 {
     land own = land_of(w, t);
@@ -57,6 +59,8 @@ bool is_great_wall(world& w, tiling::tile_id t)
 }
 
 // The cluster a seed tile builds, if it seeds one: which tiles, and the wall kind.
+namespace {
+
 struct cluster {
     wall kind = wall::none;
     std::vector<tiling::tile_id> tiles;
@@ -113,23 +117,39 @@ wall cluster_wall(world& w, tiling::tile_id t)
 
 bool near_start(world& w, tiling::tile_id t) { return w.tiles.distance(t) <= 1; }
 
-// Whether the body of a rock made within `sweep_steps` of t ever passes through t's tube. A
-// rock's geodesic comes back to the same fibres after pi (M^pi = -Id), so [0, pi] covers it; a
-// rock (rapidity <= 1.5, slice distance <= 1.5, H^2 <= 3) stays within 4 steps of home.
+// The tiles a rock can reach: a rock (rapidity <= 1.5, slice distance <= 1.5, H^2 <= 3) stays
+// within 4 steps of home.
+constexpr int sweep_steps = 4;
+
+// Whether the body of a rock (made within `sweep_steps` of t, and not dropped at a Great Wall)
+// ever passes through t's tube. A rock's geodesic comes back to the same fibres after pi
+// (M^pi = -Id), so [0, pi] covers it.
 bool swept_by_rock(world& w, tiling::tile_id t)
 {
-    constexpr int sweep_steps = 4;
     for (const tiling::placed_tile& p : tiling::tiles_around(w.tiles, t, sweep_steps)) {
         if (land_of(w, p.tile) != land::asteroid_field) continue;
         for (const object& rock : rocks_of(w, p.tile)) {
             math::mat4 b = math::wrapped(p.frame * rock.where.at);
-            if (first_pass(b, w.r.rock_radius(), 0, std::numbers::pi)) return true;
+            if (first_pass(b, w.r.rock_radius(), 0, std::numbers::pi) && !meets_great_wall(w, rock))
+                return true;
         }
     }
     return false;
 }
 
 }  // namespace
+
+// The reference traces the rock's centre (its worldline, cell by cell) and drops it when a cell
+// on the way is a Great Wall: the same walk here, over a whole period, at any rapidity.
+bool meets_great_wall(world& w, const object& rock)
+{
+    bool met = false;
+    walk_path(w.tiles, rock.where.tile, rock.where.at, 0, std::numbers::pi, [&](const path_tile& p) {
+        met = is_great_wall(w, p.tile) && !near_start(w, p.tile);
+        return met;
+    });
+    return met;
+}
 
 land land_of(world& w, tiling::tile_id t)
 {
@@ -156,7 +176,10 @@ wall wall_of(world& w, tiling::tile_id t)
         wall k = cluster_wall(w, t);
         return k != wall::none && swept_by_rock(w, t) ? wall::none : k;
     }
-    case land::gate_zone: return tile_generator(w, t, roll::gate).chance(gate_chance) ? wall::gate : wall::none;
+    case land::gate_zone: {
+        bool gate = tile_generator(w, t, roll::gate).chance(gate_chance);
+        return gate && !swept_by_rock(w, t) ? wall::gate : wall::none;
+    }
     default: return wall::none;
     }
 }
