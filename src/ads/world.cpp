@@ -146,6 +146,7 @@ std::int32_t add_object(world& w, const object& o)
     h.add(static_cast<std::int32_t>(o.slot));
     h.add(o.expires_above);
     w.made_digest = h.value();
+    list_passage(w, index);  // rocks and turrets: the tiles their bodies touch, for far missiles
     return index;
 }
 

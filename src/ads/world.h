@@ -235,6 +235,16 @@ struct world {
     // A running hash of every event as it was recorded (tiles by their keys), for the state hash.
     std::uint64_t events_digest = 0;
 
+    // Under each tile's key, the rocks and turrets whose body ever touches the tile's tube, with
+    // the body's frame relative to that tile (world_far.cpp): what a missile beyond the near
+    // tiles can meet there. Filed when the body is made; a tile forgotten and made again keeps
+    // its key, so forgetting changes nothing here.
+    struct passing_body {
+        std::int32_t index;
+        math::shift_matrix frame;
+    };
+    std::unordered_map<std::uint64_t, std::vector<passing_body>> passing;
+
     std::vector<ship_record> history;  // the ship's worldline, for the turrets' eyes
     std::vector<particle> particles;   // cosmetic only
 };

@@ -10,6 +10,43 @@
 #include "math/crossing.h"
 
 namespace ads {
+
+std::optional<wall_contact> tile_wall_contact(const world& w, tiling::tile_id tile, const math::shift_matrix& frame,
+                                              const math::mat4& inverse, const math::shift_matrix& f,
+                                              const math::mat4& mover, double radius, double lo, double hi,
+                                              bool missile)
+{
+    const tile_state& st = tile_at(w, tile);
+    if (missile && !stops_missiles(st.kind)) return std::nullopt;
+    // Only columns 2 and 3 of tile^-1 F enter the passage (collide.h): 32 products, not 64.
+    math::mat4 b{};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 2; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) b[i][j] += inverse[i][k] * mover[k][j];
+    std::optional<math::shift_matrix> rel_once;
+    auto rel = [&]() -> const math::shift_matrix& {
+        if (!rel_once) rel_once = math::inverse(frame) * f;
+        return *rel_once;
+    };
+    for (int passes = 0; passes < 8 && lo <= hi; ++passes) {
+        auto pass = first_pass(b, radius, lo, hi);
+        if (!pass) return std::nullopt;
+        double t_enter = body_time(rel(), pass->enter);
+        if (st.kind == wall::gate) {
+            double closes = st.gate.next_closed(t_enter);
+            if (auto s = when_tile_time(rel(), closes, pass->enter, pass->leave))
+                return wall_contact{*s, body_time(rel(), *s)};
+        } else if (wall_present(st, t_enter)) {
+            return wall_contact{pass->enter, t_enter};
+        } else if (st.kind == wall::destructible) {
+            return std::nullopt;  // destroyed before: it is gone for every later event too
+        }
+        if (pass->leave >= hi) return std::nullopt;
+        lo = std::nextafter(pass->leave, hi);
+    }
+    return std::nullopt;
+}
+
 namespace {
 
 constexpr std::uint32_t hull_colour = 0x40C0C0;
@@ -54,46 +91,14 @@ struct reach_bound {
     }
 };
 
-// The first contact of the disk of radius `radius` about F M^s O (s in [lo, hi]) with the wall
-// of a near tile, while the wall stands there (a gate: while closed). Returns s and the tile time.
-struct wall_contact {
-    double s, tile_time;
-};
+// The first contact with the wall of a near tile (see tile_wall_contact), after the reach bound.
 std::optional<wall_contact> against_wall(const world& w, const world::near_wall& nw, const math::shift_matrix& f,
                                          const math::mat4& mover, double radius, double lo, double hi, bool missile,
                                          const reach_bound& reach)
 {
     if (hi - lo < 0.5 && reach.out_of_reach(nw.inverse, mover, hi)) return std::nullopt;
     const tiling::placed_tile& p = w.near[nw.near];
-    const tile_state& st = tile_at(w, p.tile);
-    if (missile && !stops_missiles(st.kind)) return std::nullopt;
-    // Only columns 2 and 3 of tile^-1 F enter the passage (collide.h): 32 products, not 64.
-    math::mat4 b{};
-    for (int i = 0; i < 4; ++i)
-        for (int j = 2; j < 4; ++j)
-            for (int k = 0; k < 4; ++k) b[i][j] += nw.inverse[i][k] * mover[k][j];
-    std::optional<math::shift_matrix> rel_once;
-    auto rel = [&]() -> const math::shift_matrix& {
-        if (!rel_once) rel_once = math::inverse(p.frame) * f;
-        return *rel_once;
-    };
-    for (int passes = 0; passes < 8 && lo <= hi; ++passes) {
-        auto pass = first_pass(b, radius, lo, hi);
-        if (!pass) return std::nullopt;
-        double t_enter = body_time(rel(), pass->enter);
-        if (st.kind == wall::gate) {
-            double closes = st.gate.next_closed(t_enter);
-            if (auto s = when_tile_time(rel(), closes, pass->enter, pass->leave))
-                return wall_contact{*s, body_time(rel(), *s)};
-        } else if (wall_present(st, t_enter)) {
-            return wall_contact{pass->enter, t_enter};
-        } else if (st.kind == wall::destructible) {
-            return std::nullopt;  // destroyed before: it is gone for every later event too
-        }
-        if (pass->leave >= hi) return std::nullopt;
-        lo = std::nextafter(pass->leave, hi);
-    }
-    return std::nullopt;
+    return tile_wall_contact(w, p.tile, p.frame, nw.inverse, f, mover, radius, lo, hi, missile);
 }
 
 std::string crash_reason(const world& w, const tiling::placed_tile& p)
@@ -194,14 +199,16 @@ void pickups(world& w, const math::shift_matrix& f0, const math::mat4& mover, do
 }
 
 // A destroyed rock's content goes on along the rock's geodesic from the event, as a resource.
-void release(world& w, const object& rock, double tau)
+// `at` is the rock's home and frame, or, for a rock whose home is forgotten, the tile where it was
+// hit and its frame there.
+void release(world& w, const object& rock, const tiling::anchored& at, double tau)
 {
     content c = current_content(rock, w.treasure);
     if (c == content::none) return;
     object r;
     r.what = kind::resource;
     r.holds = c;
-    r.where = {rock.where.tile, rock.where.at * math::time_shift(tau)};
+    r.where = {at.tile, at.at * math::time_shift(tau)};
     r.life_start = 0;
     r.slot = rock.slot;
     r.expires_above = rock.expires_above;
@@ -214,44 +221,64 @@ void release(world& w, const object& rock, double tau)
 
 std::uint32_t debris_colour(const object& o) { return o.what == kind::turret ? 0xC0C060 : 0x703800; }
 
-// The earliest thing the player's missile path F M^s O (s in [from, to]) runs into.
-// A turret's missile (with_bodies false) meets only walls.
-void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, double from, double to,
-                    bool with_bodies = true)
+// How a missile's flight ends in this stretch: at a body (with the body's anchored frame) or at
+// a tile's wall, at the missile's proper time s (the body's proper time or the tile time: other).
+struct flight_end {
+    enum { none, body, wall } what = none;
+    std::int32_t index = -1;  // the body
+    tiling::anchored at;      // the body's frame (its home's, or the tile's where it was met); the wall's tile
+    double s = 0, other = 0;
+};
+
+flight_end near_flight(const world& w, const math::shift_matrix& f, double from, double to, bool with_bodies)
 {
-    std::int32_t hit = -1, wall_hit = -1;
-    double best = to, hit_time = 0;
+    flight_end end;
+    end.s = to;
     math::mat4 mover = math::wrapped(f);
     for (const world::near_body& n : w.bodies_near) {
         if (!with_bodies) break;
         const object& o = w.objects[n.index];
         if (o.what == kind::resource) continue;
-        auto s = first_contact(contact_rows(n.inverse, mover), body_radius(w, o.what), from, best);
+        auto s = first_contact(contact_rows(n.inverse, mover), body_radius(w, o.what), from, end.s);
         if (!s) continue;
         double tau = body_time(math::inverse(n.frame) * f, *s);
         if (!alive_at(o, tau)) continue;
-        hit = n.index, wall_hit = -1, best = *s, hit_time = tau;
+        end = {flight_end::body, n.index, o.where, *s, tau};
     }
     reach_bound reach(from, 0);
-    for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
-        auto c = against_wall(w, w.walls_near[i], f, mover, 0, from, best, true, reach);
-        if (!c || c->s >= best) continue;
-        hit = -1, wall_hit = static_cast<std::int32_t>(i), best = c->s, hit_time = c->tile_time;
+    for (const world::near_wall& nw : w.walls_near) {
+        auto c = against_wall(w, nw, f, mover, 0, from, end.s, true, reach);
+        if (!c || c->s >= end.s) continue;
+        end = {flight_end::wall, -1, {w.near[nw.near].tile, {}}, c->s, c->tile_time};
     }
-    if (hit >= 0) {
-        object& o = w.objects[hit];
-        record_event(w, event{event::type::missile_hit, m, hit, best, hit_time});
-        w.objects[m].life_end = best;
-        o.life_end = hit_time;
-        if (o.what == kind::rock) release(w, o, hit_time);
-        emit_debris(w, o.where.tile, o.where.at * math::time_shift(hit_time), debris_colour(o), 2 * w.r.crash_count);
-    } else if (wall_hit >= 0) {
-        const tiling::placed_tile& p = w.near[w.walls_near[wall_hit].near];
-        tile_state& st = w.tile_info[p.tile];
-        record_event(w, event{event::type::wall_hit, m, p.tile, best, hit_time});
-        w.objects[m].life_end = best;
-        if (st.kind == wall::destructible) st.destroyed_at = std::fmin(st.destroyed_at, hit_time);
-        emit_debris(w, w.ship.tile, f * math::time_shift(best), 0x301800, w.r.crash_count);
+    return end;
+}
+
+// The earliest thing the missile path F M^s O (s in [from, to]) runs into: near bodies and walls,
+// then what lies on the tiles it crosses beyond them (world_far.cpp). A turret's missile (with_bodies
+// false) meets only walls.
+void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, double from, double to,
+                    bool with_bodies = true)
+{
+    flight_end end = near_flight(w, f, from, to, with_bodies);
+    if (auto far = far_flight(w, f, from, end.s, with_bodies); far && far->s < end.s) {
+        bool homed = far->index >= 0 && w.objects[far->index].where.tile >= 0;
+        tiling::anchored at = homed ? w.objects[far->index].where : tiling::anchored{far->tile, far->body};
+        end = {far->index >= 0 ? flight_end::body : flight_end::wall, far->index, at, far->s, far->other_time};
+    }
+    if (end.what == flight_end::body) {
+        object& o = w.objects[end.index];
+        record_event(w, event{event::type::missile_hit, m, end.index, end.s, end.other});
+        w.objects[m].life_end = end.s;
+        o.life_end = end.other;
+        if (o.what == kind::rock) release(w, o, end.at, end.other);
+        emit_debris(w, end.at.tile, end.at.at * math::time_shift(end.other), debris_colour(o), 2 * w.r.crash_count);
+    } else if (end.what == flight_end::wall) {
+        tile_state& st = w.tile_info[end.at.tile];
+        record_event(w, event{event::type::wall_hit, m, end.at.tile, end.s, end.other});
+        w.objects[m].life_end = end.s;
+        if (st.kind == wall::destructible) st.destroyed_at = std::fmin(st.destroyed_at, end.other);
+        emit_debris(w, w.ship.tile, f * math::time_shift(end.s), 0x301800, w.r.crash_count);
     }
 }
 

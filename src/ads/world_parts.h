@@ -1,6 +1,8 @@
 // The pieces of one AdS tick, shared by the files that implement them (not for the views).
 #pragma once
 
+#include <optional>
+
 #include "ads/world.h"
 
 namespace ads {
@@ -16,6 +18,31 @@ void advance_missiles(world& w, const math::shift_matrix& f1);
 // (before the ship's contacts, so that a missile stopped by a wall never reaches the ship); a
 // destructible wall is destroyed from the hit on, as by the player's missiles.
 void turret_missiles_at_walls(world& w, const math::shift_matrix& f1);
+
+// The first contact of the disk of radius `radius` about F M^s O (s in [lo, hi]) with the wall
+// of a tile (frame and its wrapped inverse in F's coordinates), while the wall stands there (a
+// gate: while closed; `missile`: only walls that stop missiles). Returns s and the tile time.
+struct wall_contact {
+    double s, tile_time;
+};
+std::optional<wall_contact> tile_wall_contact(const world& w, tiling::tile_id tile, const math::shift_matrix& frame,
+                                              const math::mat4& inverse, const math::shift_matrix& f,
+                                              const math::mat4& mover, double radius, double lo, double hi,
+                                              bool missile);
+
+// Missiles beyond the near tiles (world_far.cpp). list_passage files a new rock or turret under
+// every tile its body ever touches (world::passing). far_flight follows a missile's path
+// F M^s O (F relative to the ship's tile), s in [from, to], tile by tile, and returns the first
+// wall of a filled tile that is not near, or body not homed near, that it meets.
+void list_passage(world& w, std::int32_t index);
+struct far_hit {
+    std::int32_t index;           // the body, or -1 for the tile's wall
+    tiling::tile_id tile;         // the tile the missile was in
+    math::shift_matrix tile_frame;  // that tile's frame, relative to the ship's tile
+    math::shift_matrix body;      // the body's frame relative to that tile
+    double s, other_time;         // the missile's proper time; the body's or the tile's
+};
+std::optional<far_hit> far_flight(world& w, const math::shift_matrix& f, double from, double to, bool with_bodies);
 
 // Turrets (turret.cpp): each near turret fires at its own integer proper times that fall
 // between the ship's present slices f0 and f1.
