@@ -2,6 +2,7 @@
 // AdS views use to reach tiles without growing the graph.
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "tiling/explore.h"
@@ -80,6 +81,36 @@ TEST(AdsTilingKnown, UnknownUntilMadeAndAfterForgetting)
     EXPECT_LT(view.known_neighbour(-1, 0).tile, 0);
     EXPECT_LT(view.known_neighbour(origin_tile, sides).tile, 0);
     EXPECT_LT(view.known_neighbour(static_cast<tile_id>(tiles.size()) + 1000, 0).tile, 0);
+}
+
+// A forgotten tile's id is given to the next tile made, which is another tile: a ref taken
+// before the retain no longer names it, while refs of kept tiles still do, and the same tile
+// made again (same address, same key) is named by a fresh ref. Without the key check the old id
+// would silently name the new tile.
+TEST(AdsTilingKnown, ARefTellsWhenAForgottenIdNamesAnotherTile)
+{
+    tessellation tiles;
+    walker far;
+    for (int k : {0, 3, 3, 3, 3}) far = step(tiles, far, k);
+    tile_id kept = tiles.neighbour(origin_tile, 5);
+    tessellation::tile_ref far_ref = tiles.ref(far.tile), kept_ref = tiles.ref(kept);
+    std::string far_address = tiles.address(far.tile);
+    EXPECT_TRUE(tiles.names(far_ref));
+    tiles.retain({kept});
+    EXPECT_FALSE(tiles.names(far_ref)) << "forgotten";
+    EXPECT_TRUE(tiles.names(kept_ref));
+    ring_sizes(tiles, 3);  // new tiles take the forgotten ids, lowest first
+    ASSERT_TRUE(tiles.alive(far_ref.id)) << "the id was reused";
+    EXPECT_NE(tiles.address(far_ref.id), far_address) << "by another tile";
+    EXPECT_FALSE(tiles.names(far_ref));
+    EXPECT_TRUE(tiles.names(kept_ref));
+    // The same tile made again: its address and key, under an id that a fresh ref names.
+    walker back;
+    for (int k : {0, 3, 3, 3, 3}) back = step(tiles, back, k);
+    EXPECT_EQ(tiles.address(back.tile), far_address);
+    EXPECT_EQ(tiles.key(back.tile), far_ref.key);
+    EXPECT_TRUE(tiles.names(tiles.ref(back.tile)));
+    EXPECT_EQ(tiles.names(far_ref), back.tile == far_ref.id);
 }
 
 }  // namespace

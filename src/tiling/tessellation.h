@@ -90,6 +90,17 @@ public:
     // the parent's key and the parent's edge towards the tile (the origin's key is fixed). Equal
     // tiles have equal keys in any exploration order and after being forgotten and made again.
     std::uint64_t key(tile_id t) const { return at(t).key; }
+    // A name for a tile that outlives forgetting: its id and key. Ids of forgotten tiles are
+    // reused, so an id kept across a retain (a replay camera's tile, say) may name another tile
+    // later; names(r) tells whether r.id still names the tile r was taken from (alive, same key;
+    // keys of different tiles collide with probability 2^-64). The same tile made again under
+    // another id is not found by its old ref: look it up again from something kept.
+    struct tile_ref {
+        tile_id id = -1;
+        std::uint64_t key = 0;
+    };
+    tile_ref ref(tile_id t) const { return {t, key(t)}; }
+    bool names(const tile_ref& r) const { return alive(r.id) && key(r.id) == r.key; }
     // The tiles alive now (all tiles ever made, unless some were forgotten).
     std::size_t size() const { return live_; }
     // Whether t names a tile alive now.
