@@ -45,8 +45,9 @@ void list_passage(world& w, std::int32_t index)
         return false;
     });
     // A body touching a tile has its centre in that tile or in a neighbour: tiles that share no
-    // edge are at least an edge length (H^2 0.566, slice 0.283) apart, more than a rock's or a
-    // turret's radius (0.11, 0.15 at creature scale 1). So one ring round the centre's tiles
+    // edge are at least H^2 0.49 apart (slice 0.25: two edges of a heptagon with one between
+    // them, sinh d = sinh(edge) sin 120 degrees), more than a rock's or a turret's radius (0.11,
+    // 0.15 at creature scale 1). So one ring round the centre's tiles
     // holds them all. (Flooding on from touched tiles instead runs away for fast bodies, whose
     // pushed-out tile test is generous far along the path.)
     double radius = passing_radius(w, o.what);
