@@ -323,13 +323,21 @@ bool rock_enters(ads::world& w, const ads::object& rock, const math::shift_matri
     return ads::first_pass(math::wrapped(rel), radius, 0, pi).has_value();
 }
 
-// Rocks stop at Great Walls and gates as in the reference: a rock whose centre would ever enter
-// a Great Wall is never made (so none comes out on the other side), and a gate that a rock's
-// body passes through is left open land. Checked on every (wall or gate tile, rock) pair; the
-// rolled rocks that would have crossed a Great Wall are counted, so the test sees them dropped.
+bool same_placement(const math::shift_matrix& a, const math::shift_matrix& b)
+{
+    return a.T.m == b.T.m && a.h.half_turns == b.h.half_turns && a.h.rest == b.h.rest;
+}
+
+// Rocks stop at Great Walls and gates: a rock whose centre would ever enter a Great Wall is
+// never made (so none comes out on the other side), and a gate that a rock's body passes
+// through is left open land. Checked on every (wall or gate tile, rock) pair. A rolled rock
+// that would have crossed a Great Wall is placed again, so the Asteroid Field keeps nearly all
+// of its rolled rocks (dropping them, as the reference does, would keep about a quarter here),
+// and a rolled rock clear of the Great Walls is made where it was rolled.
 TEST(AdsTerrain, NoRockEverCrossesAGreatWallOrAGate)
 {
-    int pairs = 0, walls = 0, gates = 0, dropped = 0;
+    int pairs = 0, walls = 0, gates = 0;
+    std::int64_t rolled_rocks = 0, made = 0, placed_again = 0;
     for (std::uint64_t seed : {9u, 10u, 11u, 12u}) {
         ads::world w;
         ads_test::start(w, {}, seed, false);
@@ -348,12 +356,18 @@ TEST(AdsTerrain, NoRockEverCrossesAGreatWallOrAGate)
                 ++pairs;
             }
         }
-        // The rolled rocks of Asteroid Field tiles within 5 steps that would enter a Great Wall
-        // tile within 4 steps of their home: none of them was made, every other one was.
+        // The rolled rocks of Asteroid Field tiles within 5 steps (not Great Walls themselves):
+        // those whose centre would enter a Great Wall tile within 4 steps of home were placed
+        // again; every other one is made as rolled.
         for (const tiling::placed_tile& h : tiles) {
             if (h.steps > 5 || ads::tile_at(w, h.tile).where != ads::land::asteroid_field) continue;
-            std::int64_t kept = 0;
+            if (ads::tile_at(w, h.tile).kind == ads::wall::great_wall) continue;
+            std::vector<math::shift_matrix> made_at;
+            for (std::int32_t i : w.at_tile[h.tile])
+                if (w.objects[i].what == ads::kind::rock) made_at.push_back(w.objects[i].where.at);
+            made += static_cast<std::int64_t>(made_at.size());
             for (const ads::object& rolled : ads::rocks_of(w, h.tile)) {
+                ++rolled_rocks;
                 bool crosses = false;
                 for (const tiling::placed_tile& p : tiling::tiles_around(w.tiles, h.tile, 4)) {
                     ads::generate_tile(w, p.tile);
@@ -362,17 +376,22 @@ TEST(AdsTerrain, NoRockEverCrossesAGreatWallOrAGate)
                         ads::first_pass(math::wrapped(rel), 0, 0, pi))
                         crosses = true;
                 }
-                crosses ? ++dropped : ++kept;
+                if (crosses) {
+                    ++placed_again;
+                    continue;
+                }
+                bool as_rolled = false;
+                for (const math::shift_matrix& at : made_at) as_rolled = as_rolled || same_placement(at, rolled.where.at);
+                EXPECT_TRUE(as_rolled) << seed << " tile " << w.tiles.address(h.tile);
             }
-            std::int64_t made = 0;
-            for (std::int32_t i : w.at_tile[h.tile]) made += w.objects[i].what == ads::kind::rock;
-            EXPECT_EQ(made, kept) << seed << " tile " << w.tiles.address(h.tile);
         }
     }
     EXPECT_GT(walls, 100);
     EXPECT_GT(gates, 50);
     EXPECT_GT(pairs, 10000);
-    EXPECT_GT(dropped, 5);  // rolled rocks that would have crossed a Great Wall
+    EXPECT_GT(placed_again, 5);  // rolled rocks that would have crossed a Great Wall
+    // Dropping them keeps about a quarter; placing them again, more than three quarters.
+    EXPECT_GT(made * 4, rolled_rocks * 3) << made << " of " << rolled_rocks << " rolled rocks made";
 }
 
 }  // namespace

@@ -58,7 +58,8 @@ TEST(WatchIdentity, AnAdsIdNamesTheSameObjectAsOthersComeAndGo)
 {
     ads::game g;
     g.reset(ads_test::game_settings({{"ads.rock_density", "3"}, {"ads.invincibility", "0"}}), 9);
-    std::map<std::size_t, std::tuple<ads::kind, std::int32_t, double>> made;  // id: kind, home tile, birth
+    // id: kind, home tile (by key: a forgotten tile met again may get another id), birth
+    std::map<std::size_t, std::tuple<ads::kind, std::uint64_t, double>> made;
     churn c;
     std::size_t checked_pictures = 0;
     for (int t = 0; t < 1200; ++t) {
@@ -73,7 +74,7 @@ TEST(WatchIdentity, AnAdsIdNamesTheSameObjectAsOthersComeAndGo)
         for (std::int32_t k : g.watch_list()) {
             const ads::object& o = g.state().objects[static_cast<std::size_t>(k)];
             listed.push_back(o.id);
-            auto fingerprint = std::make_tuple(o.what, o.where.tile, o.life_start);
+            auto fingerprint = std::make_tuple(o.what, g.state().tiles.key(o.where.tile), o.life_start);
             auto [at, fresh] = made.emplace(o.id, fingerprint);
             EXPECT_EQ(at->second, fingerprint) << "id " << o.id << " names another object at tick " << t;
         }

@@ -83,13 +83,37 @@ std::vector<object> rocks_of(const world& w, tiling::tile_id t)
     return rocks;
 }
 
+// The reference drops a rock whose centre would ever enter a barrier cell; its lands are
+// regions many cells across. Ours are smaller (about one tile in nine is a Great Wall), and
+// dropping would leave about a quarter of the rolled rocks (2319 of 3020 within 8 steps over
+// five seeds), far below the reference's Poisson(0.25) per Asteroid Field tile. So a rock
+// rolled onto such a path is placed again (position, phase, orientation, rapidity; its content
+// and expiry stay) from the tile's own stream, up to this many times, and dropped only after.
+constexpr int rock_placements_again = 8;
+
+std::vector<object> made_rocks(world& w, tiling::tile_id t)
+{
+    std::vector<object> rocks = rocks_of(w, t);
+    if (!w.r.terrain) return rocks;  // physics tests: no Great Walls to stop a rock
+    if (is_great_wall(w, t) && w.tiles.distance(t) > 1) return {};  // the start tiles are open land
+    std::vector<object> made;
+    shell::rng again = tile_generator(w, t, roll::rock_again);
+    for (object rock : rocks) {
+        bool clear = !meets_great_wall(w, rock);
+        for (int i = 0; !clear && i < rock_placements_again; ++i) {
+            rock.where.at = placement(again, circumradius(), w.r.rock_rapidity);
+            clear = !meets_great_wall(w, rock);
+        }
+        if (clear) made.push_back(rock);
+    }
+    return made;
+}
+
 namespace {
 
-// Without terrain (physics tests) there are no Great Walls to stop a rock.
 void add_rocks(world& w, tiling::tile_id t)
 {
-    for (const object& rock : rocks_of(w, t))
-        if (!w.r.terrain || !meets_great_wall(w, rock)) add_object(w, rock);
+    for (const object& rock : made_rocks(w, t)) add_object(w, rock);
 }
 
 void add_gate_resource(world& w, tiling::tile_id t)

@@ -33,8 +33,8 @@ land land_of(world& w, tiling::tile_id t);
 wall wall_of(world& w, tiling::tile_id t);
 
 // Generates a tile's contents the first time it is asked (land, wall, gate, objects):
-//  - Asteroid Field: Poisson(rock_density) rocks, less those that would meet a Great Wall
-//    (meets_great_wall), each placed uniformly by area inside the heptagon, with a uniform
+//  - Asteroid Field: Poisson(rock_density) rocks, placed again while they would meet a Great
+//    Wall (made_rocks), each placed uniformly by area inside the heptagon, with a uniform
 //    phase, orientation and rapidity below ads.rock_rapidity, holding none, hull, ammo, fuel,
 //    oxygen or platinum (1/6 each);
 //  - Gate Zone: one resource on 20% of the gates (rapidity below rock_rapidity / 100);
@@ -46,13 +46,17 @@ wall wall_of(world& w, tiling::tile_id t);
 void generate_tile(world& w, tiling::tile_id t);
 
 // The rocks an Asteroid Field tile rolls (whatever its land: the caller checks), from its
-// address, before the Great Wall test: generate_tile keeps those for which meets_great_wall is
-// false.
+// address, before the Great Wall test (made_rocks).
 std::vector<object> rocks_of(const world& w, tiling::tile_id t);
 
+// The rocks a tile holds: those it rolls (rocks_of), each placed again from the tile's own
+// stream while its centre would meet a Great Wall (up to 8 times; dropped if it still would),
+// none on a Great Wall tile (a land of its own in the reference, without rocks).
+std::vector<object> made_rocks(world& w, tiling::tile_id t);
+
 // Whether a rock's centre (over a whole period of its geodesic) ever enters a Great Wall tile
-// within 4 steps of its home. Such a rock is never made, as in the reference (which drops rocks
-// whose worldline touches a barrier cell): a rock lives for all time and comes back every pi,
+// within 4 steps of its home. Such a rock is never made (made_rocks places it again; the
+// reference drops rocks whose worldline touches a barrier cell): a rock lives for all time and comes back every pi,
 // so one that met a Great Wall once would have met it at every pass, from the infinite past on.
 // Its body may still graze a Great Wall's edge by up to its radius (rocks do not collide with
 // walls: nothing in the simulation changes, only the picture).

@@ -9,7 +9,7 @@
 namespace ads {
 
 // What a generator rolls; each purpose has its own stream so adding one never shifts another.
-enum class roll : std::uint64_t { land = 1, objects = 2, cluster = 3, gate = 4, gate_resource = 5, turrets = 6 };
+enum class roll : std::uint64_t { land = 1, objects = 2, cluster = 3, gate = 4, gate_resource = 5, turrets = 6, rock_again = 7 };
 
 inline shell::rng address_generator(const world& w, std::string_view address, roll purpose)
 {

@@ -128,10 +128,9 @@ bool swept_by_rock(world& w, tiling::tile_id t)
 {
     for (const tiling::placed_tile& p : tiling::tiles_around(w.tiles, t, sweep_steps)) {
         if (land_of(w, p.tile) != land::asteroid_field) continue;
-        for (const object& rock : rocks_of(w, p.tile)) {
+        for (const object& rock : made_rocks(w, p.tile)) {
             math::mat4 b = math::wrapped(p.frame * rock.where.at);
-            if (first_pass(b, w.r.rock_radius(), 0, std::numbers::pi) && !meets_great_wall(w, rock))
-                return true;
+            if (first_pass(b, w.r.rock_radius(), 0, std::numbers::pi)) return true;
         }
     }
     return false;
