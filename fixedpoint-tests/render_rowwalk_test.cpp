@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "area_reference.h"
 #include "render/canvas.h"
 #include "render/convex.h"
 #include "render/painter.h"
@@ -22,37 +23,8 @@ using render::point;
 constexpr int width = 97, height = 61;
 constexpr double tolerance = 1.0 / 255;
 
-struct dpoint {
-    double x, y;
-};
-
-// Area of a polygon inside pixel (px, py): Sutherland-Hodgman against the
-// pixel's four sides, in double.
-double pixel_area(const std::vector<dpoint>& poly, int px, int py)
-{
-    std::vector<dpoint> cur = poly, next;
-    auto clip = [&](auto inside, auto cross) {
-        next.clear();
-        for (std::size_t i = 0; i < cur.size(); ++i) {
-            const dpoint a = cur[i], b = cur[(i + 1) % cur.size()];
-            if (inside(a))
-                next.push_back(a);
-            if (inside(a) != inside(b))
-                next.push_back(cross(a, b));
-        }
-        cur.swap(next);
-    };
-    auto at_x = [](double x) { return [x](dpoint a, dpoint b) { return dpoint{x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)}; }; };
-    auto at_y = [](double y) { return [y](dpoint a, dpoint b) { return dpoint{a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y}; }; };
-    clip([&](dpoint p) { return p.x >= px; }, at_x(px));
-    clip([&](dpoint p) { return p.x <= px + 1; }, at_x(px + 1));
-    clip([&](dpoint p) { return p.y >= py; }, at_y(py));
-    clip([&](dpoint p) { return p.y <= py + 1; }, at_y(py + 1));
-    double a = 0;
-    for (std::size_t i = 0; i < cur.size(); ++i)
-        a += cur[i].x * cur[(i + 1) % cur.size()].y - cur[(i + 1) % cur.size()].x * cur[i].y;
-    return 0.5 * a;
-}
+using area_reference::dpoint;
+using area_reference::pixel_area;
 
 // Coverage of one contour per pixel (units of 1/coverage_one), by the row
 // walk or by the general accumulation.
