@@ -95,7 +95,7 @@ std::vector<object> made_rocks(world& w, tiling::tile_id t)
 {
     std::vector<object> rocks = rocks_of(w, t);
     if (!w.r.terrain || rocks.empty()) return rocks;  // physics tests: no Great Walls to stop a rock
-    if (is_great_wall(w, t) && w.tiles.distance(t) > 1) return {};  // the start tiles are open land
+    if (is_great_wall(w, t) && !near_start(w, t)) return {};
     std::vector<object> made;
     shell::rng again = tile_generator(w, t, roll::rock_again);
     for (object rock : rocks) {

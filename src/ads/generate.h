@@ -65,4 +65,7 @@ bool meets_great_wall(world& w, const object& rock);
 // Whether a tile is a Great Wall by the land rule alone (the start tiles are kept clear apart).
 bool is_great_wall(world& w, tiling::tile_id t);
 
+// Whether a tile is the start tile or one of its neighbours, which are always open land.
+bool near_start(const world& w, tiling::tile_id t);
+
 }  // namespace ads

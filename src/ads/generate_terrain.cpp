@@ -115,8 +115,6 @@ wall cluster_wall(world& w, tiling::tile_id t)
     return best;
 }
 
-bool near_start(world& w, tiling::tile_id t) { return w.tiles.distance(t) <= 1; }
-
 // The tiles a rock can reach: a rock (rapidity <= 1.5, slice distance <= 1.5, H^2 <= 3) stays
 // within 4 steps of home.
 constexpr int sweep_steps = 4;
@@ -149,6 +147,8 @@ bool meets_great_wall(world& w, const object& rock)
     });
     return met;
 }
+
+bool near_start(const world& w, tiling::tile_id t) { return w.tiles.distance(t) <= 1; }
 
 land land_of(world& w, tiling::tile_id t)
 {

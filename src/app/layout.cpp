@@ -84,10 +84,7 @@ std::vector<std::string> layout::wrap_with_tail(std::string_view s, std::string_
     if (out.size() > room) {
         out.resize(room);
         // "..." marks the cut, after the last word kept or over its end.
-        if (!out.empty()) {
-            std::string& last = out.back();
-            last = static_cast<int>(last.size()) + 3 <= columns ? last + "..." : fit(last + "...", columns);
-        }
+        if (!out.empty()) out.back() = fit(out.back() + "...", columns);
     }
     if (lines > 0) out.push_back(fit(tail, columns));
     return out;
