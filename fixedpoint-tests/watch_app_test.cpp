@@ -130,6 +130,7 @@ TEST(WatchGone, AnObjectGoneKeepsTheCameraAtItsLastEvent)
     const auto& w = dynamic_cast<const shell::watchable&>(line.current());
     render::canvas held(320, 240), ship(320, 240);
     render::painter ph(held.view()), ps(ship.view());
+    ph.clear(shell::frame_background), ps.clear(shell::frame_background);  // as the app clears behind each present
     w.draw_from(ph, {kind::free_camera, 0}, g.app->watching()->last_seen.get());
     dynamic_cast<const shell::drawable&>(line.current()).draw(ps);
     auto shown = g.picture();

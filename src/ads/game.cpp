@@ -23,6 +23,7 @@ void game::reset(const shell::settings& s, std::uint64_t seed)
     view_.model = projection::poincare;
     view_.mode = view_mode::present;
     read_view_settings(view_, s);
+    view_.space = shell::frame_background, view_.cleared = true;
     added_.reset(s);
     last_buttons_ = 0;
     double tick_rate = static_cast<double>(s.integer("game.tick_rate"));

@@ -55,6 +55,12 @@ void clear_black(const render::image_view& t)
     for (int y = 0; y < t.height; ++y) clear(t.row(y), row);
 }
 
+void clear_space(render::painter& p, std::uint32_t space)
+{
+    if (space == 0) clear_black(p.target());
+    else p.clear(space);
+}
+
 }  // namespace
 
 scratch_holder::scratch_holder() : p_(std::make_unique<frame_scratch>()) {}
@@ -222,7 +228,7 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
                const view_marks& marks)
 {
     const render::image_view& t = p.target();
-    clear_black(t);
+    if (!v.cleared) clear_space(p, v.space);
     frame_scratch& f = v.scratch.get();
     f.outline_points.clear();
     f.outline_ends.clear();

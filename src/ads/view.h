@@ -47,6 +47,11 @@ struct view_options {
     std::int64_t draw_per_frame = 200, draw_per_frame_equal = 200;
     // ads.tank_*: how much one pickup gives (hull, ammo, fuel, oxygen), for the HUD's ticks.
     double tank[4] = {1, 20, 4 * 2 * 3.141592653589793, 5 * 2 * 3.141592653589793};
+    // The colour of space, and whether the canvas already holds it: the game draws on the
+    // shell's frame background, which the application clears behind each present, so the view
+    // need not clear the frame a second time.
+    std::uint32_t space = 0x000000;
+    bool cleared = false;
     scratch_holder scratch;
 };
 

@@ -1,7 +1,8 @@
 // make bench, AdS part: whole frames of the default AdS game after 2 minutes of scripted play.
 //
 // A frame is what the shell does per displayed frame at 60 Hz: two simulation ticks (120 per
-// second), the ship's view drawn into the canvas, and the copy out as XRGB8888. Printed at
+// second), the ship's view drawn into the canvas, and the copy out as XRGB8888 that clears the
+// canvas to the frame background for the next frame (the present's one pass). Printed at
 // 1280x720 and 800x480: the median and the 99th percentile of the process CPU time per frame,
 // their ratio to a memcpy of one 32-bit frame measured in the same run, and the instructions
 // per frame counted by callgrind (this program run again under valgrind, instrumenting only
@@ -62,7 +63,10 @@ struct bench_game {
     {
         for (int k = 0; k < ticks_per_frame; ++k, ++tick) g.step(scripted(tick));
         ads::view_stats st = ads::draw_view(p, g.state(), g.view(), ads::ship_observer(g.state(), g.view()), {});
-        render::convert(c.view(), render::pixel_format::xrgb8888, out.data(), static_cast<std::size_t>(c.width()) * 4, false);
+        // As the app's present: the copy out clears the canvas to the frame background the
+        // next frame is drawn on (the view does not clear it again).
+        render::convert_and_clear(c.view(), render::pixel_format::xrgb8888, out.data(),
+                                  static_cast<std::size_t>(c.width()) * 4, false, shell::frame_background);
         return st;
     }
 };
@@ -141,7 +145,7 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "relhell-ads-bench: unknown option %s\n", argv[1]);
         return 2;
     }
-    std::printf("AdS frame benchmark: 2 ticks + the ship's view + XRGB8888 copy per frame, after 2 minutes of\n"
+    std::printf("AdS frame benchmark: 2 ticks + the ship's view + XRGB8888 copy-and-clear per frame, after 2 minutes of\n"
                 "scripted play (process CPU time, 300 frames; targets at 1280x720: median <= 12x memcpy,\n"
                 "<= 30 M instructions per frame)\n");
     bench_size(argv[0], 1280, 720, 300);
