@@ -8,6 +8,7 @@
 
 #include "ads/collide.h"
 #include "ads/generate.h"
+#include "ads/generate_rolls.h"
 #include "ads_support.h"
 #include "math/crossing.h"
 
@@ -257,6 +258,42 @@ TEST(AdsTerrain, LandsAndWallsFollowTheReference)
     EXPECT_GT(field_walls, 0);
     EXPECT_GT(great, 0);
     EXPECT_EQ(other_walls, 0);
+}
+
+// The land of a tile by its definition: the chain of draws over the region roots of its
+// address (the prefixes of 4, 7, 10... parts "o.a.b.c": the ancestors every 3 rings), each
+// picking one of the three lands other than the one before, from Space Roads.
+ads::land land_by_address(const ads::world& w, const std::string& address)
+{
+    int current = static_cast<int>(ads::land::space_roads), parts = 0;
+    for (std::size_t i = 0; i <= address.size(); ++i) {
+        if (i < address.size() && address[i] != '.') continue;
+        if (parts > 0 && parts % 3 == 0) {
+            shell::rng g = ads::address_generator(w, address.substr(0, i), ads::roll::land);
+            int pick = static_cast<int>(g.below(3));
+            current = pick >= current ? pick + 1 : pick;
+        }
+        ++parts;
+    }
+    return static_cast<ads::land>(current);
+}
+
+// land_of follows the roots up the tree and keeps each root's land: the same lands as the
+// definition, asked in any order (outermost first here, so roots are met before their tiles).
+TEST(AdsTerrain, LandsAreTheChainOverTheAddressRoots)
+{
+    int others = 0;
+    for (std::uint64_t seed : {3u, 9u, 12u}) {
+        ads::world w;
+        ads_test::start(w, {}, seed, false);
+        auto tiles = tiling::tiles_around(w.tiles, tiling::origin_tile, 8);
+        for (auto it = tiles.rbegin(); it != tiles.rend(); ++it) {
+            ads::land got = ads::land_of(w, it->tile);
+            ASSERT_EQ(got, land_by_address(w, w.tiles.address(it->tile))) << w.tiles.address(it->tile);
+            others += got != ads::land::space_roads;
+        }
+    }
+    EXPECT_GT(others, 1000);  // the chain is really walked: most tiles lie beyond the start region
 }
 
 // Rocks carve their tunnels: no rock's body ever enters a solid or destructible wall tile.

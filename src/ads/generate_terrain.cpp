@@ -14,19 +14,6 @@ constexpr int region_rings = 3;
 constexpr double cluster_seed_chance = 0.06;
 constexpr double gate_chance = 0.5;
 
-// The addresses "o.a.b..." of the region roots on the way to a tile, outermost last.
-std::vector<std::string> region_roots(const std::string& address)
-{
-    std::vector<std::string> roots;
-    int parts = 0;
-    for (std::size_t i = 0; i <= address.size(); ++i) {
-        if (i < address.size() && address[i] != '.') continue;
-        if (parts > 0 && parts % region_rings == 0) roots.push_back(address.substr(0, i));
-        ++parts;
-    }
-    return roots;
-}
-
 // The root of the tile's region: its ancestor at the last multiple of three rings.
 tiling::tile_id region_root(world& w, tiling::tile_id t)
 {
@@ -150,16 +137,27 @@ bool meets_great_wall(world& w, const object& rock)
 
 bool near_start(const world& w, tiling::tile_id t) { return w.tiles.distance(t) <= 1; }
 
+// A region's land is drawn from its root's address and the land of the region above it (the
+// root three rings up the tree): a chain from the start region, worked out once per root. Other
+// tiles take their root's land (up to two steps up the tree), so no tile but a root builds its
+// address.
 land land_of(world& w, tiling::tile_id t)
 {
     if (static_cast<std::size_t>(t) < w.land_memo.size() && w.land_memo[t] >= 0)
         return static_cast<land>(w.land_memo[t]);
     land current = land::space_roads;
-    for (const std::string& root : region_roots(w.tiles.address(t))) {
-        shell::rng g = address_generator(w, root, roll::land);
-        int pick = static_cast<int>(g.below(3));
-        int other = pick >= static_cast<int>(current) ? pick + 1 : pick;
-        current = static_cast<land>(other);
+    if (w.tiles.distance(t) >= region_rings) {
+        tiling::tile_id root = region_root(w, t);
+        if (root != t) {
+            current = land_of(w, root);
+        } else {
+            tiling::tile_id above = t;
+            for (int k = 0; k < region_rings; ++k) above = w.tiles.neighbour(above, 0);
+            land outer = land_of(w, above);
+            shell::rng g = address_generator(w, w.tiles.address(t), roll::land);
+            int pick = static_cast<int>(g.below(3));
+            current = static_cast<land>(pick >= static_cast<int>(outer) ? pick + 1 : pick);
+        }
     }
     if (w.land_memo.size() <= static_cast<std::size_t>(t)) w.land_memo.resize(static_cast<std::size_t>(t) + 1, -1);
     w.land_memo[t] = static_cast<std::int8_t>(current);
