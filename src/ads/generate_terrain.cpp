@@ -111,10 +111,11 @@ constexpr int sweep_steps = 4;
 // (M^pi = -Id), so [0, pi] covers it.
 bool swept_by_rock(world& w, tiling::tile_id t)
 {
-    for (const tiling::placed_tile& p : tiling::tiles_around(w.tiles, t, sweep_steps)) {
-        if (land_of(w, p.tile) != land::asteroid_field) continue;
-        for (const object& rock : made_rocks(w, p.tile)) {
-            math::mat4 b = math::wrapped(p.frame * rock.where.at);
+    tiling::tiles_nearby near(w.tiles, t, sweep_steps);  // frames only for the tiles with rocks
+    for (std::size_t i = 0; i < near.size(); ++i) {
+        if (land_of(w, near.tile(i)) != land::asteroid_field) continue;
+        for (const object& rock : made_rocks(w, near.tile(i))) {
+            math::mat4 b = math::wrapped(near.frame(i) * rock.where.at);
             if (first_pass(b, w.r.rock_radius(), 0, std::numbers::pi)) return true;
         }
     }

@@ -106,19 +106,37 @@ math::shift_matrix frame_from_origin(tessellation& tiles, tile_id t)
     return f;
 }
 
-std::vector<placed_tile> tiles_around(tessellation& tiles, tile_id centre, int radius)
+tiles_nearby::tiles_nearby(tessellation& tiles, tile_id centre, int radius) : tiles_(tiles)
 {
-    std::vector<placed_tile> out{{centre, 0, math::time_shift(0)}};
+    nodes_.push_back({centre, 0, -1, 0, true, math::time_shift(0)});
     std::unordered_set<tile_id> seen{centre};
-    for (std::size_t next = 0; next < out.size(); ++next) {
-        if (out[next].steps == radius) continue;
+    for (std::size_t next = 0; next < nodes_.size(); ++next) {
+        if (nodes_[next].steps == radius) continue;
         for (int e = 0; e < sides; ++e) {
-            tile_id u = tiles.neighbour(out[next].tile, e);
+            tile_id u = tiles.neighbour(nodes_[next].tile, e);
             if (!seen.insert(u).second) continue;
-            placed_tile p = out[next];
-            out.push_back({u, p.steps + 1, p.frame * crossing(tiles, p.tile, e)});
+            nodes_.push_back({u, nodes_[next].steps + 1, static_cast<std::int32_t>(next), e, false, {}});
         }
     }
+}
+
+const math::shift_matrix& tiles_nearby::frame(std::size_t i)
+{
+    node& n = nodes_[i];
+    if (!n.framed) {
+        const math::shift_matrix& above = frame(static_cast<std::size_t>(n.parent));
+        n.frame = above * crossing(tiles_, nodes_[static_cast<std::size_t>(n.parent)].tile, n.edge);
+        n.framed = true;
+    }
+    return n.frame;
+}
+
+std::vector<placed_tile> tiles_around(tessellation& tiles, tile_id centre, int radius)
+{
+    tiles_nearby near(tiles, centre, radius);
+    std::vector<placed_tile> out;
+    out.reserve(near.size());
+    for (std::size_t i = 0; i < near.size(); ++i) out.push_back({near.tile(i), near.steps(i), near.frame(i)});
     return out;
 }
 

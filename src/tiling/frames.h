@@ -66,4 +66,30 @@ struct placed_tile {
 };
 std::vector<placed_tile> tiles_around(tessellation& tiles, tile_id centre, int radius);
 
+// The same tiles in the same order, each frame composed only when asked (and then the same
+// matrix as tiles_around's): a frame costs a shift-matrix product per step of the tree, and a
+// caller that looks at a few of the tiles (the generator, for the tiles holding rocks) saves
+// the rest.
+class tiles_nearby {
+public:
+    tiles_nearby(tessellation& tiles, tile_id centre, int radius);
+    std::size_t size() const { return nodes_.size(); }
+    tile_id tile(std::size_t i) const { return nodes_[i].tile; }
+    int steps(std::size_t i) const { return nodes_[i].steps; }
+    // The frame of tile(i) relative to centre's.
+    const math::shift_matrix& frame(std::size_t i);
+
+private:
+    struct node {
+        tile_id tile;
+        int steps;
+        std::int32_t parent;  // index of the node it was reached from (-1: the centre)
+        int edge;             // the parent's edge towards it
+        bool framed;
+        math::shift_matrix frame;
+    };
+    tessellation& tiles_;
+    std::vector<node> nodes_;
+};
+
 }  // namespace tiling
