@@ -2,7 +2,9 @@
 // and frames that do not depend on the path taken to a tile.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <vector>
 #include <random>
 
 #include "math_oracle.h"
@@ -147,4 +149,40 @@ TEST(TilingFrames, CrossingBackUndoesCrossingExactlyInTheShift)
             EXPECT_EQ(p.h.half_turns, 0);
             EXPECT_LT(std::fabs(p.h.rest), 1e-15);
         }
+}
+
+// tiles_nearby makes a frame only when asked, in any order: the same tiles, steps and frames
+// as the breadth-first crossings composed one by one (the definition, written out here).
+TEST(TilingFrames, LazyFramesAreTheBreadthFirstCrossings)
+{
+    tessellation tiles;
+    tile_id centre = tiles.neighbour(tiles.neighbour(origin_tile, 3), 5);
+    tiles_nearby lazy(tiles, centre, 4);
+    std::vector<std::pair<tile_id, math::shift_matrix>> eager{{centre, math::time_shift(0)}};
+    std::vector<int> steps{0};
+    std::map<tile_id, bool> seen{{centre, true}};
+    for (std::size_t next = 0; next < eager.size(); ++next) {
+        if (steps[next] == 4) continue;
+        for (int e = 0; e < 7; ++e) {
+            tile_id u = tiles.neighbour(eager[next].first, e);
+            if (!seen.emplace(u, true).second) continue;
+            eager.push_back({u, eager[next].second * crossing(tiles, eager[next].first, e)});
+            steps.push_back(steps[next] + 1);
+        }
+    }
+    ASSERT_EQ(lazy.size(), eager.size());
+    std::mt19937_64 rng(3);
+    std::vector<std::size_t> order(eager.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    for (std::size_t i : order) {
+        ASSERT_EQ(lazy.tile(i), eager[i].first);
+        ASSERT_EQ(lazy.steps(i), steps[i]);
+        const math::shift_matrix& f = lazy.frame(i);
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) ASSERT_EQ(f.T[r][c], eager[i].second.T[r][c]);
+        ASSERT_EQ(f.h.half_turns, eager[i].second.h.half_turns);
+        ASSERT_EQ(f.h.rest, eager[i].second.h.rest);
+    }
+    EXPECT_GT(eager.size(), 200u);
 }
