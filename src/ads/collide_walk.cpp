@@ -37,7 +37,8 @@ void walk_path(tiling::tessellation& tiles, tiling::tile_id start, const math::s
     // A path crosses a tile in at least ~0.25 H^2 units; the bound only stops a path that is
     // no geodesic any more (NaN).
     for (int steps = 0; steps < 4096; ++steps) {
-        math::mat4 b = math::wrapped(math::inverse(here.frame) * f);
+        const math::shift_matrix rel = math::inverse(here.frame) * f;  // the path in this tile's frame
+        math::mat4 b = math::wrapped(rel);
         auto pass = first_pass(b, 0, s, hi);
         double leave = pass ? std::fmax(s, pass->leave) : s;
         if (visit({here.tile, here.frame, s, leave})) return;
@@ -45,7 +46,7 @@ void walk_path(tiling::tessellation& tiles, tiling::tile_id start, const math::s
         // The next tile is the one holding the point just past the exit; its stretch starts at
         // the exit itself (on its edge, going in), so the stretches join up.
         double next = std::fmin(hi, std::fmax(leave + step_past, std::nextafter(s, hi)));
-        located there = locate_at(tiles, here.tile, math::inverse(here.frame) * f, next);
+        located there = locate_at(tiles, here.tile, rel, next);
         bool moved = there.tile != here.tile;
         here = {there.tile, here.frame * there.frame};
         s = moved ? leave : next;  // a graze of an edge (the same tile again) moves on
