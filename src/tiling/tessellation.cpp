@@ -235,11 +235,13 @@ std::vector<tessellation::forgotten> tessellation::retain(const std::vector<tile
         if (!alive(t) || keep[i]) continue;
         gone.push_back({t, at(t).key});
         at(t).distance = -1;
-        free_.push_back(t);
         --live_;
     }
-    // Reuse low slots first (the list is popped from the back).
-    std::sort(free_.begin(), free_.end(), std::greater<tile_id>());
+    // Every slot below count_ that holds no tile is free; listed highest first, so the lowest is
+    // reused first (the list is popped from the back). One pass, not a sort of the list.
+    free_.clear();
+    for (std::size_t i = count_; i-- > 0;)
+        if (!alive(static_cast<tile_id>(i))) free_.push_back(static_cast<tile_id>(i));
     for (std::size_t i = 0; i < count_; ++i) {
         if (!keep[i]) continue;
         tile& k = at(static_cast<tile_id>(i));
