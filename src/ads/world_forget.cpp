@@ -51,8 +51,8 @@ bool maybe_parked(const world& w, std::uint64_t key)
 std::vector<tiling::tile_id> roots(world& w)
 {
     std::vector<tiling::tile_id> keep;
-    for (const tiling::placed_tile& p : tiling::tiles_around(w.tiles, w.ship.tile, std::max(w.r.keep_radius, near_radius)))
-        keep.push_back(p.tile);
+    tiling::tiles_nearby around(w.tiles, w.ship.tile, std::max(w.r.keep_radius, near_radius));  // no frames needed
+    for (std::size_t i = 0; i < around.size(); ++i) keep.push_back(around.tile(i));
     for (const ship_record& r : w.history) keep.push_back(r.state.tile);
     for (std::int32_t k : w.flying) keep.push_back(w.objects[k].where.tile);
     for (const particle& q : w.particles) keep.push_back(q.where.tile);
