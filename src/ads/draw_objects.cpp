@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "ads/draw_scene.h"
+#include "ads/shapes.h"
 
 namespace ads {
 
@@ -51,8 +52,8 @@ struct body_shapes {
     explicit body_shapes(const rules& r)
     {
         double s = r.scale;
-        rock = ring(12, r.rock_radius(), 0, [](int k) { return 1 - 0.15 * (k % 2); });
-        turret = ring(18, r.turret_radius(), 0, [](int k) { return 1 - 0.1 * (k % 2); });
+        rock = rock_outline(r.rock_radius()).points;
+        turret = turret_outline(r.turret_radius()).points;
         barrel = {at_distance(0.02 * s, pi / 2), at_distance(0.02 * s, -pi / 2), at_distance(0.2 * s, -0.1),
                   at_distance(0.2 * s, 0.1)};
         missile = ring(3, 0.03 * s, 0, [](int k) { return k == 0 ? 1.5 : 0.8; });

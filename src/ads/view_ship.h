@@ -1,18 +1,13 @@
-// How the views draw the ship: its hull, and its heading at any point of its recorded past.
+// How the views draw the ship: its hull (ship_hull, shapes.h: the outline the collisions use
+// too), and its heading at any point of its recorded past.
 #pragma once
 
 #include <optional>
-#include <vector>
 
+#include "ads/shapes.h"
 #include "ads/world.h"
 
 namespace ads {
-
-// The ship's hull in its own frame, turned to `heading` (from +y1 towards +y2): the reference's
-// 20-vertex outline (a dart with swept-back wings, nose at 0.07, wing tips at 0.094 from the
-// centre), scaled by game.creature_scale, as points of S (the outline is given in Klein
-// coordinates of S: the point (x, y) is (x, y, 0, 1) normalised).
-std::vector<math::vec4> ship_hull(double scale, double heading);
 
 // The ship's heading just after history record k: the thrust direction that made the record
 // (each record after the first is made by a thrust), read from the boost between the record
