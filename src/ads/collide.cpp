@@ -28,8 +28,13 @@ wave separation(const math::mat4& b)
 
 std::optional<double> first_contact(const math::mat4& b, double radius, double lo, double hi)
 {
+    return first_within(b, std::cosh(radius), lo, hi);
+}
+
+std::optional<double> first_within(const math::mat4& b, double cosh_limit, double lo, double hi)
+{
     if (!(lo <= hi)) return std::nullopt;
-    double limit = std::cosh(radius) * std::cosh(radius);
+    double limit = cosh_limit * cosh_limit;
     wave q = separation(b);
     if (q.mean - q.amplitude > limit) return std::nullopt;  // never near enough: most pairs
     if (q.at(lo) <= limit) return lo;

@@ -19,6 +19,9 @@ namespace ads {
 // The first s in [lo, hi] at which F M^s O lies in the tube of radius `radius` about the
 // worldline A M^t O (B = A^-1 F, wrapped), or nothing.
 std::optional<double> first_contact(const math::mat4& b, double radius, double lo, double hi);
+// The same with the bound given as cosh_limit (x2^2 + x3^2 <= cosh_limit^2), for a tube that is
+// not a disk's but lies within one.
+std::optional<double> first_within(const math::mat4& b, double cosh_limit, double lo, double hi);
 
 // The part of B = body_inverse * mover that first_contact reads (rows and columns 2, 3): the
 // whole test of one pair then costs a few dozen operations.

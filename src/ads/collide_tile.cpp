@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "ads/collide.h"
+#include "ads/collide_wave.h"
 #include "math/linear.h"
 #include "tiling/frames.h"
 
@@ -30,16 +30,9 @@ constexpr double two_pi = 2 * std::numbers::pi;
 constexpr double slack = 1e-12;  // values this close to the boundary count as on it
 constexpr int max_rounds = 256;
 
-// m + c cos 2s + d sin 2s.
-struct wave {
-    double m = 0, c = 0, d = 0;
-    double at(double s) const { return m + c * std::cos(2 * s) + d * std::sin(2 * s); }
-    double slope(double s) const { return 2 * (d * std::cos(2 * s) - c * std::sin(2 * s)); }
-    // On the boundary (within the slack) and going out: counts as outside, so that a query
-    // starting where a pass ended does not find the same pass again.
-    bool leaving(double s, double floor) const { return std::fabs(at(s) - floor) <= slack && slope(s) < 0; }
-    wave operator-(const wave& o) const { return {m - o.m, c - o.c, d - o.d}; }
-};
+// On the boundary (within the slack) and going out: counts as outside, so that a query
+// starting where a pass ended does not find the same pass again.
+bool leaving(const wave& w, double s, double floor) { return std::fabs(w.at(s) - floor) <= slack && w.slope(s) < 0; }
 
 wave fibre_wave(const math::mat4& k, const math::mat4& b)
 {
@@ -50,7 +43,7 @@ wave fibre_wave(const math::mat4& k, const math::mat4& b)
 // The first s' >= s with w(s') >= floor (inside), or infinity.
 double next_inside(const wave& w, double floor, double s)
 {
-    if (w.at(s) >= floor - slack && !w.leaving(s, floor)) return s;
+    if (w.at(s) >= floor - slack && !leaving(w, s, floor)) return s;
     double a = std::hypot(w.c, w.d);
     if (w.m + a < floor) return INFINITY;
     double phi = std::atan2(w.d, w.c);
@@ -58,14 +51,14 @@ double next_inside(const wave& w, double floor, double s)
     // Inside: 2s - phi in [-alpha, alpha] (mod 2 pi); s is outside, so the next entry is the
     // first -alpha + 2 pi n at or after 2s - phi.
     double u = -alpha + two_pi * std::ceil((2 * s - phi + alpha) / two_pi);
-    if (w.leaving(s, floor) && (u + phi) / 2 <= s) u += two_pi;  // not the entry just behind
+    if (leaving(w, s, floor) && (u + phi) / 2 <= s) u += two_pi;  // not the entry just behind
     return std::fmax(s, (u + phi) / 2);
 }
 
 // The first s' >= s with w(s') < floor (outside), or infinity.
 double next_outside(const wave& w, double floor, double s)
 {
-    if (w.at(s) < floor - slack || w.leaving(s, floor)) return s;
+    if (w.at(s) < floor - slack || leaving(w, s, floor)) return s;
     double a = std::hypot(w.c, w.d);
     if (w.m - a >= floor - slack) return INFINITY;
     double phi = std::atan2(w.d, w.c);
@@ -116,15 +109,19 @@ std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double l
     if (hi - lo < 0.5 && centre.at(lo) - 2 * amplitude * (hi - lo) > near_reach * near_reach) return std::nullopt;
     std::array<wave, tiling::sides> edge;
     for (int i = 0; i < tiling::sides; ++i) edge[i] = fibre_wave(g.to_neighbour[i], b) - centre;
-    double floor = -std::sinh(2 * radius) * g.edge_scale;
+    return first_stretch(edge, -std::sinh(2 * radius) * g.edge_scale, lo, hi);
+}
+
+std::optional<tile_pass> first_stretch(std::span<const wave> waves, double floor, double lo, double hi)
+{
     double s = lo;
     for (int round = 0; round < max_rounds && s <= hi; ++round) {
         double next = s;
-        for (const wave& e : edge) next = std::fmax(next, next_inside(e, floor, s));
+        for (const wave& e : waves) next = std::fmax(next, next_inside(e, floor, s));
         if (next > hi) return std::nullopt;
         if (next == s) {
             double leave = hi;
-            for (const wave& e : edge) leave = std::fmin(leave, next_outside(e, floor, s));
+            for (const wave& e : waves) leave = std::fmin(leave, next_outside(e, floor, s));
             return tile_pass{s, std::fmax(s, leave)};
         }
         s = next;
