@@ -11,6 +11,7 @@
 #include "ads/collide.h"
 #include "ads/generate.h"
 #include "ads/world.h"
+#include "ads_outline_oracle.h"
 #include "ads_support.h"
 #include "math/crossing.h"
 
@@ -165,25 +166,19 @@ TEST(AdsWorld, AMissileOnAComputedInterceptHitsAtThePredictedProperTime)
     }
 }
 
-// The ship spends a tank of exactly 1 in its first tick towards a still rock at 0.4 and coasts
-// into it: the crash comes at the proper time where its worldline enters the rock (plus the
-// ship's radius), whatever the tick rate; the hull loses one point.
+// The ship spends a tank of exactly 1 in its first tick and coasts nose first into a still rock
+// on its path (at the fibre its centre passes at proper time 0.4, slice distance 0.44): the
+// crash comes at the proper time where its hull first overlaps the rock's outline (the sampling
+// oracle of ads_outline_oracle.h), whatever the tick rate; the hull loses one point.
 TEST(AdsWorld, TheShipCrashesIntoARockAtThePredictedProperTime)
 {
-    math::shift_matrix rock_at = math::lift(math::left_translation(ads_test::slice_point(0.4, 0)));
-    math::mat4 rel = math::wrapped(math::inverse(rock_at) * math::lift(math::boost(0, 2, 1)));
-    auto inside = [&](double m) {
-        math::vec4 x = std::cos(m) * rel.column(3) + std::sin(m) * rel.column(2);
-        return std::sqrt(x[2] * x[2] + x[3] * x[3]) <= std::cosh(0.18);
-    };
-    double hi = 0;
-    while (!inside(hi) && hi < 1) hi += 1e-3;  // scan to the first step inside, then bisect
-    double lo = hi - 1e-3;
-    ASSERT_FALSE(inside(lo));
-    for (int i = 0; i < 80; ++i) {
-        double m = (lo + hi) / 2;
-        (inside(m) ? hi : lo) = m;
-    }
+    math::mat4 ship = math::wrapped(math::lift(math::boost(0, 2, 1)));
+    math::vec4 on_path = ads_test::fibre_in_slice(ship * (math::time_rotation(0.4) * math::ads_origin));
+    math::shift_matrix rock_at = math::lift(math::left_translation(on_path));
+    ads_test::oracle_body hull(ads::ship_outline(1), 8), rock(ads::rock_outline(0.11), 8);
+    auto first = ads_test::first_overlap(ship, hull, math::wrapped(rock_at), rock, 0.35, 0, 1, 2e-4);
+    ASSERT_TRUE(first.has_value());
+    double hi = *first;
     for (const char* rate : {"30", "240"}) {
         ads::world w;
         ads_test::start(w, {{"ads.rock_density", "0"}, {"ads.invincibility", "0"}, {"ads.accel", "30"},

@@ -89,6 +89,12 @@ rules rules::from(const shell::settings& s)
     return r;
 }
 
+collision_shapes collision_shapes::of(const rules& r)
+{
+    return {tube_of(ship_outline(r.scale)), tube_of(rock_outline(r.rock_radius())),
+            tube_of(turret_outline(r.turret_radius()))};
+}
+
 math::mat4 spin_to(double phi) { return math::rotation(0, 1, -phi); }
 
 thrust thrust_of(const input::tick_command& c)
@@ -113,6 +119,7 @@ void reset(world& w, const rules& r, std::uint64_t seed)
 {
     w = world{};
     w.r = r;
+    w.shapes = collision_shapes::of(r);
     w.random = shell::random_streams(seed);
     w.map_key = w.random.gameplay.next_u64();
     w.hp = r.max_hp, w.ammo = r.max_ammo, w.fuel = r.max_fuel, w.oxygen = r.max_oxygen;

@@ -26,6 +26,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ads/collide_shape.h"
 #include "input/actions.h"
 #include "math/ads.h"
 #include "shell/random.h"
@@ -160,8 +161,15 @@ struct particle {
     std::uint32_t colour = 0;
 };
 
+// The outlines the ship, rocks and turrets collide by (shapes.h), made at reset from the rules.
+struct collision_shapes {
+    outline_tube ship, rock, turret;
+    static collision_shapes of(const rules& r);
+};
+
 struct world {
     rules r;
+    collision_shapes shapes;
     shell::random_streams random{0};
     std::uint64_t map_key = 0;  // drawn from the gameplay stream; seeds every tile's contents
     tiling::tessellation tiles;

@@ -133,6 +133,22 @@ struct crashed {
     static bool has(const std::vector<std::int32_t>& v, std::int32_t i) { return std::find(v.begin(), v.end(), i) != v.end(); }
 };
 
+// The ship's body in this tick: its hull at the heading, moving by M^u. Under R^u_34 = M^u
+// spin_to(u) the heading turns by -u with the map, so the hull's points move by M^u too.
+math::shift_matrix ship_body(const world& w, const math::shift_matrix& f0) { return f0 * math::lift(spin_to(w.heading)); }
+
+// Rows 2 and 3 of body_inverse * mover, every column (what broad_start reads).
+math::mat4 fibre_rows(const math::mat4& body_inverse, const math::mat4& mover)
+{
+    math::mat4 b{};
+    for (int i = 2; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) b[i][j] += body_inverse[i][k] * mover[k][j];
+    return b;
+}
+
+// Rocks and turrets against the ship's hull, outline against outline (collide_shape.h), after
+// the broad phase of their circumscribed disks.
 void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4& mover, double lo, const crashed& done,
                   ship_hit& best)
 {
@@ -140,11 +156,12 @@ void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4
         const object& o = w.objects[n.index];
         if (o.what == kind::resource || o.life_end != forever || crashed::has(done.bodies, n.index)) continue;
         double hi = std::fmin(best.u, w.r.tick_time());
-        auto u = first_contact(contact_rows(n.inverse, mover), body_radius(w, o.what) + w.r.ship_radius(), lo, hi);
-        if (!u) continue;
-        double tau = body_time(math::inverse(n.frame) * f0, *u);
-        if (!alive_at(o, tau)) continue;
-        best = {*u, ship_hit::body, n.index, tau};
+        const outline_tube& shape = o.what == kind::turret ? w.shapes.turret : w.shapes.rock;
+        auto start = broad_start(fibre_rows(n.inverse, mover), shape.circumradius, w.shapes.ship.circumradius, lo, hi);
+        if (!start) continue;
+        auto c = first_outline_contact(ship_body(w, f0), w.shapes.ship, n.frame, shape, *start, hi);
+        if (!c || !alive_at(o, c->body_time)) continue;
+        best = {c->u, ship_hit::body, n.index, c->body_time};
     }
 }
 
@@ -158,6 +175,18 @@ void nearest_wall(const world& w, const math::shift_matrix& f0, const math::mat4
         auto c = against_wall(w, w.walls_near[i], f0, mover, w.r.ship_radius(), lo, hi, false, reach);
         if (c && c->s < best.u) best = {c->s, ship_hit::tile, static_cast<std::int32_t>(i), c->tile_time};
     }
+}
+
+// The first s in [from, to] at which the missile path a M^s O, a disk of radius
+// missile_radius, meets the tube of the ship's hull: the disk of the hull's corners first.
+std::optional<double> hull_entry(const world& w, const math::shift_matrix& f0, const math::mat4& ship_inverse,
+                                 const math::shift_matrix& a, double from, double to)
+{
+    double reach = w.shapes.ship.circumradius + w.r.missile_radius();
+    auto s = first_contact(contact_rows(ship_inverse, math::wrapped(a)), reach, from, to);
+    if (!s) return s;
+    math::mat4 rel = math::wrapped(math::inverse(ship_body(w, f0)) * a);
+    return first_entry(w.shapes.ship, rel, w.r.missile_radius(), *s, to);
 }
 
 // An enemy missile's stretch up to the ship's new slice against the ship's tube in this tick:
@@ -174,8 +203,7 @@ void nearest_missile(const world& w, const math::shift_matrix& f0, const math::s
         if (!tile) continue;
         math::shift_matrix a = *tile * m.where.at;
         double to = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), m.life_end);
-        auto s = first_contact(contact_rows(ship_inverse, math::wrapped(a)), w.r.ship_radius() + w.r.missile_radius(),
-                               m.s_at, to);
+        auto s = hull_entry(w, f0, ship_inverse, a, m.s_at, to);
         if (!s || *s >= m.life_end) continue;
         double u = std::clamp(body_time(math::inverse(f0) * a, *s), 0.0, w.r.tick_time());
         if (u < lo || u >= best.u) continue;
