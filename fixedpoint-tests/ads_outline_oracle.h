@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -74,31 +75,38 @@ struct oracle_body {
     bool holds(const math::vec4& x) const { return in_polygon(polygon, base_klein(fibre_in_slice(x))); }
 };
 
-// Whether, in the slice of the wrapped frame `slice`, the mover (whose frame there is `slice`)
-// and the body (wrapped frame at its time 0: `body`) overlap.
-inline bool overlap(const math::mat4& slice, const oracle_body& mover, const math::mat4& body, const oracle_body& shape)
+// Which overlapping events count (e.g. a gate only while closed): the event (wrapped) and the
+// mover's time of its slice.
+using accept_event = std::function<bool(const math::vec4& x, double u)>;
+
+// Whether, in the slice of the wrapped frame `slice` (the mover's at time u), the mover and the
+// body (wrapped frame at its time 0: `body`) overlap at an accepted event.
+inline bool overlap(const math::mat4& slice, const oracle_body& mover, const math::mat4& body, const oracle_body& shape,
+                    double u = 0, const accept_event& accept = {})
 {
     const math::mat4 j = math::time_rotation(std::numbers::pi / 2);
     math::mat4 body_inverse = math::isometry_inverse(math::ads_signature, body);
-    for (const math::vec4& y : mover.boundary)
-        if (shape.holds(body_inverse * (slice * y))) return true;
+    for (const math::vec4& y : mover.boundary) {
+        math::vec4 x = slice * y;
+        if (shape.holds(body_inverse * x) && (!accept || accept(x, u))) return true;
+    }
     math::mat4 rel = math::isometry_inverse(math::ads_signature, slice) * body, rel_j = rel * j;
     for (const math::vec4& z : shape.boundary) {
         math::vec4 p = rel * z, q = rel_j * z;  // its worldline cos t p + sin t q in the slice's frame
         double n = std::hypot(p[2], q[2]);
         math::vec4 x = (q[2] / n) * p - (p[2] / n) * q;  // x2 = 0
         if (x[3] < 0) x = -x;
-        if (mover.holds(x)) return true;
+        if (mover.holds(x) && (!accept || accept(slice * x, u))) return true;
     }
     return false;
 }
 
-// The first mover time u in [lo, hi] at which the bodies overlap, found by a scan in steps of
-// `step` (longer while the centres are far apart) and a bisection; frames wrapped, the
-// mover's at u = 0 moving by M^u.
+// The first mover time u in [lo, hi] at which the bodies overlap (at an accepted event), found
+// by a scan in steps of `step` (longer while the centres are far apart) and a bisection; frames
+// wrapped, the mover's at u = 0 moving by M^u.
 inline std::optional<double> first_overlap(const math::mat4& mover_frame, const oracle_body& mover,
                                            const math::mat4& body, const oracle_body& shape, double reach,
-                                           double lo, double hi, double step = 1e-3)
+                                           double lo, double hi, double step = 1e-3, const accept_event& accept = {})
 {
     auto slice_at = [&](double u) { return mover_frame * math::time_rotation(u); };
     auto centre_distance = [&](double u) {
@@ -108,7 +116,7 @@ inline std::optional<double> first_overlap(const math::mat4& mover_frame, const 
         math::vec4 x = (cj[2] / n) * c - (c[2] / n) * cj;
         return std::acosh(std::fmax(1.0, std::fabs(x[3])));
     };
-    auto at = [&](double u) { return overlap(slice_at(u), mover, body, shape); };
+    auto at = [&](double u) { return overlap(slice_at(u), mover, body, shape, u, accept); };
     if (at(lo)) return lo;
     double u = lo;
     while (u < hi) {

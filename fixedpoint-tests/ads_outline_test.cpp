@@ -140,7 +140,7 @@ TEST(AdsOutline, TwoOutlinesFirstTouchWhereTheOracleFindsTheFirstOverlap)
         const double lo = 0, hi = 1;
         math::mat4 k = math::wrapped(math::inverse(a) * f);
         std::optional<ads::outline_contact> found;
-        if (auto start = ads::broad_start(k, body_tube.circumradius, ship_tube.circumradius, lo, hi))
+        if (auto start = ads::broad_start(k, body_tube.cosh_r, ship_tube.sinh_r, lo, hi))
             found = ads::first_outline_contact(f, ship_tube, a, body_tube, *start, hi);
         double reach = 1.5 * (ship_tube.circumradius + radius) + 0.02;
         auto oracle = ads_test::first_overlap(math::wrapped(f), ship_oracle, math::wrapped(a), body_oracle, reach, lo, hi, 2e-4);

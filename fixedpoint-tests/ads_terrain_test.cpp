@@ -5,9 +5,11 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "ads/collide.h"
 #include "ads/generate.h"
+#include "ads_outline_oracle.h"
 #include "ads_support.h"
 #include "math/crossing.h"
 
@@ -127,51 +129,103 @@ TEST(AdsTerrain, AGateClosesExactlyWhenItsClockSays)
     }
 }
 
+// The earliest ship time at which an edge of the tile, at the tile time t of a closing, lies in
+// the hull (F at u = 0, moving by M^u): a gate closing while the hull straddles the tile's edge
+// first catches it there. Each edge is sampled at 20000 points along its base geodesic (the
+// oracle's membership), and the least ship time found is refined by bisecting towards the
+// neighbouring sample outside.
+std::optional<double> closing_on_edges(const ads_test::oracle_body& hull, const math::shift_matrix& f,
+                                       const math::shift_matrix& frame, double t)
+{
+    const int n = 20000;
+    math::shift_matrix ship_inverse_tile = math::inverse(f) * frame;
+    math::mat4 to_hull = math::wrapped(ship_inverse_tile) * math::time_rotation(t);
+    const std::vector<math::vec4>& corners = ads::tile_corners();
+    std::optional<double> best;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        ads_test::klein_point a = ads_test::base_klein(corners[i]), b = ads_test::base_klein(corners[(i + 1) % 7]);
+        auto point = [&](double l) {
+            return ads_test::from_base_klein({a.first + l * (b.first - a.first), a.second + l * (b.second - a.second)});
+        };
+        auto inside = [&](double l) { return hull.holds(to_hull * point(l)); };
+        auto time_at = [&](double l) { return math::apply(ship_inverse_tile, math::shift_point{point(l), math::shift::of(t)}).h.value(); };
+        int least = -1;
+        for (int k = 0; k <= n; ++k)
+            if (inside(k / double(n)) && (least < 0 || time_at(k / double(n)) < time_at(least / double(n)))) least = k;
+        if (least < 0) continue;
+        double l = least / double(n), u = time_at(l);
+        for (int side : {-1, 1}) {  // the stretch's end on either side, if the ship time falls there
+            int k = least + side;
+            if (k < 0 || k > n || inside(k / double(n))) continue;
+            double in = l, out = k / double(n);
+            for (int r = 0; r < 60; ++r) (inside((in + out) / 2) ? in : out) = (in + out) / 2;
+            u = std::fmin(u, time_at(in));
+        }
+        if (!best || u < *best) best = u;
+    }
+    return best;
+}
+
 // A ship coasting at rapidity 2 through a gate tile next to the start: it crashes on entering
 // when the gate is closed then, at the closing time when it closes during the passage, and not
-// at all when the gate stays open while it is inside. The entry comes from the H^2 oracle.
+// at all when the gate stays open while its hull is inside. The crash comes where the sampling
+// oracle (ads_outline_oracle.h) first finds the hull and the tile overlapping at an event whose
+// tile time the gate is closed at, or earlier where a closing catches the hull across the
+// tile's edge (closing_on_edges; three phases close while the hull straddles the exit edge, where
+// the corners alone were up to 0.014 late).
 TEST(AdsTerrain, AShipCrossingAGateCrashesOnlyWhileItIsClosed)
 {
-    int entering = 0, closing = 0, through = 0;
-    for (int k = 0; k < 24; ++k) {
-        double phase = k * 4.0 / 24;
+    int entering = 0, closing = 0, through = 0, straddling = 0;
+    ads_test::oracle_body hull(ads::ship_outline(0.5), 8), tile(ads::outline{ads::tile_corners(), {}}, 64);
+    std::vector<double> phases;
+    for (int k = 0; k < 24; ++k) phases.push_back(k * 4.0 / 24);
+    for (double p : {0.58, 0.61, 0.62}) phases.push_back(p);  // closings while the hull straddles the exit edge
+    for (std::size_t k = 0; k < phases.size(); ++k) {
+        double phase = phases[k];
         ads::world w;
         ads_test::start(w, {{"ads.invincibility", "0"}, {"game.creature_scale", "0.5"}, {"ads.max_hp", "100"},
                             {"ads.accel", "30"}, {"ads.simspeed", "2tau"}, {"ads.max_fuel", "2"}, {"game.tick_rate", "30"}});
-        // The first tick spends the tank: the ship's worldline is then F M^u O from the start.
+        // The first tick spends the tank: the hull's frame is then F M^u from the start (heading 0).
         math::shift_matrix f = math::lift(math::boost(0, 2, 2));
-        double start_pt = 0;
         tiling::tile_id gate = first_tile_on_path(w, f);
         ASSERT_NE(gate, tiling::origin_tile);
         w.tile_info[gate].kind = ads::wall::gate;
         w.tile_info[gate].gate.phase = phase;
         ads::refresh_near(w);
         ads::step(w, ads_test::command({action::thrust_right}));
-        math::shift_matrix rel = math::inverse(tiling::frame_from_origin(w.tiles, gate)) * f;
-        math::mat4 b = math::wrapped(rel);
-        auto enter = scanned_entry(b, w.r.ship_radius(), 0, 2);
-        ASSERT_TRUE(enter);
-        double leave = *enter;
-        while (inside_oracle(at(b, leave), w.r.ship_radius()) && leave < 3) leave += 1e-4;
-        while (w.ship_pt < start_pt + 2.5 && w.events.empty()) ads::step(w, {});
-        double t_in = ads::body_time(rel, *enter), t_out = ads::body_time(rel, leave);
+        math::shift_matrix frame = tiling::frame_from_origin(w.tiles, gate);
+        math::shift_matrix rel = math::inverse(frame) * f;
+        math::mat4 tile_inverse = math::wrapped(math::inverse(frame));
         const ads::gate_clock& clock = w.tile_info[gate].gate;
-        if (clock.closed_at(t_in)) {
-            ASSERT_FALSE(w.events.empty()) << k;
-            EXPECT_NEAR(w.events[0].time_a - start_pt, *enter, 1e-9) << k;
-            ++entering;
-        } else if (clock.next_closed(t_in) < t_out - 1e-3) {
-            ASSERT_FALSE(w.events.empty()) << k;
-            EXPECT_NEAR(w.events[0].time_b, clock.next_closed(t_in), 1e-9) << k;
-            ++closing;
-        } else if (clock.next_closed(t_in) > t_out + 1e-3) {
-            EXPECT_TRUE(w.events.empty()) << k;
+        // The tile time of an event x in the hull's slice at u: the centre's, cover-exact, plus
+        // the difference of their angles in the tile's frame.
+        auto closed = [&](const math::vec4& x, double u) {
+            math::vec4 a = tile_inverse * x, c = tile_inverse * (math::wrapped(f) * (math::time_rotation(u) * math::ads_origin));
+            double t = ads::body_time(rel, u) + std::remainder(std::atan2(a[2], a[3]) - std::atan2(c[2], c[3]), 2 * pi);
+            return clock.closed_at(t);
+        };
+        math::mat4 fw = math::wrapped(f), tw = math::wrapped(frame);
+        auto enter = ads_test::first_overlap(fw, hull, tw, tile, 0.56, 0, 2.5, 2e-4);
+        auto crash = ads_test::first_overlap(fw, hull, tw, tile, 0.56, 0, 2.5, 2e-4, closed);
+        ASSERT_TRUE(enter);
+        // The sampled overlap finds a closing over the tile's edge late (by its samples' spacing):
+        // each closing while the hull is in the tile, against the edges.
+        for (double t = clock.next_closed(ads::body_time(rel, 0)); t < ads::body_time(rel, 2.5); t += clock.period)
+            if (auto e = closing_on_edges(hull, f, frame, t); e && (!crash || *e < *crash)) crash = e, ++straddling;
+        while (w.ship_pt < 2.5 && w.events.empty()) ads::step(w, {});
+        ASSERT_EQ(w.events.empty(), !crash) << k;
+        if (!crash) {
             ++through;
+            continue;
         }
+        EXPECT_NEAR(w.events[0].time_a, *crash, 1e-7) << k;
+        EXPECT_TRUE(clock.closed_at(w.events[0].time_b + 1e-12)) << k;
+        ++(*crash == *enter ? entering : closing);
     }
     EXPECT_GT(entering, 0);
     EXPECT_GT(closing, 0);
     EXPECT_GT(through, 0);
+    EXPECT_GE(straddling, 3);
 }
 
 // A missile stops in a destructible wall and destroys it from that event on (in the tile's

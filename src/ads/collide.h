@@ -11,6 +11,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "math/ads.h"
 
@@ -64,6 +65,11 @@ std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double l
 // The first s in [lo, hi] at which the tile time of F M^s O (a_inverse_f = tile^-1 F) reaches
 // `when`, or nothing; the tile time grows strictly along a timelike worldline.
 std::optional<double> when_tile_time(const math::shift_matrix& a_inverse_f, double when, double lo, double hi);
+
+// The corners of a tile's heptagon in its own frame (points of S: the {7,3} circumradius R of
+// the base, cosh R = cot(pi/7) cot(pi/3), is twice their slice distance), and that distance.
+const std::vector<math::vec4>& tile_corners();
+double tile_circumradius();
 
 }  // namespace ads
 

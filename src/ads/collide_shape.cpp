@@ -30,18 +30,29 @@ base_point edge_normal(const base_point& p, const base_point& q, const base_poin
     return {n[0] * scale, n[1] * scale, n[2] * scale};
 }
 
-// Whether the path comes within base distance 2 (circumradius + radius) of the centre at all:
+}  // namespace
+
+base_point fibre_of(const math::vec4& x) { return fibre_of(x, x); }
+
 // b2 = cosh of the base distance from the centre, and a convex piece lies within the disk
-// through its farthest corner.
+// through its farthest corner, of base radius 2 circumradius.
 bool may_enter(const outline_tube& body, const fibre_path& path, double radius)
 {
     double lowest = path.m[2] - std::hypot(path.c[2], path.d[2]);
     return lowest <= std::cosh(2 * (body.circumradius + radius)) * (1 + 1e-12);
 }
 
-}  // namespace
-
-base_point fibre_of(const math::vec4& x) { return fibre_of(x, x); }
+bool inside_at(const outline_tube& body, const fibre_path& path, double s)
+{
+    double c = std::cos(2 * s), d = std::sin(2 * s);
+    for (const std::vector<base_point>& piece : body.pieces) {
+        bool inside = true;
+        for (const base_point& n : piece)
+            inside = inside && inner(n, path.m) + c * inner(n, path.c) + d * inner(n, path.d) >= 0;
+        if (inside) return true;
+    }
+    return false;
+}
 
 fibre_path fibre_path_of(const math::vec4& p, const math::vec4& q)
 {
@@ -57,6 +68,7 @@ outline_tube tube_of(const outline& o)
     outline_tube t;
     t.corners = o.points;
     for (const math::vec4& y : o.points) t.circumradius = std::fmax(t.circumradius, std::acosh(y[3]));
+    t.cosh_r = std::cosh(t.circumradius), t.sinh_r = std::sinh(t.circumradius);
     for (const std::vector<math::vec4>& piece : o.pieces) {
         std::vector<base_point> normals;
         std::size_t n = piece.size();
@@ -88,10 +100,25 @@ std::optional<double> first_entry(const outline_tube& body, const math::mat4& g,
     return first_entry(body, fibre_path_of(g.column(3), g.column(2)), radius, lo, hi);
 }
 
-std::optional<double> broad_start(const math::mat4& k, double body_radius, double mover_radius, double lo, double hi)
+math::mat4 fibre_rows(const math::mat4& body_inverse, const math::mat4& mover)
+{
+    math::mat4 b{};
+    for (int i = 2; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) b[i][j] += body_inverse[i][k] * mover[k][j];
+    return b;
+}
+
+double broad_limit(const math::mat4& k, double cosh_body_radius, double sinh_mover_radius)
 {
     double sigma = std::sqrt(k[2][0] * k[2][0] + k[2][1] * k[2][1] + k[3][0] * k[3][0] + k[3][1] * k[3][1]);
-    return first_within(k, std::cosh(body_radius) + sigma * std::sinh(mover_radius), lo, hi);
+    return cosh_body_radius + sigma * sinh_mover_radius;
+}
+
+std::optional<double> broad_start(const math::mat4& k, double cosh_body_radius, double sinh_mover_radius, double lo,
+                                  double hi)
+{
+    return first_within(k, broad_limit(k, cosh_body_radius, sinh_mover_radius), lo, hi);
 }
 
 std::optional<outline_contact> first_outline_contact(const math::shift_matrix& f, const outline_tube& mover,

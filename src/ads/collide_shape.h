@@ -45,6 +45,7 @@ struct outline_tube {
     std::vector<math::vec4> corners;
     std::vector<std::vector<base_point>> pieces;
     double circumradius = 0;  // slice distance of the farthest corner from the centre
+    double cosh_r = 1, sinh_r = 0;  // of the circumradius
 };
 outline_tube tube_of(const outline& o);
 
@@ -54,18 +55,29 @@ outline_tube tube_of(const outline& o);
 std::optional<double> first_entry(const outline_tube& body, const fibre_path& path, double radius, double lo,
                                   double hi);
 
+// Whether the path ever comes within the disk of the body's corners grown by `radius` (a
+// cheap test before anything costlier), and whether it is inside the body's tube at s.
+bool may_enter(const outline_tube& body, const fibre_path& path, double radius);
+bool inside_at(const outline_tube& body, const fibre_path& path, double s);
+
 // The same for the geodesic G M^s O (g = body^-1 G, wrapped).
 std::optional<double> first_entry(const outline_tube& body, const math::mat4& g, double radius, double lo, double hi);
 
+// Rows 2 and 3 of body_inverse * mover (every column): what broad_start reads.
+math::mat4 fibre_rows(const math::mat4& body_inverse, const math::mat4& mover);
+
 // The broad phase of two bodies: the first u in [lo, hi] before which the mover (frame F at
-// u = 0, moving by M^u, within slice distance mover_radius of its centre) cannot meet the tube
-// of the body (frame A, within body_radius), from the mover's centre path alone; k = rows 2, 3
-// of A^-1 F (wrapped, every column). A point y = cosh r M^u O + sinh r M^u e of the mover
-// (e a unit vector of S at O: M^u keeps e in the span of e0, e1) has
+// u = 0, moving by M^u, within slice distance r of its centre) cannot meet the tube of the body
+// (frame A, within slice distance R), from the mover's centre path alone; k = rows 2, 3 of
+// A^-1 F (wrapped, every column). A point y = cosh r' M^u O + sinh r' M^u e of the mover
+// (r' <= r, e a unit vector of S at O: M^u keeps e in the span of e0, e1) has
 //     |K M^u y| >= |K M^u O| - sinh r |K e| >= |K M^u O| - sinh r sigma,
 // sigma the Frobenius norm of K on e0, e1; it is in the body's tube only if |K M^u y| <=
-// cosh body_radius. At any relative speed.
-std::optional<double> broad_start(const math::mat4& k, double body_radius, double mover_radius, double lo, double hi);
+// cosh R. At any relative speed (sigma grows with it).
+std::optional<double> broad_start(const math::mat4& k, double cosh_body_radius, double sinh_mover_radius, double lo,
+                                  double hi);
+// The bound itself: cosh R + sigma sinh r.
+double broad_limit(const math::mat4& k, double cosh_body_radius, double sinh_mover_radius);
 
 // The first contact of a mover (frame F at its time 0, outline `mover`) with a body (frame A
 // at its time 0), for the mover's times u in [lo, hi]: the mover's time and the body's at the

@@ -129,6 +129,22 @@ std::optional<tile_pass> first_stretch(std::span<const wave> waves, double floor
     return std::nullopt;
 }
 
+const std::vector<math::vec4>& tile_corners()
+{
+    static const std::vector<math::vec4> corners = [] {
+        double r = tile_circumradius();
+        std::vector<math::vec4> c;
+        for (int i = 0; i < 7; ++i) {
+            double a = 2 * std::numbers::pi * (i + 0.5) / 7;
+            c.push_back({{std::sinh(r) * std::cos(a), std::sinh(r) * std::sin(a), 0, std::cosh(r)}});
+        }
+        return c;
+    }();
+    return corners;
+}
+
+double tile_circumradius() { return geometry().circumradius; }
+
 std::optional<double> when_tile_time(const math::shift_matrix& a_inverse_f, double when, double lo, double hi)
 {
     double t_lo = body_time(a_inverse_f, lo);

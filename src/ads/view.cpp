@@ -15,11 +15,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-math::vec4 at_distance(double r, double angle)
-{
-    return {{std::sinh(r) * std::cos(angle), std::sinh(r) * std::sin(angle), 0, std::cosh(r)}};
-}
-
 // The frame of the observer relative to the ship's tile, if its tile is simulated.
 const math::shift_matrix* tile_frame(const world& w, tiling::tile_id t) { return near_frame(w, t); }
 
@@ -142,18 +137,6 @@ std::pair<double, double> disk_point(const math::vec4& y, projection model)
 {
     double d = model == projection::klein ? y[3] : y[3] + 1;
     return {y[0] / d, y[1] / d};
-}
-
-const std::vector<math::vec4>& tile_corners()
-{
-    static const std::vector<math::vec4> corners = [] {
-        // {7,3} circumradius in H^2, cosh R = cot(pi/7) cot(pi/3); half of it in S.
-        double r = std::acosh(1 / std::tan(pi / 7) / std::tan(pi / 3)) / 2;
-        std::vector<math::vec4> c;
-        for (int i = 0; i < 7; ++i) c.push_back(at_distance(r, 2 * pi * (i + 0.5) / 7));
-        return c;
-    }();
-    return corners;
 }
 
 // Nearest first by the slice distance of each tile centre from the observer (its crossing's

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ads/collide.h"
 #include "ads/view_cross.h"
 #include "ads/world.h"
 #include "render/painter.h"
@@ -102,9 +103,6 @@ inline std::pair<double, double> disk_point(const slice_ray& r, projection model
 {
     return model == projection::klein ? klein_of(r) : poincare_of(r);
 }
-
-// The corners of a tile's heptagon in its own frame (points of S).
-const std::vector<math::vec4>& tile_corners();
 
 // The tiles a frame from `eye` draws, as indices into world::near, nearest first: the
 // draw_per_frame nearest, then ties at the last distance (within 1e-4) up to

@@ -11,42 +11,6 @@
 
 namespace ads {
 
-std::optional<wall_contact> tile_wall_contact(const world& w, tiling::tile_id tile, const math::shift_matrix& frame,
-                                              const math::mat4& inverse, const math::shift_matrix& f,
-                                              const math::mat4& mover, double radius, double lo, double hi,
-                                              bool missile)
-{
-    const tile_state& st = tile_at(w, tile);
-    if (missile && !stops_missiles(st.kind)) return std::nullopt;
-    // Only columns 2 and 3 of tile^-1 F enter the passage (collide.h): 32 products, not 64.
-    math::mat4 b{};
-    for (int i = 0; i < 4; ++i)
-        for (int j = 2; j < 4; ++j)
-            for (int k = 0; k < 4; ++k) b[i][j] += inverse[i][k] * mover[k][j];
-    std::optional<math::shift_matrix> rel_once;
-    auto rel = [&]() -> const math::shift_matrix& {
-        if (!rel_once) rel_once = math::inverse(frame) * f;
-        return *rel_once;
-    };
-    for (int passes = 0; passes < 8 && lo <= hi; ++passes) {
-        auto pass = first_pass(b, radius, lo, hi);
-        if (!pass) return std::nullopt;
-        double t_enter = body_time(rel(), pass->enter);
-        if (st.kind == wall::gate) {
-            double closes = st.gate.next_closed(t_enter);
-            if (auto s = when_tile_time(rel(), closes, pass->enter, pass->leave))
-                return wall_contact{*s, body_time(rel(), *s)};
-        } else if (wall_present(st, t_enter)) {
-            return wall_contact{pass->enter, t_enter};
-        } else if (st.kind == wall::destructible) {
-            return std::nullopt;  // destroyed before: it is gone for every later event too
-        }
-        if (pass->leave >= hi) return std::nullopt;
-        lo = std::nextafter(pass->leave, hi);
-    }
-    return std::nullopt;
-}
-
 namespace {
 
 constexpr std::uint32_t hull_colour = 0x40C0C0;
@@ -133,20 +97,6 @@ struct crashed {
     static bool has(const std::vector<std::int32_t>& v, std::int32_t i) { return std::find(v.begin(), v.end(), i) != v.end(); }
 };
 
-// The ship's body in this tick: its hull at the heading, moving by M^u. Under R^u_34 = M^u
-// spin_to(u) the heading turns by -u with the map, so the hull's points move by M^u too.
-math::shift_matrix ship_body(const world& w, const math::shift_matrix& f0) { return f0 * math::lift(spin_to(w.heading)); }
-
-// Rows 2 and 3 of body_inverse * mover, every column (what broad_start reads).
-math::mat4 fibre_rows(const math::mat4& body_inverse, const math::mat4& mover)
-{
-    math::mat4 b{};
-    for (int i = 2; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-            for (int k = 0; k < 4; ++k) b[i][j] += body_inverse[i][k] * mover[k][j];
-    return b;
-}
-
 // Rocks and turrets against the ship's hull, outline against outline (collide_shape.h), after
 // the broad phase of their circumscribed disks.
 void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4& mover, double lo, const crashed& done,
@@ -157,7 +107,7 @@ void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4
         if (o.what == kind::resource || o.life_end != forever || crashed::has(done.bodies, n.index)) continue;
         double hi = std::fmin(best.u, w.r.tick_time());
         const outline_tube& shape = o.what == kind::turret ? w.shapes.turret : w.shapes.rock;
-        auto start = broad_start(fibre_rows(n.inverse, mover), shape.circumradius, w.shapes.ship.circumradius, lo, hi);
+        auto start = broad_start(fibre_rows(n.inverse, mover), shape.cosh_r, w.shapes.ship.sinh_r, lo, hi);
         if (!start) continue;
         auto c = first_outline_contact(ship_body(w, f0), w.shapes.ship, n.frame, shape, *start, hi);
         if (!c || !alive_at(o, c->body_time)) continue;
@@ -168,11 +118,12 @@ void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4
 void nearest_wall(const world& w, const math::shift_matrix& f0, const math::mat4& mover, double lo, const crashed& done,
                   ship_hit& best)
 {
-    reach_bound reach(lo, w.r.ship_radius());
+    math::shift_matrix ship = ship_body(w, f0);
+    math::mat4 mover_lo = mover * math::time_rotation(lo);  // the hull's frame at u = lo
     for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
         if (crashed::has(done.tiles, static_cast<std::int32_t>(i))) continue;
         double hi = std::fmin(best.u, w.r.tick_time());
-        auto c = against_wall(w, w.walls_near[i], f0, mover, w.r.ship_radius(), lo, hi, false, reach);
+        auto c = hull_against_wall(w, w.walls_near[i], ship, mover_lo, lo, hi);
         if (c && c->s < best.u) best = {c->s, ship_hit::tile, static_cast<std::int32_t>(i), c->tile_time};
     }
 }

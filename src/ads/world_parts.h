@@ -21,7 +21,8 @@ void turret_missiles_at_walls(world& w, const math::shift_matrix& f1);
 
 // The first contact of the disk of radius `radius` about F M^s O (s in [lo, hi]) with the wall
 // of a tile (frame and its wrapped inverse in F's coordinates), while the wall stands there (a
-// gate: while closed; `missile`: only walls that stop missiles). Returns s and the tile time.
+// gate: while closed; `missile`: only walls that stop missiles). Returns s and the tile time
+// (world_walls.cpp).
 struct wall_contact {
     double s, tile_time;
 };
@@ -29,6 +30,19 @@ std::optional<wall_contact> tile_wall_contact(const world& w, tiling::tile_id ti
                                               const math::mat4& inverse, const math::shift_matrix& f,
                                               const math::mat4& mover, double radius, double lo, double hi,
                                               bool missile);
+
+// The ship's body in a tick whose frame starts at f0: its hull at the heading, moving by M^u
+// (world_walls.cpp). Under R^u_34 = M^u spin_to(u) the heading turns by -u with the map, so
+// the hull's points move by M^u too.
+math::shift_matrix ship_body(const world& w, const math::shift_matrix& f0);
+
+// The first contact of the ship's hull (frame `ship` at u = 0, moving by M^u) with the wall of
+// a near tile while it stands (world_walls.cpp), for u in [lo, hi]: the ship's proper time
+// and the tile time of the touching corner's event. mover_lo: the ship's frame at u = lo,
+// wrapped (the broad phase starts there).
+std::optional<wall_contact> hull_against_wall(const world& w, const world::near_wall& wall,
+                                              const math::shift_matrix& ship, const math::mat4& mover_lo, double lo,
+                                              double hi);
 
 // Missiles beyond the near tiles (world_far.cpp). list_passage files a new rock or turret under
 // every tile its body ever touches (world::passing). far_flight follows a missile's path
