@@ -98,71 +98,85 @@ void crossings(const std::array<double, 2>& p, const std::array<double, 2>& q, c
     if (l > 0 && l < 1 && m >= -1e-9 && m <= 1 + 1e-9) out.push_back(l);
 }
 
-// A gate that closes at tile time t while the hull straddles its tile's edge first catches it
-// where an edge of the tile, at that tile time, lies inside the hull: the earliest ship time
-// in [from, end] of a point of an edge (its base geodesic, in the tile's slice T M^t S) inside
-// the hull's tube. The hull's section of that slice has its corners where the hull's corners'
-// worldlines cross it; the edge's stretches inside are bracketed by its crossings with the
-// polygon of those corners (in base Klein coordinates, where the edge is straight; the section's
-// edges are conic arcs, bent by the relative speed) and by 32 even cuts, then bisected on the
-// exact test. The ship's time along a stretch is least at an end or at an inner minimum (golden
-// section).
-std::optional<double> edge_at_closing(const outline_tube& hull, const math::shift_matrix& ship_inverse_tile, double t,
-                                      double from, double end)
+// The hull's section of the tile's slice at tile time t, in base Klein coordinates: its corners'
+// worldlines cross that slice there (its edges between them are conic arcs, bent by the
+// relative speed).
+std::vector<std::array<double, 2>> hull_section(const outline_tube& hull, const math::shift_matrix& tile_inverse_ship,
+                                                double t)
 {
-    constexpr int uniform_cuts = 32;  // besides the outline's crossings, for what they miss
-    math::shift_matrix tile_inverse_ship = math::inverse(ship_inverse_tile);
     std::vector<std::array<double, 2>> section;
     for (const math::vec4& y : hull.corners) {
         math::shift_matrix corner = math::time_shift(-t) * tile_inverse_ship * math::lift(math::left_translation(y));
         section.push_back(base_klein(math::present_crossing(corner).event.y));
     }
-    const std::vector<math::vec4>& corners = tile_corners();
+    return section;
+}
+
+// One edge of the tile at tile time t, from corner a to b (base Klein): the least ship time of
+// its points inside the hull's tube. Its stretches inside are bracketed by its crossings with
+// the hull's section and by 32 even cuts (for what the bent section misses), tested at their
+// middles and bisected to their ends on the exact test; along a stretch the ship's time is least
+// at an end or at an inner minimum (golden section). Only ship times in [from, end] count.
+std::optional<double> earliest_on_edge(const outline_tube& hull, const math::shift_matrix& ship_inverse_tile, double t,
+                                       const std::array<double, 2>& a, const std::array<double, 2>& b,
+                                       const std::vector<std::array<double, 2>>& section, double from, double end)
+{
+    constexpr int uniform_cuts = 32;
     math::mat4 to_hull = math::wrapped(ship_inverse_tile) * math::time_rotation(t);
-    std::optional<double> best;
-    std::vector<double> cuts;
-    for (std::size_t i = 0; i < corners.size(); ++i) {
-        std::array<double, 2> a = base_klein(corners[i]), b = base_klein(corners[(i + 1) % corners.size()]);
-        auto point = [&](double l) { return over_base_klein((1 - l) * a[0] + l * b[0], (1 - l) * a[1] + l * b[1]); };
-        auto inside = [&](double l) { return hull_margin(hull, to_hull * point(l)) >= 0; };
-        auto ship_time = [&](double l) {
-            return math::apply(ship_inverse_tile, math::shift_point{point(l), math::shift::of(t)}).h.value();
-        };
-        auto consider = [&](double l) {
-            double u = ship_time(l);
-            if (u >= from && u <= end && (!best || u < *best)) best = u;
-        };
-        cuts.clear();
-        for (int k = 0; k <= uniform_cuts; ++k) cuts.push_back(static_cast<double>(k) / uniform_cuts);
-        for (std::size_t k = 0; k < section.size(); ++k) crossings(a, b, section[k], section[(k + 1) % section.size()], cuts);
-        std::sort(cuts.begin(), cuts.end());
-        std::size_t n = cuts.size() - 1;  // stretches between cuts, tested at their middles
-        auto mid = [&](std::size_t k) { return (cuts[k] + cuts[k + 1]) / 2; };
-        auto bisect = [&](double out, double in) {  // to the boundary, on the exact test
-            for (int r = 0; r < 60; ++r) {
-                double m = (out + in) / 2;
-                (inside(m) ? in : out) = m;
-            }
-            return in;
-        };
-        for (std::size_t k = 0; k < n;) {
-            if (!inside(mid(k))) {
-                ++k;
-                continue;
-            }
-            std::size_t last = k;
-            while (last + 1 < n && inside(mid(last + 1))) ++last;
-            double start = k > 0 ? bisect(mid(k - 1), mid(k)) : 0.0;
-            double stop = last + 1 < n ? bisect(mid(last + 1), mid(last)) : 1.0;
-            consider(start), consider(stop);
-            for (int g = 0; g < 80 && stop - start > 1e-13; ++g) {  // golden section for an inner minimum
-                double m1 = stop - 0.618033988749895 * (stop - start), m2 = start + 0.618033988749895 * (stop - start);
-                if (ship_time(m1) < ship_time(m2)) stop = m2;
-                else start = m1;
-            }
-            consider((start + stop) / 2);
-            k = last + 1;
+    auto point = [&](double l) { return over_base_klein((1 - l) * a[0] + l * b[0], (1 - l) * a[1] + l * b[1]); };
+    auto inside = [&](double l) { return hull_margin(hull, to_hull * point(l)) >= 0; };
+    auto ship_time = [&](double l) {
+        return math::apply(ship_inverse_tile, math::shift_point{point(l), math::shift::of(t)}).h.value();
+    };
+    auto bisect = [&](double out, double in) {
+        for (int r = 0; r < 60; ++r) {
+            double m = (out + in) / 2;
+            (inside(m) ? in : out) = m;
         }
+        return in;
+    };
+    std::vector<double> cuts;
+    for (int k = 0; k <= uniform_cuts; ++k) cuts.push_back(static_cast<double>(k) / uniform_cuts);
+    for (std::size_t k = 0; k < section.size(); ++k) crossings(a, b, section[k], section[(k + 1) % section.size()], cuts);
+    std::sort(cuts.begin(), cuts.end());
+    std::size_t n = cuts.size() - 1;
+    auto mid = [&](std::size_t k) { return (cuts[k] + cuts[k + 1]) / 2; };
+    std::optional<double> best;
+    auto consider = [&](double l) {
+        double u = ship_time(l);
+        if (u >= from && u <= end && (!best || u < *best)) best = u;
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!inside(mid(k))) continue;
+        std::size_t last = k;
+        while (last + 1 < n && inside(mid(last + 1))) ++last;
+        double start = k > 0 ? bisect(mid(k - 1), mid(k)) : 0.0;
+        double stop = last + 1 < n ? bisect(mid(last + 1), mid(last)) : 1.0;
+        consider(start), consider(stop);
+        for (int g = 0; g < 80 && stop - start > 1e-13; ++g) {
+            double m1 = stop - 0.618033988749895 * (stop - start), m2 = start + 0.618033988749895 * (stop - start);
+            bool left = ship_time(m1) < ship_time(m2);
+            (left ? stop : start) = left ? m2 : m1;
+        }
+        consider((start + stop) / 2);
+        k = last;
+    }
+    return best;
+}
+
+// A gate that closes at tile time t while the hull straddles its tile's edge first catches it
+// where an edge of the tile, at that tile time (in the tile's slice T M^t S), lies inside the
+// hull: the earliest such ship time in [from, end].
+std::optional<double> edge_at_closing(const outline_tube& hull, const math::shift_matrix& ship_inverse_tile, double t,
+                                      double from, double end)
+{
+    std::vector<std::array<double, 2>> section = hull_section(hull, math::inverse(ship_inverse_tile), t);
+    const std::vector<math::vec4>& corners = tile_corners();
+    std::optional<double> best;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        auto u = earliest_on_edge(hull, ship_inverse_tile, t, base_klein(corners[i]),
+                                  base_klein(corners[(i + 1) % corners.size()]), section, from, end);
+        if (u && (!best || *u < *best)) best = u;
     }
     return best;
 }
@@ -178,8 +192,9 @@ bool out_of_reach(const math::mat4& k, double limit, double span)
 }
 
 // The closings of the gate between the least tile time of the hull's corners at `from` and the
-// greatest at `end` (an event of the hull inside the tile lies between them: tile time grows
-// along every corner's worldline), each against the tile's edges (edge_at_closing).
+// greatest at `end` (tile time grows along every worldline, and across the hull it is linear but
+// for the edges' bows, so the hull's events lie between), each against the tile's edges
+// (edge_at_closing).
 std::optional<wall_contact> closing_on_edges(const tile_state& st, const outline_tube& hull,
                                              const math::shift_matrix& ship, const math::shift_matrix& frame,
                                              const math::shift_matrix& ship_inverse_tile, double from, double end)
