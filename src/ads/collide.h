@@ -11,6 +11,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "math/ads.h"
 
@@ -19,6 +20,9 @@ namespace ads {
 // The first s in [lo, hi] at which F M^s O lies in the tube of radius `radius` about the
 // worldline A M^t O (B = A^-1 F, wrapped), or nothing.
 std::optional<double> first_contact(const math::mat4& b, double radius, double lo, double hi);
+// The same with the bound given as cosh_limit (x2^2 + x3^2 <= cosh_limit^2), for a tube that is
+// not a disk's but lies within one.
+std::optional<double> first_within(const math::mat4& b, double cosh_limit, double lo, double hi);
 
 // The part of B = body_inverse * mover that first_contact reads (rows and columns 2, 3): the
 // whole test of one pair then costs a few dozen operations.
@@ -61,6 +65,11 @@ std::optional<tile_pass> first_pass(const math::mat4& b, double radius, double l
 // The first s in [lo, hi] at which the tile time of F M^s O (a_inverse_f = tile^-1 F) reaches
 // `when`, or nothing; the tile time grows strictly along a timelike worldline.
 std::optional<double> when_tile_time(const math::shift_matrix& a_inverse_f, double when, double lo, double hi);
+
+// The corners of a tile's heptagon in its own frame (points of S: the {7,3} circumradius R of
+// the base, cosh R = cot(pi/7) cot(pi/3), is twice their slice distance), and that distance.
+const std::vector<math::vec4>& tile_corners();
+double tile_circumradius();
 
 }  // namespace ads
 

@@ -11,42 +11,6 @@
 
 namespace ads {
 
-std::optional<wall_contact> tile_wall_contact(const world& w, tiling::tile_id tile, const math::shift_matrix& frame,
-                                              const math::mat4& inverse, const math::shift_matrix& f,
-                                              const math::mat4& mover, double radius, double lo, double hi,
-                                              bool missile)
-{
-    const tile_state& st = tile_at(w, tile);
-    if (missile && !stops_missiles(st.kind)) return std::nullopt;
-    // Only columns 2 and 3 of tile^-1 F enter the passage (collide.h): 32 products, not 64.
-    math::mat4 b{};
-    for (int i = 0; i < 4; ++i)
-        for (int j = 2; j < 4; ++j)
-            for (int k = 0; k < 4; ++k) b[i][j] += inverse[i][k] * mover[k][j];
-    std::optional<math::shift_matrix> rel_once;
-    auto rel = [&]() -> const math::shift_matrix& {
-        if (!rel_once) rel_once = math::inverse(frame) * f;
-        return *rel_once;
-    };
-    for (int passes = 0; passes < 8 && lo <= hi; ++passes) {
-        auto pass = first_pass(b, radius, lo, hi);
-        if (!pass) return std::nullopt;
-        double t_enter = body_time(rel(), pass->enter);
-        if (st.kind == wall::gate) {
-            double closes = st.gate.next_closed(t_enter);
-            if (auto s = when_tile_time(rel(), closes, pass->enter, pass->leave))
-                return wall_contact{*s, body_time(rel(), *s)};
-        } else if (wall_present(st, t_enter)) {
-            return wall_contact{pass->enter, t_enter};
-        } else if (st.kind == wall::destructible) {
-            return std::nullopt;  // destroyed before: it is gone for every later event too
-        }
-        if (pass->leave >= hi) return std::nullopt;
-        lo = std::nextafter(pass->leave, hi);
-    }
-    return std::nullopt;
-}
-
 namespace {
 
 constexpr std::uint32_t hull_colour = 0x40C0C0;
@@ -133,6 +97,8 @@ struct crashed {
     static bool has(const std::vector<std::int32_t>& v, std::int32_t i) { return std::find(v.begin(), v.end(), i) != v.end(); }
 };
 
+// Rocks and turrets against the ship's hull, outline against outline (collide_shape.h), after
+// the broad phase of their circumscribed disks.
 void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4& mover, double lo, const crashed& done,
                   ship_hit& best)
 {
@@ -140,24 +106,38 @@ void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4
         const object& o = w.objects[n.index];
         if (o.what == kind::resource || o.life_end != forever || crashed::has(done.bodies, n.index)) continue;
         double hi = std::fmin(best.u, w.r.tick_time());
-        auto u = first_contact(contact_rows(n.inverse, mover), body_radius(w, o.what) + w.r.ship_radius(), lo, hi);
-        if (!u) continue;
-        double tau = body_time(math::inverse(n.frame) * f0, *u);
-        if (!alive_at(o, tau)) continue;
-        best = {*u, ship_hit::body, n.index, tau};
+        const outline_tube& shape = o.what == kind::turret ? w.shapes.turret : w.shapes.rock;
+        auto start = broad_start(fibre_rows(n.inverse, mover), shape.cosh_r, w.shapes.ship.sinh_r, lo, hi);
+        if (!start) continue;
+        auto c = first_outline_contact(ship_body(w, f0), w.shapes.ship, n.frame, shape, *start, hi);
+        if (!c || !alive_at(o, c->body_time)) continue;
+        best = {c->u, ship_hit::body, n.index, c->body_time};
     }
 }
 
 void nearest_wall(const world& w, const math::shift_matrix& f0, const math::mat4& mover, double lo, const crashed& done,
                   ship_hit& best)
 {
-    reach_bound reach(lo, w.r.ship_radius());
+    math::shift_matrix ship = ship_body(w, f0);
+    math::mat4 mover_lo = mover * math::time_rotation(lo);  // the hull's frame at u = lo
     for (std::size_t i = 0; i < w.walls_near.size(); ++i) {
         if (crashed::has(done.tiles, static_cast<std::int32_t>(i))) continue;
         double hi = std::fmin(best.u, w.r.tick_time());
-        auto c = against_wall(w, w.walls_near[i], f0, mover, w.r.ship_radius(), lo, hi, false, reach);
+        auto c = hull_against_wall(w, w.walls_near[i], ship, mover_lo, lo, hi);
         if (c && c->s < best.u) best = {c->s, ship_hit::tile, static_cast<std::int32_t>(i), c->tile_time};
     }
+}
+
+// The first s in [from, to] at which the missile path a M^s O, a disk of radius
+// missile_radius, meets the tube of the ship's hull: the disk of the hull's corners first.
+std::optional<double> hull_entry(const world& w, const math::shift_matrix& f0, const math::mat4& ship_inverse,
+                                 const math::shift_matrix& a, double from, double to)
+{
+    double reach = w.shapes.ship.circumradius + w.r.missile_radius();
+    auto s = first_contact(contact_rows(ship_inverse, math::wrapped(a)), reach, from, to);
+    if (!s) return s;
+    math::mat4 rel = math::wrapped(math::inverse(ship_body(w, f0)) * a);
+    return first_entry(w.shapes.ship, rel, w.r.missile_radius(), *s, to);
 }
 
 // An enemy missile's stretch up to the ship's new slice against the ship's tube in this tick:
@@ -174,8 +154,7 @@ void nearest_missile(const world& w, const math::shift_matrix& f0, const math::s
         if (!tile) continue;
         math::shift_matrix a = *tile * m.where.at;
         double to = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), m.life_end);
-        auto s = first_contact(contact_rows(ship_inverse, math::wrapped(a)), w.r.ship_radius() + w.r.missile_radius(),
-                               m.s_at, to);
+        auto s = hull_entry(w, f0, ship_inverse, a, m.s_at, to);
         if (!s || *s >= m.life_end) continue;
         double u = std::clamp(body_time(math::inverse(f0) * a, *s), 0.0, w.r.tick_time());
         if (u < lo || u >= best.u) continue;
