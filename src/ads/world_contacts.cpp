@@ -140,9 +140,10 @@ std::optional<double> hull_entry(const world& w, const math::shift_matrix& f0, c
     return first_entry(w.shapes.ship, rel, w.r.missile_radius(), *s, to);
 }
 
-// An enemy missile's stretch up to the ship's new slice against the ship's tube in this tick:
-// the disk of the ship at its proper time u lies in its present slice f0 M^u S, so the tube's
-// time at a contact is the ship's proper time u.
+// An enemy missile's stretch up to the ship's new slice against the ship's tube in this tick
+// (hull_entry: the missile's disk against the hull's pieces): the hull at the ship's proper time
+// u lies in its present slice f0 M^u S, so the tube's time at a contact is the ship's proper
+// time u.
 void nearest_missile(const world& w, const math::shift_matrix& f0, const math::shift_matrix& f1, double lo,
                      ship_hit& best)
 {
