@@ -8,6 +8,7 @@
 
 #include "ads/collide.h"
 #include "ads/world.h"
+#include "ads_outline_oracle.h"
 #include "ads_support.h"
 #include "shell/random.h"
 #include "tiling/frames.h"
@@ -16,17 +17,15 @@ namespace {
 
 using input::action;
 
-// The proper time at which the missile path `rel` (in the rock's frame) enters the rock's disk,
-// by bisection on the body distance up to `s_centre` (where it passes the centre).
-double entry_by_bisection(const math::mat4& rel, double radius, double s_centre)
+// The proper time at which the missile path `rel` (in the rock's frame) first enters the rock's
+// drawn outline, by the sampling oracle (ads_outline_oracle.h), up to `s_centre` (where it passes
+// the centre).
+double entry_by_oracle(const ads::world& w, const math::mat4& rel, double s_centre)
 {
-    double lo = 0, hi = s_centre;
-    for (int i = 0; i < 80; ++i) {
-        double m = (lo + hi) / 2;
-        math::vec4 x = std::cos(m) * rel.column(3) + std::sin(m) * rel.column(2);
-        (std::sqrt(x[2] * x[2] + x[3] * x[3]) <= std::cosh(radius) ? hi : lo) = m;
-    }
-    return hi;
+    ads_test::oracle_body rock(ads::rock_outline(w.r.rock_radius()), 4);
+    auto s = ads_test::first_inside(rock, rel, 0, s_centre);
+    EXPECT_TRUE(s) << "the path through the centre enters the outline";
+    return s.value_or(s_centre);
 }
 
 // A rock at rest at slice distance 2.8 (homed 5 steps away), on the intercept of a missile fired
@@ -61,7 +60,7 @@ TEST(AdsFar, AMissileHitsARockHomedBeyondTheNearTilesAtThePredictedProperTime)
         EXPECT_EQ(e.a, missile);
         EXPECT_EQ(e.b, index);
         math::mat4 rel = math::wrapped(math::inverse(rock_at) * math::lift(ads::spin_to(aim) * math::boost(0, 2, v)));
-        double entry = entry_by_bisection(rel, w.r.rock_radius(), s_centre);
+        double entry = entry_by_oracle(w, rel, s_centre);
         EXPECT_NEAR(e.time_a, entry, 1e-9) << rate;
         EXPECT_GT(e.time_a, 0.46) << "beyond the near tiles";
         math::vec4 x = std::cos(entry) * rel.column(3) + std::sin(entry) * rel.column(2);
@@ -135,8 +134,7 @@ TEST(AdsFar, MovingRocksHomedFarAreMetWhereverTheirBodiesGo)
         std::int32_t index = ads::add_object(w, rock);
         ads::refresh_near(w);
         math::mat4 rel = math::wrapped(math::inverse(rock_at) * path);
-        auto expected = ads::first_contact(ads::contact_rows(math::mat4::identity(), rel), w.r.rock_radius(), 0, meet);
-        ASSERT_TRUE(expected);
+        std::optional<double> expected = entry_by_oracle(w, rel, meet);
         ads::step(w, ads_test::command({action::fire}));
         for (int t = 0; t < 200 && w.events.empty(); ++t) ads::step(w, {});
         ASSERT_EQ(w.events.size(), 1u) << trial;

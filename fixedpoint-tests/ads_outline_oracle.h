@@ -136,4 +136,29 @@ inline std::optional<double> first_overlap(const math::mat4& mover_frame, const 
     return std::nullopt;
 }
 
+// The first s in [lo, hi] at which the point path cos s P + sin s Q (P, Q: columns 3 and 2 of
+// `rel`, the path's frame relative to the body's, wrapped) lies in the body's tube: a scan in
+// steps of `step` (the path moves by about its speed times step; outlines' features are
+// hundredths) and a bisection. Paths through a star's notches may enter more than once: the
+// scan finds the first entry.
+inline std::optional<double> first_inside(const oracle_body& body, const math::mat4& rel, double lo, double hi,
+                                          double step = 1e-4)
+{
+    auto at = [&](double s) { return body.holds(std::cos(s) * rel.column(3) + std::sin(s) * rel.column(2)); };
+    if (at(lo)) return lo;
+    for (double s = lo; s < hi;) {
+        double next = std::fmin(hi, s + step);
+        if (at(next)) {
+            double a = s, b = next;
+            for (int i = 0; i < 60; ++i) {
+                double m = (a + b) / 2;
+                (at(m) ? b : a) = m;
+            }
+            return b;
+        }
+        s = next;
+    }
+    return std::nullopt;
+}
+
 }  // namespace ads_test

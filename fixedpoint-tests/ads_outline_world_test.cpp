@@ -1,10 +1,13 @@
 // The ship collides by its hull: a rock through a wing tip (beyond the old disk of 0.07) crashes
 // it, one past the gap between the nose and a wing (inside that disk) does not, and an enemy
-// missile likewise; the same at 30, 60 and 240 ticks per second.
+// missile likewise; the same at 30, 60 and 240 ticks per second. A player's missile meets a
+// rock by its drawn outline, not by the disk about it.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "ads/collide.h"
@@ -113,6 +116,50 @@ TEST(AdsOutlineWorld, AnEnemyMissileMeetsTheHullNotTheOldDisk)
     ASSERT_TRUE(old_disk_hits(past_gap, 0.02));
     for (const char* rate : {"30", "60", "240"})
         EXPECT_TRUE(fly_past(past_gap, ads::kind::turret_missile, rate).events.empty()) << rate;
+}
+
+
+// Player's missiles fired past a rock at rest (slice distance 1, turned at random), grazing it at
+// up to about 1.1 of its radius: each hits exactly when the sampling oracle finds its centre
+// entering the rock's outline, at the oracle's proper time, and misses otherwise; some of the
+// misses pass through the disk of the rock's radius, which the missile met before.
+TEST(AdsOutlineWorld, PlayersMissilesMeetARockByItsOutline)
+{
+    const double d = 1.0, v = 3;
+    double s_centre = std::asin(std::sinh(d) / std::sinh(v));
+    double tau_centre = std::atan2(std::sin(s_centre) * std::cosh(v), std::cos(s_centre));
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> u(0, 1);
+    int hits = 0, misses = 0, through_disk_only = 0;
+    for (int trial = 0; trial < 120; ++trial) {
+        ads::world w;
+        ads_test::start(w, {{"ads.rock_density", "0"}, {"ads.invincibility", "0"}, {"game.tick_rate", "120"}});
+        double phi = 2 * pi * u(rng);
+        math::shift_matrix rock_at = math::lift(math::left_translation(ads_test::slice_point(d, phi))) *
+                                     math::lift(ads::spin_to(2 * pi * u(rng)));
+        std::int32_t rock = ads_test::place_rock(w, rock_at);
+        w.heading = phi - tau_centre + 0.14 * (2 * u(rng) - 1);
+        math::shift_matrix path = w.ship.at * math::lift(ads::spin_to(w.heading) * math::boost(0, 2, v));
+        math::mat4 rel = math::wrapped(math::inverse(rock_at) * path);
+        auto expected = ads_test::first_inside(ads_test::oracle_body(ads::rock_outline(w.r.rock_radius()), 4), rel, 0, 0.5);
+        bool disk = ads::first_contact(ads::contact_rows(math::mat4::identity(), rel), w.r.rock_radius(), 0, 0.5).has_value();
+        ads::step(w, ads_test::command({input::action::fire}));
+        while (w.ship_pt < 1.5 && w.events.empty()) ads::step(w, {});
+        if (expected) {
+            ASSERT_EQ(w.events.size(), 1u) << trial;
+            EXPECT_EQ(w.events[0].what, ads::event::type::missile_hit);
+            EXPECT_EQ(w.events[0].b, rock);
+            EXPECT_NEAR(w.events[0].time_a, *expected, 1e-9) << trial;
+            ++hits;
+        } else {
+            EXPECT_TRUE(w.events.empty()) << trial;
+            ++misses;
+            through_disk_only += disk;
+        }
+    }
+    EXPECT_GT(hits, 20);
+    EXPECT_GT(misses, 20);
+    EXPECT_GT(through_disk_only, 3) << "no path went through the disk but not the outline";
 }
 
 }  // namespace

@@ -145,15 +145,12 @@ TEST(AdsWorld, AMissileOnAComputedInterceptHitsAtThePredictedProperTime)
         EXPECT_EQ(e.what, ads::event::type::missile_hit);
         EXPECT_EQ(e.a, missile);
         EXPECT_EQ(e.b, rock);
-        // Entering the rock of radius R comes a little before the centre: predicted by bisection
-        // on the body distance along the missile's path.
+        // Entering the rock's outline comes a little before the centre: predicted by the
+        // sampling oracle along the missile's path (ads_outline_oracle.h).
         math::mat4 rel = math::wrapped(math::inverse(rock_at) * math::lift(ads::spin_to(aim) * math::boost(0, 2, 3)));
-        double lo = 0, hi = s_centre;
-        for (int i = 0; i < 80; ++i) {
-            double m = (lo + hi) / 2;
-            math::vec4 x = std::cos(m) * rel.column(3) + std::sin(m) * rel.column(2);
-            (std::sqrt(x[2] * x[2] + x[3] * x[3]) <= std::cosh(w.r.rock_radius()) ? hi : lo) = m;
-        }
+        auto entry = ads_test::first_inside(ads_test::oracle_body(ads::rock_outline(w.r.rock_radius()), 4), rel, 0, s_centre);
+        ASSERT_TRUE(entry);
+        double hi = *entry;
         EXPECT_NEAR(e.time_a, hi, 1e-9) << rate;
         EXPECT_LT(e.time_a, s_centre);
         math::vec4 x = std::cos(hi) * rel.column(3) + std::sin(hi) * rel.column(2);

@@ -219,7 +219,7 @@ flight_end near_flight(const world& w, const math::shift_matrix& f, double from,
         if (!with_bodies) break;
         const object& o = w.objects[n.index];
         if (o.what == kind::resource) continue;
-        auto s = first_contact(contact_rows(n.inverse, mover), body_radius(w, o.what), from, end.s);
+        auto s = missile_into_body(w, o.what, n.inverse, mover, from, end.s);
         if (!s) continue;
         double tau = body_time(math::inverse(n.frame) * f, *s);
         if (!alive_at(o, tau)) continue;
@@ -263,6 +263,15 @@ void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, doubl
 }
 
 }  // namespace
+
+std::optional<double> missile_into_body(const world& w, kind k, const math::mat4& body_inverse,
+                                        const math::mat4& mover, double lo, double hi)
+{
+    auto disk = first_contact(contact_rows(body_inverse, mover), body_radius(w, k), lo, hi);
+    if (!disk) return std::nullopt;
+    const outline_tube& shape = k == kind::turret ? w.shapes.turret : w.shapes.rock;
+    return first_entry(shape, body_inverse * mover, 0, *disk, hi);
+}
 
 void gain(world& w, content c)
 {

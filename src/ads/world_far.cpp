@@ -87,7 +87,7 @@ std::optional<far_hit> far_flight(world& w, const math::shift_matrix& f, double 
             if (o.where.tile >= 0 && w.near_index.count(o.where.tile)) continue;  // in bodies_near
             math::shift_matrix frame = p.frame * b.frame;
             math::mat4 inverse = math::isometry_inverse(math::ads_signature, math::wrapped(frame));
-            auto s = first_contact(contact_rows(inverse, mover), passing_radius(w, o.what), p.enter, std::fmin(hi, until));
+            auto s = missile_into_body(w, o.what, inverse, mover, p.enter, std::fmin(hi, until));
             if (!s) continue;
             double tau = body_time(math::inverse(frame) * f, *s);
             if (!(tau >= o.life_start && tau < o.life_end)) continue;

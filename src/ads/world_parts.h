@@ -44,6 +44,15 @@ std::optional<wall_contact> hull_against_wall(const world& w, const world::near_
                                               const math::shift_matrix& ship, const math::mat4& mover_lo, double lo,
                                               double hi);
 
+// The first s in [lo, hi] at which a player's missile on the path G M^s O (mover = G wrapped)
+// enters the tube of a rock or a turret (body_inverse: the inverse of the body's frame, wrapped,
+// a matrix of R^4): the disk of the outline's radius first (it holds the outline, and costs a
+// few dozen operations), then, from where the path enters that disk, the drawn outline's pieces
+// (collide_shape.h), as the reference tests the missile's centre against the polygon
+// (world_contacts.cpp).
+std::optional<double> missile_into_body(const world& w, kind k, const math::mat4& body_inverse,
+                                        const math::mat4& mover, double lo, double hi);
+
 // Missiles beyond the near tiles (world_far.cpp). list_passage files a new rock or turret under
 // every tile its body ever touches (world::passing). far_flight follows a missile's path
 // F M^s O (F relative to the ship's tile), s in [from, to], tile by tile, and returns the first
