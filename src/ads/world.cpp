@@ -57,6 +57,15 @@ math::shift_matrix clock_step(const world& w, double dt)
     return w.r.auto_rotate ? math::time_shift(dt) : math::ship_clock(dt);
 }
 
+// The frame of the ship's new tile relative to the tile it left, where its frame was `left_at`:
+// the near frame when the new tile was near (composed from the edge transforms), else from the
+// ship's own frame, one cover element in both tiles: old left_at = new at.
+math::shift_matrix tile_moved(const world& w, const math::shift_matrix& left_at)
+{
+    if (const math::shift_matrix* near = near_frame(w, w.ship.tile)) return *near;
+    return left_at * math::inverse(w.ship.at);
+}
+
 }  // namespace
 
 rules rules::from(const shell::settings& s)
@@ -184,6 +193,7 @@ void step(world& w, const input::tick_command& c)
     ++w.ticks;
     tiling::tile_id before = w.ship.tile;
     tiling::reanchor(w.tiles, w.ship);
+    if (w.ship.tile != before) carry_missile_homes(w, tile_moved(w, f1));
     if (w.ticks % renormalise_every == 0) math::renormalise(w.ship.at);
     if (w.ship.tile != before) refresh_near(w);
     generate_some(w);

@@ -245,6 +245,13 @@ struct world {
     };
     std::unordered_map<std::uint64_t, std::vector<passing_body>> passing;
 
+    // The home tile's frame of each missile in flight, by missile index, relative to the ship's
+    // tile (world_far.cpp). A missile is fired from a near tile; each time the ship changes tile
+    // the frames are carried over by that change (carry_missile_homes), so a missile whose home
+    // the ship has left far behind still flies, meets walls and hits the ship. Read for missiles
+    // whose home is not near; nothing is made or kept in the tessellation for it.
+    std::unordered_map<std::int32_t, math::shift_matrix> missile_homes;
+
     std::vector<ship_record> history;  // the ship's worldline, for the turrets' eyes
     std::vector<particle> particles;   // cosmetic only
 };
@@ -283,6 +290,10 @@ thrust thrust_of(const input::tick_command& c);
 
 // The frame of a tile relative to the ship's tile, if it is near.
 const math::shift_matrix* near_frame(const world& w, tiling::tile_id t);
+// The frame of missile k's home tile relative to the ship's tile: the near frame, else the one
+// carried along the ship's tile changes while it flew (null when neither: a missile that ended
+// before the ship last changed tile, homed beyond the near tiles).
+const math::shift_matrix* missile_home_frame(const world& w, std::int32_t k);
 // The state of a tile (a default, ungenerated state for tiles not reached yet).
 const tile_state& tile_at(const world& w, tiling::tile_id t);
 // The tile time of an event, given the tile's frame and the event in the same coordinates.

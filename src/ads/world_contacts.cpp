@@ -63,6 +63,15 @@ double body_radius(const world& w, kind k)
 
 bool alive_at(const object& o, double tau) { return tau >= o.life_start && tau < o.life_end; }
 
+// Missile k's frame at its proper time 0 relative to the ship's tile, wherever it is homed (its
+// home's near frame, or the one carried while the ship moved away: world::missile_homes).
+std::optional<math::shift_matrix> missile_frame(const world& w, std::int32_t k)
+{
+    const math::shift_matrix* home = missile_home_frame(w, k);
+    if (!home) return std::nullopt;
+    return *home * w.objects[k].where.at;
+}
+
 // A quick bound for a disk of radius r whose path starts at s = lo: a tile whose centre is
 // farther than its circumradius plus 2r (the tube's edges are pushed out by 2r in H^2, a little
 // more at the corners) over the whole stretch cannot be touched. With Q(s) = x2^2 + x3^2 of the
@@ -170,9 +179,9 @@ void nearest_missile(const world& w, const math::shift_matrix& f0, const math::s
     for (std::int32_t k : w.flying) {
         const object& m = w.objects[k];
         if (m.what != kind::turret_missile) continue;
-        const math::shift_matrix* tile = near_frame(w, m.where.tile);
-        if (!tile) continue;
-        math::shift_matrix a = *tile * m.where.at;
+        auto found = missile_frame(w, k);
+        if (!found) continue;
+        const math::shift_matrix& a = *found;
         double to = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), m.life_end);
         auto s = first_contact(contact_rows(ship_inverse, math::wrapped(a)), w.r.ship_radius() + w.r.missile_radius(),
                                m.s_at, to);
@@ -261,7 +270,13 @@ void missile_flight(world& w, std::int32_t m, const math::shift_matrix& f, doubl
                     bool with_bodies = true)
 {
     flight_end end = near_flight(w, f, from, to, with_bodies);
-    if (auto far = far_flight(w, f, from, end.s, with_bodies); far && far->s < end.s) {
+    // Beyond the near tiles the path is walked from the ship's tile, or, for a missile homed
+    // beyond them, from its home (in the home's frame), so the walk crosses only tiles near the
+    // missile's own path, however far the ship has gone.
+    const tiling::anchored& home = w.objects[m].where;
+    bool homed_near = near_frame(w, home.tile) != nullptr;
+    tiling::tile_id start = homed_near ? w.ship.tile : home.tile;
+    if (auto far = far_flight(w, start, homed_near ? f : home.at, from, end.s, with_bodies); far && far->s < end.s) {
         bool homed = far->index >= 0 && w.objects[far->index].where.tile >= 0;
         tiling::anchored at = homed ? w.objects[far->index].where : tiling::anchored{far->tile, far->body};
         end = {far->index >= 0 ? flight_end::body : flight_end::wall, far->index, at, far->s, far->other_time};
@@ -341,9 +356,9 @@ void turret_missiles_at_walls(world& w, const math::shift_matrix& f1)
     for (std::int32_t k : w.flying) {
         const object& o = w.objects[k];
         if (o.what != kind::turret_missile) continue;
-        const math::shift_matrix* tile = near_frame(w, o.where.tile);
-        if (!tile) continue;
-        math::shift_matrix a = *tile * o.where.at;
+        auto found = missile_frame(w, k);
+        if (!found) continue;
+        const math::shift_matrix& a = *found;
         double target = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), o.life_end);
         if (target > o.s_at) missile_flight(w, k, a, o.s_at, target, false);
     }
@@ -354,9 +369,8 @@ void advance_missiles(world& w, const math::shift_matrix& f1)
     std::size_t kept = 0;
     for (std::int32_t k : w.flying) {
         object& o = w.objects[k];
-        const math::shift_matrix* tile = near_frame(w, o.where.tile);
-        if (tile) {  // else out of the simulated neighbourhood: it waits until the ship is near
-            math::shift_matrix a = *tile * o.where.at;
+        if (auto found = missile_frame(w, k)) {
+            const math::shift_matrix& a = *found;
             double target = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), o.life_end);
             if (target > o.s_at) {
                 if (o.what == kind::missile && !w.game_over) missile_flight(w, k, a, o.s_at, target);

@@ -65,19 +65,23 @@ void list_passage(world& w, std::int32_t index)
         w.passing[w.tiles.key(t.tile)].push_back({index, math::inverse(t.frame) * o.where.at});
 }
 
-std::optional<far_hit> far_flight(world& w, const math::shift_matrix& f, double from, double to, bool with_bodies)
+std::optional<far_hit> far_flight(world& w, tiling::tile_id start, const math::shift_matrix& f, double from, double to,
+                                  bool with_bodies)
 {
     std::optional<far_hit> best;
     double until = to;
     math::mat4 mover = math::wrapped(f);
-    walk_path(w.tiles, w.ship.tile, f, from, to, [&](const path_tile& p) {
+    walk_path(w.tiles, start, f, from, to, [&](const path_tile& p) {
         if (p.enter > until) return true;
         double hi = std::fmin(p.leave, until);
         bool near = w.near_index.count(p.tile) > 0;
+        // A tile forgotten and made again by this walk gets its state back (a filled tile stays
+        // filled, a destroyed wall destroyed), as a near tile does: forgetting changes nothing.
+        if (!near) restore_tile(w, p.tile);
         if (!near && tile_at(w, p.tile).generated) {
             math::mat4 inverse = math::wrapped(math::inverse(p.frame));
             if (auto c = tile_wall_contact(w, p.tile, p.frame, inverse, f, mover, 0, p.enter, hi, true)) {
-                if (c->s <= until) best = far_hit{-1, p.tile, p.frame, {}, c->s, c->tile_time}, until = c->s;
+                if (c->s <= until) best = far_hit{-1, p.tile, {}, c->s, c->tile_time}, until = c->s;
             }
         }
         auto listed_here = with_bodies ? w.passing.find(w.tiles.key(p.tile)) : w.passing.end();
@@ -91,11 +95,30 @@ std::optional<far_hit> far_flight(world& w, const math::shift_matrix& f, double 
             if (!s) continue;
             double tau = body_time(math::inverse(frame) * f, *s);
             if (!(tau >= o.life_start && tau < o.life_end)) continue;
-            best = far_hit{b.index, p.tile, p.frame, b.frame, *s, tau}, until = *s;
+            best = far_hit{b.index, p.tile, b.frame, *s, tau}, until = *s;
         }
         return false;
     });
     return best;
+}
+
+const math::shift_matrix* missile_home_frame(const world& w, std::int32_t k)
+{
+    if (const math::shift_matrix* near = near_frame(w, w.objects[k].where.tile)) return near;
+    auto carried = w.missile_homes.find(k);
+    return carried == w.missile_homes.end() ? nullptr : &carried->second;
+}
+
+// A frame F relative to the old tile is moved^-1 F relative to the new one. Tile frames relative
+// to each other never change, so the frame carried is the one composed along the tiles the ship
+// crossed since the missile was fired; the near frames are used again once its home is near.
+void carry_missile_homes(world& w, const math::shift_matrix& moved)
+{
+    math::shift_matrix back = math::inverse(moved);
+    std::unordered_map<std::int32_t, math::shift_matrix> carried;
+    for (std::int32_t k : w.flying)
+        if (const math::shift_matrix* home = missile_home_frame(w, k)) carried.emplace(k, back * *home);
+    w.missile_homes = std::move(carried);
 }
 
 }  // namespace ads

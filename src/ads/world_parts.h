@@ -32,17 +32,21 @@ std::optional<wall_contact> tile_wall_contact(const world& w, tiling::tile_id ti
 
 // Missiles beyond the near tiles (world_far.cpp). list_passage files a new rock or turret under
 // every tile its body ever touches (world::passing). far_flight follows a missile's path
-// F M^s O (F relative to the ship's tile), s in [from, to], tile by tile, and returns the first
+// F M^s O (F relative to the tile `start`), s in [from, to], tile by tile, and returns the first
 // wall of a filled tile that is not near, or body not homed near, that it meets.
 void list_passage(world& w, std::int32_t index);
 struct far_hit {
     std::int32_t index;           // the body, or -1 for the tile's wall
     tiling::tile_id tile;         // the tile the missile was in
-    math::shift_matrix tile_frame;  // that tile's frame, relative to the ship's tile
     math::shift_matrix body;      // the body's frame relative to that tile
     double s, other_time;         // the missile's proper time; the body's or the tile's
 };
-std::optional<far_hit> far_flight(world& w, const math::shift_matrix& f, double from, double to, bool with_bodies);
+std::optional<far_hit> far_flight(world& w, tiling::tile_id start, const math::shift_matrix& f, double from, double to,
+                                  bool with_bodies);
+// After the ship moved from its tile to a new one whose frame relative to the old is `moved`,
+// and before the near tiles are made again: the frames of the missiles' homes relative to the
+// new tile (world::missile_homes), for every missile in flight.
+void carry_missile_homes(world& w, const math::shift_matrix& moved);
 
 // Turrets (turret.cpp): each near turret fires at its own integer proper times that fall
 // between the ship's present slices f0 and f1.
