@@ -196,13 +196,15 @@ void draw_objects(scene& s)
     // Every missile, not only those in flight: a cone view or a camera moved in time sees
     // missiles that have ended (or not started) for the ship's present. One in flight whose home
     // the ship has left behind is drawn from its carried home frame.
-    for (std::int32_t k : w.missiles) {
+    for (std::size_t i = 0; i < w.missiles.size(); ++i) {
+        std::int32_t k = w.missiles[i];
         const object& o = w.objects[k];
         const math::shift_matrix* tile = s.beyond.frame_of(w, o.where.tile);
         if (!tile) tile = missile_home_frame(w, k);
         if (!tile) continue;
         bool enemy = o.what == kind::turret_missile;
-        draw_body(s, o, *tile * o.where.at, {&sh.missile, 0.05 * w.r.scale, 0xFF0000, enemy ? 0xFF8000u : 0xFF4040u});
+        draw_body(s, o, s.missile_frames.of(i, *tile, o.where.at),
+                  {&sh.missile, 0.05 * w.r.scale, 0xFF0000, enemy ? 0xFF8000u : 0xFF4040u});
     }
     for (const particle& q : w.particles) {
         const math::shift_matrix* tile = s.beyond.frame_of(w, q.where.tile);

@@ -76,6 +76,28 @@ void tiles_in_view(const std::vector<tiling::placed_tile>& placed, const world& 
                    std::vector<std::pair<double, std::size_t>>& by_distance, std::vector<body_lines>& lines,
                    wrapped_frames* cache);
 
+// A point of a wall or gate outline on the screen with its tile time there, and the polygons
+// of draw_bands (draw_tiles.cpp), kept from frame to frame.
+struct timed_point {
+    double x, y, t;
+};
+struct band_scratch {
+    std::vector<timed_point> poly, above, band;
+};
+
+// The frames tile * at (in the cover) of the missiles drawn, by their place in world::missiles,
+// kept with the two frames each was composed from: a missile keeps its frame relative to the
+// ship's tile until the ship changes tile, and composing in the cover costs about 1900
+// instructions against 35 compares. The same bits in give the same bits out.
+struct composed_frames {
+    struct entry {
+        math::shift_matrix tile, at, product;
+        bool valid = false;
+    };
+    std::vector<entry> kept;
+    const math::shift_matrix& of(std::size_t slot, const math::shift_matrix& tile, const math::shift_matrix& at);
+};
+
 struct body_shapes;  // the outlines of the bodies in their own frames (draw_objects.cpp)
 
 struct frame_scratch {
@@ -94,6 +116,8 @@ struct frame_scratch {
     segment_table segments;
     beyond_tiles beyond;                      // what an observer away from the ship sees beyond world::near
     std::vector<tiling::placed_tile> placed;  // world::near and then beyond.tiles, when there are any
+    band_scratch bands;
+    composed_frames missile_frames;
 };
 
 struct scene {
@@ -120,6 +144,8 @@ struct scene {
     segment_table& segments;
     std::shared_ptr<const body_shapes>& shapes;
     std::array<double, 4>& shapes_for;
+    band_scratch& bands;
+    composed_frames& missile_frames;
 };
 
 // Where the body point y meets the view of `v` (its mode, and the observer's time flow).

@@ -142,15 +142,11 @@ void remember_outline(scene& s, std::uint32_t rgb)
     s.outline_ends.push_back({s.outline_points.size(), rgb});
 }
 
-struct timed_point {
-    double x, y, t;
-};
-
-// The part of the polygon where t >= cut (keep_above) or t <= cut: t and the position vary
-// linearly along each edge, so the cut is where the edge reaches that time.
-std::vector<timed_point> clip(const std::vector<timed_point>& poly, double cut, bool keep_above)
+// The part of the polygon where t >= cut (keep_above) or t <= cut, into `out`: t and the
+// position vary linearly along each edge, so the cut is where the edge reaches that time.
+void clip(const std::vector<timed_point>& poly, double cut, bool keep_above, std::vector<timed_point>& out)
 {
-    std::vector<timed_point> out;
+    out.clear();
     auto inside = [&](const timed_point& p) { return keep_above ? p.t >= cut : p.t <= cut; };
     for (std::size_t i = 0; i < poly.size(); ++i) {
         const timed_point &a = poly[i], &b = poly[(i + 1) % poly.size()];
@@ -160,7 +156,6 @@ std::vector<timed_point> clip(const std::vector<timed_point>& poly, double cut, 
             out.push_back({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), cut});
         }
     }
-    return out;
 }
 
 // A wall or gate whose look changes in time: the polygon cut into bands of equal look by the
@@ -171,26 +166,36 @@ void draw_bands(scene& s, const tile_state& st, const body_lines& lines, const s
                 int step, double centre_time, double cx, double cy)
 {
     double centre_wrapped = wrapped_time(lines, math::ads_origin, s.v.mode);
-    std::vector<timed_point> poly;
+    std::vector<timed_point>& poly = s.bands.poly;
+    poly.clear();
     double lo = forever, hi = -forever;
+    bool all_timed = true;
     for (std::size_t k = 0; k < outline.size(); k += step) {
         auto [x, y] = s.screen.xy(cross(lines, outline[k], s.v));
         double t = centre_time + std::remainder(wrapped_time(lines, outline[k], s.v.mode) - centre_wrapped, 2 * std::numbers::pi);
         poly.push_back({x, y, t});
         lo = t < lo ? t : lo, hi = t > hi ? t : hi;  // NaN ignored, as std::fmin and std::fmax
+        all_timed = all_timed && t == t;
     }
     (void)cx, (void)cy;
     s.points.clear();
     for (const timed_point& q : poly) s.points.push_back(render::pt(q.x, q.y));
     remember_outline(s, look_at(st, centre_time).outline);
     std::vector<double> cuts = changes(st, lo, hi);
+    if (cuts.empty() && all_timed) {
+        // One look over [lo, hi]: the single band is the whole polygon (every point lies in it,
+        // so both clips keep it as it is), already in s.points.
+        if (poly.size() >= 3) fill_centres(s.p.target(), s.points, look_at(st, (lo + hi) / 2).fill, s.fill);
+        return;
+    }
     cuts.insert(cuts.begin(), lo);
     cuts.push_back(hi);
     for (std::size_t b = 0; b + 1 < cuts.size(); ++b) {
-        std::vector<timed_point> band = clip(clip(poly, cuts[b], true), cuts[b + 1], false);
-        if (band.size() < 3) continue;
+        clip(poly, cuts[b], true, s.bands.above);
+        clip(s.bands.above, cuts[b + 1], false, s.bands.band);
+        if (s.bands.band.size() < 3) continue;
         s.points.clear();
-        for (const timed_point& q : band) s.points.push_back(render::pt(q.x, q.y));
+        for (const timed_point& q : s.bands.band) s.points.push_back(render::pt(q.x, q.y));
         fill_centres(s.p.target(), s.points, look_at(st, (cuts[b] + cuts[b + 1]) / 2).fill, s.fill);
     }
 }

@@ -159,15 +159,29 @@ const std::vector<math::vec4>& tile_corners()
 // Nearest first by the slice distance of each tile centre from the observer (its crossing's
 // x3 is cosh of that distance, sorted as it: acosh is increasing, and only the ties at the
 // budget's end need the distance itself), as the reference's breadth-first walk by distance does.
+namespace {
+
+bool same_frame(const math::shift_matrix& a, const math::shift_matrix& b)
+{
+    return a.T.m == b.T.m && a.h.half_turns == b.h.half_turns && a.h.rest == b.h.rest;
+}
+
+}  // namespace
+
+const math::shift_matrix& composed_frames::of(std::size_t slot, const math::shift_matrix& tile, const math::shift_matrix& at)
+{
+    if (slot >= kept.size()) kept.resize(slot + 1);
+    entry& e = kept[slot];
+    if (!e.valid || !same_frame(e.tile, tile) || !same_frame(e.at, at)) e = {tile, at, tile * at, true};
+    return e.product;
+}
+
 const std::vector<math::mat4>& wrapped_frames::of(const std::vector<tiling::placed_tile>& near)
 {
-    auto same = [](const math::shift_matrix& a, const math::shift_matrix& b) {
-        return a.T.m == b.T.m && a.h.half_turns == b.h.half_turns && a.h.rest == b.h.rest;
-    };
     frames.resize(near.size());
     wrapped.resize(near.size());
     for (std::size_t i = 0; i < near.size(); ++i) {
-        if (i < valid && same(frames[i], near[i].frame)) continue;
+        if (i < valid && same_frame(frames[i], near[i].frame)) continue;
         frames[i] = near[i].frame;
         wrapped[i] = math::wrapped(near[i].frame);
     }
@@ -237,7 +251,7 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
         placed = &f.placed;
     }
     scene s{p, w, v, screen_of(t, v.model), {}, {}, f.points, *placed, f.beyond, f.tiles, f.near_lines, {},
-            f.outline_points, f.outline_ends, f.fill, f.segments, f.shapes, f.shapes_for};
+            f.outline_points, f.outline_ends, f.fill, f.segments, f.shapes, f.shapes_for, f.bands, f.missile_frames};
     if (home) {
         s.eye_inverse = math::inverse(*home * eye.frame);
         s.eye_wrapped = math::wrapped(s.eye_inverse);
