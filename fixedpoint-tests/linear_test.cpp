@@ -1,6 +1,9 @@
 // The pseudo-Euclidean linear algebra of src/math/linear.h.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+
 #include "math/linear.h"
 
 using namespace math;
@@ -37,4 +40,31 @@ TEST(Linear, RenormaliseRestoresTheSignature)
     EXPECT_GT(isometry_error(ds_signature, a), 1e-7);
     renormalise(ds_signature, a, {2, 3, 0, 1});
     EXPECT_LT(isometry_error(ds_signature, a), 1e-14);
+}
+
+// The matrix product sums each entry as 0 + a_i0 b_0j + ... + a_i3 b_3j in that order: bit for
+// bit the plain loop over k, signed zeros included (the view and the simulation depend on it).
+TEST(Linear, TheProductRoundsAsThePlainLoop)
+{
+    std::uint64_t state = 12345;
+    auto next = [&] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        int pick = static_cast<int>(state >> 60);
+        if (pick == 0) return 0.0;
+        if (pick == 1) return -0.0;
+        return std::ldexp(static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5, static_cast<int>(pick) - 8);
+    };
+    for (int trial = 0; trial < 2000; ++trial) {
+        mat4 a, b;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) a[i][j] = next(), b[i][j] = next();
+        mat4 p = a * b;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                double sum = 0;
+                for (int k = 0; k < 4; ++k) sum += a[i][k] * b[k][j];
+                EXPECT_EQ(std::signbit(p[i][j]), std::signbit(sum));
+                EXPECT_EQ(p[i][j], sum) << trial;
+            }
+    }
 }

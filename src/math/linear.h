@@ -57,15 +57,18 @@ struct mat4 {
     }
 };
 
+// Each entry is the sum 0 + a_i0 b_0j + a_i1 b_1j + a_i2 b_2j + a_i3 b_3j, in that order (the
+// same rounding as a plain loop over k); a whole row is summed at once, so that the compiler
+// keeps it in vector registers.
 inline mat4 operator*(const mat4& a, const mat4& b)
 {
     mat4 r;
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-            double sum = 0;
-            for (int k = 0; k < 4; ++k) sum += a[i][k] * b[k][j];
-            r[i][j] = sum;
-        }
+    for (int i = 0; i < 4; ++i) {
+        std::array<double, 4> row{};
+        for (int k = 0; k < 4; ++k)
+            for (int j = 0; j < 4; ++j) row[j] += a[i][k] * b[k][j];
+        r[i] = row;
+    }
     return r;
 }
 
