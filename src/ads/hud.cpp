@@ -27,10 +27,22 @@ std::uint32_t dimmed(std::uint32_t rgb)
     return ((rgb >> 2) & 0x3F3F3F) + 0x101010;
 }
 
+// The translucent black frame one pixel round the bar's box: the box itself is then filled
+// opaque, so only its ring is blended (each ring pixel once, as the whole rectangle was).
+void shade_around(render::painter& p, int x, int y, int len, int h)
+{
+    constexpr render::colour shade{0x000000, 160};
+    if (len <= 0 || h <= 0) return p.fill_rect(x - 1, y - 1, len + 2, h + 2, shade);
+    p.fill_rect(x - 1, y - 1, len + 2, 1, shade);
+    p.fill_rect(x - 1, y + h, len + 2, 1, shade);
+    p.fill_rect(x - 1, y, 1, h, shade);
+    p.fill_rect(x + len, y, 1, h, shade);
+}
+
 // A bar of length `len` and height `h` at (x, y): dim background, bright fill for value / max.
 void draw_bar(render::painter& p, int x, int y, int len, int h, const bar_row& r)
 {
-    p.fill_rect(x - 1, y - 1, len + 2, h + 2, {0x000000, 160});
+    shade_around(p, x, y, len, h);
     p.fill_rect(x, y, len, h, {dimmed(r.rgb), 255});
     double f = r.max > 0 ? std::clamp(r.value / r.max, 0.0, 1.0) : 0;
     p.fill_rect(x, y, static_cast<int>(std::lround(f * len)), h, {r.rgb, 255});

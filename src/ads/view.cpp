@@ -161,9 +161,12 @@ const std::vector<math::vec4>& tile_corners()
 // budget's end need the distance itself), as the reference's breadth-first walk by distance does.
 namespace {
 
+// Whether two frames hold the same bits (what a kept result computed from one of them needs):
+// 18 words compared at once; a shift_matrix has no padding.
 bool same_frame(const math::shift_matrix& a, const math::shift_matrix& b)
 {
-    return a.T.m == b.T.m && a.h.half_turns == b.h.half_turns && a.h.rest == b.h.rest;
+    static_assert(sizeof(math::shift_matrix) == 18 * sizeof(double));
+    return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
 }  // namespace
