@@ -39,6 +39,9 @@ TEST(MathCrossing, PresentCrossingAgreesWithTheOracle)
         EXPECT_NEAR(e.angle, 0, 1e-8);
         EXPECT_LT(oracle::point_gap(c.event.y, e.x), 1e-7);
         expect_on_worldline(a, c);
+        shift alone = present_crossing_time(a);  // the same bits without the event
+        EXPECT_EQ(alone.half_turns, c.t.half_turns);
+        EXPECT_EQ(alone.rest, c.t.rest);
     }
 }
 

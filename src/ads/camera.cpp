@@ -61,7 +61,7 @@ std::optional<observer> object_observer(const world& w, std::int32_t index)
     if (!home) return std::nullopt;
     // Its proper time where it meets the ship's present slice, and its frame there.
     math::shift_matrix f = *home * o.where.at;
-    double s = math::present_crossing(math::inverse(w.ship.at) * f).t.value();
+    double s = math::present_crossing_time(math::inverse(w.ship.at) * f).value();
     if (s >= o.life_end || (o.what == kind::missile && s < 0)) return std::nullopt;
     return observer{o.where.tile, o.where.at * math::time_shift(s), s};
 }

@@ -250,7 +250,7 @@ std::vector<stack_copy> object_stack(const world& w, std::int32_t index, const s
     math::shift_matrix frame = dual ? dual_of(*rel) : *rel;
     std::vector<math::shift_matrix> vertices;
     for (const math::shift_matrix& v : body(obj.what, w.r)) vertices.push_back(dual ? dual_of(*rel * v) : frame * v);
-    double s0 = math::present_crossing(frame).t.value();
+    double s0 = math::present_crossing_time(frame).value();
     for (int k = -o.copies; k <= o.copies; ++k) {
         double s = s0 + k * o.step;
         if (s < obj.life_start || s >= obj.life_end) continue;

@@ -114,8 +114,8 @@ void run_turrets(world& w, const math::shift_matrix& f0, const math::shift_matri
     for (std::size_t i = 0; i < n; ++i) {
         const world::near_body& b = w.bodies_near[i];
         if (w.objects[b.index].what != kind::turret || w.objects[b.index].life_end != forever) continue;
-        double c0 = math::present_crossing(before * b.frame).t.value();
-        double c1 = math::present_crossing(after * b.frame).t.value();
+        double c0 = math::present_crossing_time(before * b.frame).value();
+        double c1 = math::present_crossing_time(after * b.frame).value();
         int shots = 0;
         for (double k = std::floor(c0) + 1; k <= c1 && shots < max_shots_per_tick; k += 1) {
             if (k < w.objects[b.index].last_shot + 1) continue;

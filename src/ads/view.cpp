@@ -111,7 +111,7 @@ body_lines lines_seen(const scene& s, const math::shift_matrix& f) { return line
 double body_time(const scene& s, const math::shift_matrix& f)
 {
     math::shift_matrix a = s.eye_inverse * f;
-    if (s.v.mode == view_mode::present) return math::present_crossing(a).t.value();
+    if (s.v.mode == view_mode::present) return math::present_crossing_time(a).value();
     auto c = math::cone_crossing(a, s.v.mode == view_mode::past_cone ? math::cone::past : math::cone::future);
     return c ? c->t.value() : -forever;
 }

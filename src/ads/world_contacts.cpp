@@ -359,7 +359,7 @@ void turret_missiles_at_walls(world& w, const math::shift_matrix& f1)
         auto found = missile_frame(w, k);
         if (!found) continue;
         const math::shift_matrix& a = *found;
-        double target = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), o.life_end);
+        double target = std::fmin(math::present_crossing_time(math::inverse(f1) * a).value(), o.life_end);
         if (target > o.s_at) missile_flight(w, k, a, o.s_at, target, false);
     }
 }
@@ -371,7 +371,7 @@ void advance_missiles(world& w, const math::shift_matrix& f1)
         object& o = w.objects[k];
         if (auto found = missile_frame(w, k)) {
             const math::shift_matrix& a = *found;
-            double target = std::fmin(math::present_crossing(math::inverse(f1) * a).t.value(), o.life_end);
+            double target = std::fmin(math::present_crossing_time(math::inverse(f1) * a).value(), o.life_end);
             if (target > o.s_at) {
                 if (o.what == kind::missile && !w.game_over) missile_flight(w, k, a, o.s_at, target);
                 o.s_at = std::fmin(target, o.life_end);

@@ -29,16 +29,13 @@ bool finite(const mat4& m)
 // cos(r) v2 + sin(r) v3: the cross product of the direction at angle -r with v's (x3, x2).
 double across(double c, double s, const vec4& v) { return c * v[2] + s * v[3]; }
 
-}  // namespace
-
 // With a = (T, k pi + r): the angle of j(T) M^t O is Theta(t), Theta(0) = 0, increasing, and
 // Theta(t + pi) = Theta(t) + pi. We need Theta(t) = -(k pi + r), i.e. t = -k pi + t' with
 // Theta(t') = -r. On the wrapped worldline cos t' T O + sin t' T e2 the angle -r is a line
 // through the origin of the (x3, x2) plane: solve for t' there, then take the branch from the
-// exact lifted angle of that event.
-crossing present_crossing(const shift_matrix& a)
+// exact lifted angle of that event. This is t for the canonical frame ac.
+shift crossing_time(const shift_matrix& ac)
 {
-    shift_matrix ac = canonical(a.T, a.h);
     double c = std::cos(ac.h.rest), s = std::sin(ac.h.rest);
     vec4 pa = ac.T.column(3), pb = ac.T.column(2);
     double alpha = across(c, s, pa), beta = across(c, s, pb);
@@ -47,9 +44,19 @@ crossing present_crossing(const shift_matrix& a)
     if (c * v[3] - s * v[2] < 0) tc = tc > 0 ? tc - pi : tc + pi;
     shift theta = worldline_event({ac.T, {}}, shift::of(tc)).h;
     double m = std::nearbyint((theta.value() + ac.h.rest) / two_pi);
-    shift t = shift{-ac.h.half_turns, 0} + shift::of(tc) - full_turns(m);
+    return shift{-ac.h.half_turns, 0} + shift::of(tc) - full_turns(m);
+}
+
+}  // namespace
+
+crossing present_crossing(const shift_matrix& a)
+{
+    shift_matrix ac = canonical(a.T, a.h);
+    shift t = crossing_time(ac);
     return {t, worldline_event(ac, t)};
 }
+
+shift present_crossing_time(const shift_matrix& a) { return crossing_time(canonical(a.T, a.h)); }
 
 // From the present crossing F (angle 0), the worldline is x(s) = cos s F O + sin s F e2 and
 // x3(s) = a cos s + b sin s with a = x3 there >= 1. Null separation from O is x3 = 1; between

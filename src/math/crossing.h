@@ -26,6 +26,8 @@ struct crossing {
 // A timelike worldline's angle grows strictly, by exactly pi per pi of proper time, so the
 // crossing always exists and is unique.
 crossing present_crossing(const shift_matrix& a);
+// Its t alone (the same bits), without the event: an application of a less.
+shift present_crossing_time(const shift_matrix& a);
 
 enum class cone { past, future };
 
