@@ -200,6 +200,23 @@ void draw_bands(scene& s, const tile_state& st, const body_lines& lines, const s
     }
 }
 
+// Every step-th outline point where it meets the view, on the screen, into s.points: as
+// s.screen.at(cross(...)) point by point, with the common case (the present slice in the
+// Poincare disk) in a loop of its own, the same arithmetic inline.
+void project_outline(scene& s, const body_lines& lines, const std::vector<math::vec4>& outline, int step)
+{
+    s.points.clear();
+    const screen_map& m = s.screen;
+    if (s.v.mode != view_mode::present || m.model != projection::poincare) {
+        for (std::size_t k = 0; k < outline.size(); k += step) s.points.push_back(m.at(cross(lines, outline[k], s.v)));
+        return;
+    }
+    for (std::size_t k = 0; k < outline.size(); k += step) {
+        auto [u, v] = poincare_of(cross_present(lines, outline[k]));
+        s.points.push_back(render::pt(m.cx + m.radius * u, m.cy - m.radius * v));
+    }
+}
+
 bool changes_in_time(const tile_state& st)
 {
     return st.kind == wall::gate || (st.kind == wall::destructible && st.destroyed_at != forever);
@@ -227,8 +244,7 @@ void draw_tiles(scene& s)
             draw_bands(s, st, lines, outline, step, body_time(s, t.frame), x, y);
             continue;
         }
-        s.points.clear();
-        for (std::size_t k = 0; k < outline.size(); k += step) s.points.push_back(s.screen.at(cross(lines, outline[k], s.v)));
+        project_outline(s, lines, outline, step);
         land_colours c = look_at(st, 0);
         fill_centres(s.p.target(), s.points, c.fill, s.fill);
         remember_outline(s, c.outline);
