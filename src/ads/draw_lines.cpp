@@ -197,7 +197,9 @@ void hairline_outlines(render::painter& p, const std::vector<render::point>& poi
 {
     std::size_t size = 64;
     while (size < 2 * points.size()) size *= 2;
-    table.slots.assign(size, {});
+    // The table is left empty after each call (only the slots used are emptied again below),
+    // so it is made afresh only when its size changes.
+    if (table.slots.size() != size) table.slots.assign(size, {});
     table.slot_of.resize(points.size());
     constexpr std::uint32_t one = 1u << 24;
     std::size_t from = 0;
@@ -225,6 +227,7 @@ void hairline_outlines(render::painter& p, const std::vector<render::point>& poi
         }
         from = end;
     }
+    for (std::size_t k = 0; k < from; ++k) table.slots[table.slot_of[k]] = {};
 }
 
 void hairline_loop(render::painter& p, std::span<const render::point> poly, std::uint32_t rgb)
