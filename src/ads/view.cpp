@@ -112,7 +112,7 @@ body_lines lines_seen(const scene& s, const math::shift_matrix& f) { return line
 double body_time(const scene& s, const math::shift_matrix& f)
 {
     math::shift_matrix a = s.eye_inverse * f;
-    if (s.v.mode == view_mode::present) return math::present_crossing(a).t.value();
+    if (s.v.mode == view_mode::present) return math::present_crossing_time(a).value();
     auto c = math::cone_crossing(a, s.v.mode == view_mode::past_cone ? math::cone::past : math::cone::future);
     return c ? c->t.value() : -forever;
 }
@@ -148,15 +148,32 @@ std::pair<double, double> disk_point(const math::vec4& y, projection model)
 // Nearest first by the slice distance of each tile centre from the observer (its crossing's
 // x3 is cosh of that distance, sorted as it: acosh is increasing, and only the ties at the
 // budget's end need the distance itself), as the reference's breadth-first walk by distance does.
+namespace {
+
+// Whether two frames hold the same bits (what a kept result computed from one of them needs):
+// 18 words compared at once; a shift_matrix has no padding.
+bool same_frame(const math::shift_matrix& a, const math::shift_matrix& b)
+{
+    static_assert(sizeof(math::shift_matrix) == 18 * sizeof(double));
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+}  // namespace
+
+const math::shift_matrix& composed_frames::of(std::size_t slot, const math::shift_matrix& tile, const math::shift_matrix& at)
+{
+    if (slot >= kept.size()) kept.resize(slot + 1);
+    entry& e = kept[slot];
+    if (!e.valid || !same_frame(e.tile, tile) || !same_frame(e.at, at)) e = {tile, at, tile * at, true};
+    return e.product;
+}
+
 const std::vector<math::mat4>& wrapped_frames::of(const std::vector<tiling::placed_tile>& near)
 {
-    auto same = [](const math::shift_matrix& a, const math::shift_matrix& b) {
-        return a.T.m == b.T.m && a.h.half_turns == b.h.half_turns && a.h.rest == b.h.rest;
-    };
     frames.resize(near.size());
     wrapped.resize(near.size());
     for (std::size_t i = 0; i < near.size(); ++i) {
-        if (i < valid && same(frames[i], near[i].frame)) continue;
+        if (i < valid && same_frame(frames[i], near[i].frame)) continue;
         frames[i] = near[i].frame;
         wrapped[i] = math::wrapped(near[i].frame);
     }
@@ -226,7 +243,7 @@ view_stats draw_view(render::painter& p, const world& w, const view_options& v, 
         placed = &f.placed;
     }
     scene s{p, w, v, screen_of(t, v.model), {}, {}, f.points, *placed, f.beyond, f.tiles, f.near_lines, {},
-            f.outline_points, f.outline_ends, f.fill, f.segments, f.shapes, f.shapes_for};
+            f.outline_points, f.outline_ends, f.fill, f.segments, f.shapes, f.shapes_for, f.bands, f.missile_frames};
     if (home) {
         s.eye_inverse = math::inverse(*home * eye.frame);
         s.eye_wrapped = math::wrapped(s.eye_inverse);
