@@ -15,6 +15,7 @@
 #include "ads/turret.h"
 #include "ads/view.h"
 #include "ads/world.h"
+#include "ads/world_parts.h"
 #include "ads_support.h"
 #include "render/canvas.h"
 #include "render/painter.h"
@@ -44,19 +45,20 @@ math::shift_matrix fired(double from_distance, double from_angle, double directi
            math::lift(ads::spin_to(direction) * math::boost(0, 2, rapidity));
 }
 
-// The missile's proper time at which its path `rel` (in the ship's starting frame, which the
-// ship's centre follows by M^u) enters the ship's disk of radius r, by bisection up to `s_centre`
-// (where it meets the centre), and the ship's proper time there.
-std::pair<double, double> entry_by_bisection(const math::mat4& rel, double radius, double s_centre)
+// The missile's proper time at which it first meets the coasting ship's hull, solved directly
+// over its whole path from the ship's starting frame (whose hull moves by M^u: ads::ship_body),
+// and the ship's proper time there (the event's time angle in that frame). The hull's contact
+// geometry itself is checked against the sampling oracle (ads_outline_test); here it is the
+// far-homed missile's way to it that is tested.
+std::pair<double, double> hull_entry_direct(const ads::world& w, const math::shift_matrix& missile_at, double s_end)
 {
-    double lo = 0, hi = s_centre;
-    for (int i = 0; i < 80; ++i) {
-        double m = (lo + hi) / 2;
-        math::vec4 x = std::cos(m) * rel.column(3) + std::sin(m) * rel.column(2);
-        (std::sqrt(x[2] * x[2] + x[3] * x[3]) <= std::cosh(radius) ? hi : lo) = m;
-    }
-    math::vec4 x = std::cos(hi) * rel.column(3) + std::sin(hi) * rel.column(2);
-    return {hi, std::atan2(x[2], x[3])};
+    math::mat4 in_hull = math::wrapped(math::inverse(ads::ship_body(w, w.ship.at)) * missile_at);
+    auto s = ads::first_entry(w.shapes.ship, in_hull, w.r.missile_radius(), 0, s_end);
+    EXPECT_TRUE(s) << "the missile on the intercept meets the hull";
+    double hit = s.value_or(s_end);
+    math::mat4 rel = math::wrapped(math::inverse(w.ship.at) * missile_at);
+    math::vec4 x = std::cos(hit) * rel.column(3) + std::sin(hit) * rel.column(2);
+    return {hit, std::atan2(x[2], x[3])};
 }
 
 // The ship coasts from the origin at rapidity 3; a turret's missile fired at proper time 0 from
@@ -76,8 +78,7 @@ TEST(AdsFarTurret, AMissileHomedBehindTheShipHitsItAtThePredictedProperTime)
         ASSERT_TRUE(aim);
         math::shift_matrix missile_at = eye * math::lift(ads::spin_to(aim->direction) * math::boost(0, 2, w.r.missile_rapidity));
         std::int32_t missile = place_turret_missile(w, missile_at);
-        auto [s_hit, u_hit] = entry_by_bisection(math::wrapped(math::inverse(w.ship.at) * missile_at),
-                                                 w.r.ship_radius() + w.r.missile_radius(), aim->missile_time);
+        auto [s_hit, u_hit] = hull_entry_direct(w, missile_at, aim->missile_time);
         int steps_at_hit = -1;
         for (int t = 0; t < 20000 && w.events.empty(); ++t) {
             ads::step(w, {});
@@ -95,7 +96,6 @@ TEST(AdsFarTurret, AMissileHomedBehindTheShipHitsItAtThePredictedProperTime)
         if (first < 0) first = e.time_a;
         // The home's frame is carried along other tile crossings at each rate (rounding).
         EXPECT_NEAR(e.time_a, first, 1e-11) << "the hit does not depend on the tick rate";
-        std::printf("%s ticks/s: hit at ship time %.15f (predicted %.15f), %d steps from the home\n", rate, e.time_a, u_hit, steps_at_hit);
     }
 }
 
@@ -124,8 +124,7 @@ TEST(AdsFarTurret, AMissileHomedFarIsDrawnNextToTheShip)
     ASSERT_TRUE(aim);
     math::shift_matrix missile_at = eye * math::lift(ads::spin_to(aim->direction) * math::boost(0, 2, w.r.missile_rapidity));
     place_turret_missile(w, missile_at);
-    double u_hit = entry_by_bisection(math::wrapped(math::inverse(w.ship.at) * missile_at),
-                                      w.r.ship_radius() + w.r.missile_radius(), aim->missile_time).second;
+    double u_hit = hull_entry_direct(w, missile_at, aim->missile_time).second;
     while (w.ship_pt + 2 * w.r.tick_time() < u_hit) ads::step(w, {});
     ASSERT_TRUE(w.events.empty());
     ASSERT_EQ(ads::near_frame(w, tiling::origin_tile), nullptr);
