@@ -81,18 +81,8 @@ TEST(AdsFar, AMissileStopsAtAWallBeyondTheNearTiles)
         ads_test::start(w, {{"ads.rock_density", "0"}, {"ads.invincibility", "0"}, {"game.tick_rate", rate}});
         w.heading = 1.1;
         math::shift_matrix path = w.ship.at * math::lift(ads::spin_to(w.heading) * math::boost(0, 2, 3));
-        tiling::tile_id wall = -1;
-        double enter = 0;
-        ads::walk_path(w.tiles, w.ship.tile, path, 0, std::numbers::pi, [&](const ads::path_tile& p) {
-            if (w.tiles.distance(p.tile) < 5) return false;
-            wall = p.tile, enter = p.enter;
-            return true;
-        });
+        auto [wall, enter] = ads_test::solid_wall_on_path(w, w.ship.tile, path, 5);
         ASSERT_GE(wall, 0);
-        ads::tile_state solid;
-        solid.generated = true;
-        solid.kind = ads::wall::solid;
-        w.tile_info[wall] = solid;
         ads::step(w, ads_test::command({action::fire}));
         auto missile = static_cast<std::int32_t>(w.objects.size() - 1);
         for (int t = 0; t < 4000 && w.events.empty(); ++t) ads::step(w, {});

@@ -152,18 +152,8 @@ TEST(AdsFarTurret, AMissileHomedFarStopsAtAWallBeyondTheNearTiles)
         ads_test::start(w, {{"ads.rock_density", "0"}, {"ads.invincibility", "0"}, {"game.tick_rate", rate}});
         w.ship.at = math::lift(ads::spin_to(0) * math::boost(0, 2, 4));
         math::shift_matrix missile_at = fired(0.2, pi, pi, w.r.missile_rapidity);
-        tiling::tile_id wall = -1;
-        double enter = 0;
-        ads::walk_path(w.tiles, tiling::origin_tile, missile_at, 0, pi, [&](const ads::path_tile& p) {
-            if (w.tiles.distance(p.tile) < 5) return false;
-            wall = p.tile, enter = p.enter;
-            return true;
-        });
+        auto [wall, enter] = ads_test::solid_wall_on_path(w, tiling::origin_tile, missile_at, 5);
         ASSERT_GE(wall, 0);
-        ads::tile_state solid;
-        solid.generated = true;
-        solid.kind = ads::wall::solid;
-        w.tile_info[wall] = solid;
         std::int32_t missile = place_turret_missile(w, missile_at);
         bool home_near = true, wall_near = true;
         for (int t = 0; t < 20000 && w.events.empty(); ++t) {

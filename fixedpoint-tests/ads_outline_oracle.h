@@ -101,6 +101,17 @@ inline bool overlap(const math::mat4& slice, const oracle_body& mover, const mat
     return false;
 }
 
+// Where `at` turns true between a (false) and b (true), by `halvings` bisections: the b side.
+template <class Test>
+double first_true(const Test& at, double a, double b, int halvings)
+{
+    for (int i = 0; i < halvings; ++i) {
+        double m = (a + b) / 2;
+        (at(m) ? b : a) = m;
+    }
+    return b;
+}
+
 // The first mover time u in [lo, hi] at which the bodies overlap (at an accepted event), found
 // by a scan in steps of `step` (longer while the centres are far apart) and a bisection; frames
 // wrapped, the mover's at u = 0 moving by M^u.
@@ -123,14 +134,7 @@ inline std::optional<double> first_overlap(const math::mat4& mover_frame, const 
         double d = centre_distance(u);
         // The centre's crossing moves by at most cosh d per unit of u (the slices' lapse there).
         double next = std::fmin(hi, u + std::fmax(step, (d - reach) / (2 * std::cosh(d))));
-        if (at(next)) {
-            double a = u, b = next;
-            for (int i = 0; i < 50; ++i) {
-                double m = (a + b) / 2;
-                (at(m) ? b : a) = m;
-            }
-            return b;
-        }
+        if (at(next)) return first_true(at, u, next, 50);
         u = next;
     }
     return std::nullopt;
@@ -148,14 +152,7 @@ inline std::optional<double> first_inside(const oracle_body& body, const math::m
     if (at(lo)) return lo;
     for (double s = lo; s < hi;) {
         double next = std::fmin(hi, s + step);
-        if (at(next)) {
-            double a = s, b = next;
-            for (int i = 0; i < 60; ++i) {
-                double m = (a + b) / 2;
-                (at(m) ? b : a) = m;
-            }
-            return b;
-        }
+        if (at(next)) return first_true(at, s, next, 60);
         s = next;
     }
     return std::nullopt;

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "ads/collide.h"
 #include "ads/world.h"
 #include "shell/game_settings.h"
 #include "shell/settings.h"
@@ -61,6 +62,29 @@ inline input::tick_command command(std::initializer_list<input::action> held, do
     c.stick_x = static_cast<std::int16_t>(sx * 32767);
     c.stick_y = static_cast<std::int16_t>(sy * 32767);
     return c;
+}
+
+// Makes the first tile at least `steps` from the origin on the path F M^s O (F relative to
+// `start`, s in [0, pi]) a filled solid wall tile; returns it and where the path enters it (the
+// tile is -1 when the path never gets that far).
+struct wall_on_path {
+    tiling::tile_id tile = -1;
+    double enter = 0;
+};
+inline wall_on_path solid_wall_on_path(ads::world& w, tiling::tile_id start, const math::shift_matrix& f, int steps)
+{
+    wall_on_path found;
+    ads::walk_path(w.tiles, start, f, 0, 3.141592653589793, [&](const ads::path_tile& p) {
+        if (w.tiles.distance(p.tile) < steps) return false;
+        found = {p.tile, p.enter};
+        return true;
+    });
+    if (found.tile < 0) return found;
+    ads::tile_state solid;
+    solid.generated = true;
+    solid.kind = ads::wall::solid;
+    w.tile_info[found.tile] = solid;
+    return found;
 }
 
 }  // namespace ads_test
