@@ -41,6 +41,13 @@ run fly_past(const math::shift_matrix& body, ads::kind what, const char* rate)
     ads_test::start(w, {{"ads.rock_density", "0"}, {"ads.invincibility", "0"}, {"game.tick_rate", rate}});
     if (what == ads::kind::rock) {
         ads_test::place_rock(w, body);
+    } else if (what == ads::kind::resource) {
+        ads::object r;
+        r.what = ads::kind::resource;
+        r.holds = ads::content::fuel;
+        r.where = {tiling::origin_tile, body};
+        ads::add_object(w, r);
+        ads::refresh_near(w);
     } else {
         ads::object m;
         m.what = ads::kind::turret_missile;
@@ -94,6 +101,30 @@ TEST(AdsOutlineWorld, ARockPastTheGapBetweenNoseAndWingMisses)
     ads_test::oracle_body hull(ads::ship_outline(1), 8), shape(ads::rock_outline(0.11), 8);
     EXPECT_FALSE(ads_test::first_overlap(math::mat4::identity(), hull, math::wrapped(rock), shape, 0.35, 0, 1, 2e-4));
     for (const char* rate : {"30", "60", "240"}) EXPECT_TRUE(fly_past(rock, ads::kind::rock, rate).events.empty()) << rate;
+}
+
+// Resources are collected by the hull too, against their round pickup area (radius 0.10): one
+// passing 0.175 from the centre towards a wing tip (beyond the old disk, 0.07 + 0.10) is taken
+// at the oracle's time, at every tick rate; one passing 0.155 away diagonally ahead (inside the
+// old disk, clear of the hull, which reaches 0.05 there) is not.
+TEST(AdsOutlineWorld, TheHullCollectsAResourceByItsPickupArea)
+{
+    ads_test::oracle_body hull(ads::ship_outline(1), 8), area(ads::pickup_outline(0.10), 8);
+    math::shift_matrix at_tip = passing(0.175, wing_tip, wing_tip + pi / 2, 0.5);
+    ASSERT_FALSE(old_disk_hits(at_tip, 0.10));
+    auto expected = ads_test::first_overlap(math::mat4::identity(), hull, math::wrapped(at_tip), area, 0.35, 0, 1, 2e-4);
+    ASSERT_TRUE(expected.has_value());
+    for (const char* rate : {"30", "60", "240"}) {
+        run r = fly_past(at_tip, ads::kind::resource, rate);
+        ASSERT_EQ(r.events.size(), 1u) << rate;
+        EXPECT_EQ(r.events[0].what, ads::event::type::pickup);
+        EXPECT_NEAR(r.events[0].time_a, *expected, 1e-7) << rate;
+    }
+    math::shift_matrix past_gap = passing(0.155, pi / 4, -pi / 4, 0.5);
+    ASSERT_TRUE(old_disk_hits(past_gap, 0.10));
+    EXPECT_FALSE(ads_test::first_overlap(math::mat4::identity(), hull, math::wrapped(past_gap), area, 0.35, 0, 1, 2e-4));
+    for (const char* rate : {"30", "60", "240"})
+        EXPECT_TRUE(fly_past(past_gap, ads::kind::resource, rate).events.empty()) << rate;
 }
 
 TEST(AdsOutlineWorld, AnEnemyMissileMeetsTheHullNotTheOldDisk)

@@ -72,5 +72,6 @@ std::vector<math::vec4> ship_hull(double scale, double heading)
 
 outline rock_outline(double radius) { return star(12, radius, 0.85); }
 outline turret_outline(double radius) { return star(18, radius, 0.9); }
+outline pickup_outline(double radius) { return star(12, radius, 1.0); }
 
 }  // namespace ads

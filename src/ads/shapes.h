@@ -30,5 +30,8 @@ std::vector<math::vec4> ship_hull(double scale, double heading);
 // into the triangles of a fan about the centre.
 outline rock_outline(double radius);
 outline turret_outline(double radius);
+// A resource's pickup area: the regular 12-gon of the radius (a fan of triangles), round as
+// the pickup rule is, whatever the resource looks like.
+outline pickup_outline(double radius);
 
 }  // namespace ads

@@ -101,7 +101,7 @@ rules rules::from(const shell::settings& s)
 collision_shapes collision_shapes::of(const rules& r)
 {
     return {tube_of(ship_outline(r.scale)), tube_of(rock_outline(r.rock_radius())),
-            tube_of(turret_outline(r.turret_radius()))};
+            tube_of(turret_outline(r.turret_radius())), tube_of(pickup_outline(r.resource_radius()))};
 }
 
 math::mat4 spin_to(double phi) { return math::rotation(0, 1, -phi); }

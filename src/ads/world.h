@@ -161,9 +161,10 @@ struct particle {
     std::uint32_t colour = 0;
 };
 
-// The outlines the ship, rocks and turrets collide by (shapes.h), made at reset from the rules.
+// The outlines the ship, rocks, turrets and resources collide by (shapes.h), made at reset from
+// the rules.
 struct collision_shapes {
-    outline_tube ship, rock, turret;
+    outline_tube ship, rock, turret, resource;
     static collision_shapes of(const rules& r);
 };
 

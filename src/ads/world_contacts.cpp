@@ -172,18 +172,21 @@ void nearest_missile(const world& w, const math::shift_matrix& f0, const math::s
     }
 }
 
+// Resources the ship's hull reaches in [0, dt], each collected at that event: the hull against
+// the resource's round pickup area (collide_shape.h), as the rocks are met.
 void pickups(world& w, const math::shift_matrix& f0, const math::mat4& mover, double dt)
 {
+    const outline_tube& area = w.shapes.resource;
     for (const world::near_body& n : w.bodies_near) {
         object& o = w.objects[n.index];
         if (o.what != kind::resource || o.life_end != forever) continue;
-        auto u = first_contact(contact_rows(n.inverse, mover), w.r.resource_radius() + w.r.ship_radius(), 0, dt);
-        if (!u) continue;
-        double tau = body_time(math::inverse(n.frame) * f0, *u);
-        if (!alive_at(o, tau)) continue;
+        auto start = broad_start(fibre_rows(n.inverse, mover), area.cosh_r, w.shapes.ship.sinh_r, 0, dt);
+        if (!start) continue;
+        auto c = first_outline_contact(ship_body(w, f0), w.shapes.ship, n.frame, area, *start, dt);
+        if (!c || !alive_at(o, c->body_time)) continue;
         gain(w, current_content(o, w.treasure));
-        o.life_end = tau;
-        record_event(w, event{event::type::pickup, -1, n.index, w.ship_pt + *u, tau});
+        o.life_end = c->body_time;
+        record_event(w, event{event::type::pickup, -1, n.index, w.ship_pt + c->u, c->body_time});
     }
 }
 
