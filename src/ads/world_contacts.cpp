@@ -27,6 +27,9 @@ double body_radius(const world& w, kind k)
 
 bool alive_at(const object& o, double tau) { return tau >= o.life_start && tau < o.life_end; }
 
+// The outline a rock or a turret collides by.
+const outline_tube& body_shape(const world& w, kind k) { return k == kind::turret ? w.shapes.turret : w.shapes.rock; }
+
 // Missile k's frame at its proper time 0 relative to the ship's tile, wherever it is homed (its
 // home's near frame, or the one carried while the ship moved away: world::missile_homes).
 std::optional<math::shift_matrix> missile_frame(const world& w, std::int32_t k)
@@ -115,7 +118,7 @@ void nearest_body(const world& w, const math::shift_matrix& f0, const math::mat4
         const object& o = w.objects[n.index];
         if (o.what == kind::resource || o.life_end != forever || crashed::has(done.bodies, n.index)) continue;
         double hi = std::fmin(best.u, w.r.tick_time());
-        const outline_tube& shape = o.what == kind::turret ? w.shapes.turret : w.shapes.rock;
+        const outline_tube& shape = body_shape(w, o.what);
         auto start = broad_start(fibre_rows(n.inverse, mover), shape.cosh_r, w.shapes.ship.sinh_r, lo, hi);
         if (!start) continue;
         auto c = first_outline_contact(ship_body(w, f0), w.shapes.ship, n.frame, shape, *start, hi);
@@ -287,8 +290,7 @@ std::optional<double> missile_into_body(const world& w, kind k, const math::mat4
 {
     auto disk = first_contact(contact_rows(body_inverse, mover), body_radius(w, k), lo, hi);
     if (!disk) return std::nullopt;
-    const outline_tube& shape = k == kind::turret ? w.shapes.turret : w.shapes.rock;
-    return first_entry(shape, body_inverse * mover, 0, *disk, hi);
+    return first_entry(body_shape(w, k), body_inverse * mover, 0, *disk, hi);
 }
 
 void gain(world& w, content c)
