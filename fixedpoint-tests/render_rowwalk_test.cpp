@@ -28,10 +28,11 @@ using area_reference::pixel_area;
 
 // Coverage of one contour per pixel (units of 1/coverage_one), by the row
 // walk or by the general accumulation.
-std::vector<std::int64_t> coverage(std::span<const point> contour, bool row_walk)
+std::vector<std::int64_t> coverage(std::span<const point> contour, bool row_walk, std::size_t band_limit = std::size_t{1} << 15)
 {
     render::rasterizer r;
     r.set_row_walk(row_walk);
+    r.set_band_limit(band_limit);
     r.reset(width, height);
     r.add_contour(contour);
     std::vector<std::int64_t> cov(width * height, 0);
@@ -138,6 +139,37 @@ TEST(RenderRowWalk, AgreesWithTheGeneralPath)
     }
     EXPECT_GT(monotone, 100);
     EXPECT_LE(worst, render::coverage_one / 1024) << "largest difference " << worst;
+}
+
+// The row walk cuts a path into bands of rows, each edge resuming where the
+// band before left it: bands of a single row (every edge resumed on every
+// row) give the same coverage, bit for bit, as the path in one band.
+TEST(RenderRowWalk, BandsOfOneRowGiveTheSameCoverage)
+{
+    render::canvas canvas(width, height);
+    render::painter p(canvas.view());
+    int compared = 0;
+    auto compare = [&](std::span<const point> contour) {
+        const std::vector<point> kept(contour.begin(), contour.end());
+        ASSERT_EQ(coverage(kept, true), coverage(kept, true, 1));
+        ++compared;
+    };
+    for (const segment& s : random_segments(17, 200))
+        compare(p.capsule_outline(s.a, s.b, s.w));
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int i = 0; i < 200; ++i) {
+        const double cx = -20 + u(rng) * (width + 40), cy = -20 + u(rng) * (height + 40), r = 2 + u(rng) * 60;
+        std::vector<point> poly;
+        const int n = 3 + static_cast<int>(u(rng) * 6);
+        for (int k = 0; k < n; ++k) {
+            const double a = 2 * M_PI * (k + 0.5 * u(rng)) / n;
+            poly.push_back(render::pt(cx + r * std::cos(a), cy + r * std::sin(a)));
+        }
+        if (render::is_y_monotone<point>(poly))
+            compare(poly);
+    }
+    EXPECT_GT(compared, 300);
 }
 
 TEST(RenderRowWalk, MonotoneTestCountsDirectionChanges)

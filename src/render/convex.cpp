@@ -1,5 +1,5 @@
-// The row-by-row walk of y-monotone paths (see convex.h): the edge walk of
-// raster.cpp cut into rows, and the two chains it is run on.
+// The band-by-band walk of y-monotone paths (see convex.h): the edge walk of
+// raster.cpp cut into rows, each edge walked over a band of rows at a time.
 #include "render/convex.h"
 
 #include <algorithm>
@@ -41,6 +41,7 @@ void edge_cursor::start(const clipped_edge& e)
     col = dx > 0 ? e.x0 >> grid_bits : dx < 0 ? (e.x0 - 1) >> grid_bits : e.x0 >> grid_bits;
     rise = -1;  // divided out when the edge first crosses a column within a row
     next_y = (row + 1) << grid_bits;
+    done = false;
     if (row != last_row)
         xcross.start((next_y - e.y0) * dx, grid_one * dx, dy);
     xcross.q += e.x0;
@@ -48,102 +49,122 @@ void edge_cursor::start(const clipped_edge& e)
 
 namespace {
 
-// The body of edge_cursor::walk_row, inlined into the chain walk. The slots
-// are restrict: stores into them cannot change the cursor, whose fields so
-// stay in registers.
-inline bool walk_cursor_row(edge_cursor& e, std::int64_t* __restrict slots, column_range& cols)
+// One edge over band rows [edge row, end): its pieces into the band's slots
+// (row i of the band at slots + i * stride) and its columns into chain_cols
+// (two per band row, this chain's first). Columns and x are taken relative
+// to col0 inside (a shift by whole columns: every floor stays the same).
+// The direction is a template parameter and the cursor's fields are copied
+// to locals: the loop keeps them in registers (stores into the slots cannot
+// change them).
+template <int step>
+void walk_band(edge_cursor& e, std::int64_t* __restrict slots, std::size_t stride, int col0, int top, int end,
+               column_range* __restrict chain_cols)
 {
-    std::int64_t &x = e.x, &y = e.y, &col = e.col, &row = e.row, &next_y = e.next_y, &rise = e.rise;
-    const std::int64_t x1 = e.x1, y1 = e.y1, last_row = e.last_row;
-    const int inc = e.inc, sign = e.sign;
-    exact_stepper& xcross = e.xcross;
-    const std::int64_t sg = sign, step = inc, x0 = x, y0 = y;
-    auto deposit = [slots, sg](std::int64_t c, std::int64_t fx0, std::int64_t fx1, std::int64_t dy) {
-        const std::int64_t cover = sg * dy, area = cover * (fx0 + fx1);
-        slots[c] += 2 * grid_one * cover - area;
-        slots[c + 1] += area;
-    };
-    const bool last = row == last_row;
-    const std::int64_t xe = last ? x1 : xcross.q, ye = last ? y1 : next_y;
-    const std::int64_t c0 = col;
-    const std::int64_t c1 = step > 0 ? std::max(c0, (xe - 1) >> grid_bits) : step < 0 ? std::min(c0, xe >> grid_bits) : c0;
-    const std::int64_t base0 = c0 << grid_bits;
-    if (c1 == c0) {
-        deposit(c0, x0 - base0, xe - base0, ye - y0);
-    } else {
-        // Entering side and leaving side of a whole column crossed.
-        if (rise < 0)
-            rise = (y1 - y0) * grid_one / (step * (x1 - x0));  // (y1 - y) / (x1 - x) is the edge's slope
-        const std::int64_t in = step > 0 ? 0 : grid_one, out = grid_one - in, per_column = rise;
-        std::int64_t left = ye - y0;
-        std::int64_t d = std::min(((out - (x0 - base0)) * step * per_column) >> grid_bits, left);
-        deposit(c0, x0 - base0, out, d);
-        left -= d;
-        for (std::int64_t c = c0 + step; c != c1; c += step) {
-            d = std::min(per_column, left);
-            deposit(c, in, out, d);
+    const std::int64_t shift = std::int64_t{col0} << grid_bits;
+    std::int64_t x = e.x - shift, y = e.y, col = e.col - col0, row = e.row, next_y = e.next_y, rise = e.rise;
+    const std::int64_t x1 = e.x1 - shift, y1 = e.y1, last_row = e.last_row, sg = e.sign;
+    exact_stepper xcross = e.xcross;
+    xcross.q -= shift;
+    std::int64_t* s = slots + static_cast<std::size_t>(row - top) * stride;
+    column_range* cols = chain_cols + 2 * (row - top);
+    for (; row < end; ++row, s += stride, cols += 2) {
+        auto deposit = [s, sg](std::int64_t c, std::int64_t fx0, std::int64_t fx1, std::int64_t dy) {
+            const std::int64_t cover = sg * dy, area = cover * (fx0 + fx1);
+            s[c] += 2 * grid_one * cover - area;
+            s[c + 1] += area;
+        };
+        const bool last = row == last_row;
+        const std::int64_t xe = last ? x1 : xcross.q, ye = last ? y1 : next_y;
+        const std::int64_t c0 = col;
+        const std::int64_t c1 = step > 0 ? std::max(c0, (xe - 1) >> grid_bits) : step < 0 ? std::min(c0, xe >> grid_bits) : c0;
+        const std::int64_t base0 = c0 << grid_bits;
+        if (c1 == c0) {
+            deposit(c0, x - base0, xe - base0, ye - y);
+        } else {
+            // Entering side and leaving side of a whole column crossed.
+            if (rise < 0)
+                rise = (y1 - y) * grid_one / (step * (x1 - x));  // (y1 - y) / (x1 - x) is the edge's slope
+            constexpr std::int64_t in = step > 0 ? 0 : grid_one, out = grid_one - in;
+            std::int64_t left = ye - y;
+            std::int64_t d = std::min(((out - (x - base0)) * step * rise) >> grid_bits, left);
+            deposit(c0, x - base0, out, d);
             left -= d;
+            for (std::int64_t c = c0 + step; c != c1; c += step) {
+                d = std::min(rise, left);
+                deposit(c, in, out, d);
+                left -= d;
+            }
+            deposit(c1, in, xe - (c1 << grid_bits), left);
         }
-        deposit(c1, in, xe - (c1 << grid_bits), left);
+        col = c1;
+        // Heading right the row's columns run from c0 to c1, heading left
+        // from c1 to c0.
+        cols->lo = std::min(cols->lo, static_cast<int>(step < 0 ? c1 : c0));
+        cols->hi = std::max(cols->hi, static_cast<int>(step < 0 ? c0 : c1));
+        if (last) {
+            e.done = true;
+            return;
+        }
+        x = xe;
+        y = ye;
+        next_y += grid_one;
+        xcross.next();
     }
-    col = c1;
-    cols.lo = std::min(cols.lo, static_cast<int>(std::min(c0, c1)));
-    cols.hi = std::max(cols.hi, static_cast<int>(std::max(c0, c1)));
-    if (last)
-        return true;
-    x = xe;
-    y = ye;
-    ++row;
-    next_y += grid_one;
-    xcross.next();
-    return false;
+    e.x = x + shift;
+    e.y = y;
+    e.col = col + col0;
+    e.row = row;
+    e.next_y = next_y;
+    e.rise = rise;
+    e.xcross = xcross;
+    e.xcross.q += shift;
 }
 
 }  // namespace
 
-bool edge_cursor::walk_row(std::int64_t* slots, column_range& cols) { return walk_cursor_row(*this, slots, cols); }
-
-void convex_chains::start(std::span<const clipped_edge> edges, int width)
+void monotone_band::start(std::span<const clipped_edge> edges, int width, int col0, int col1, int row0, int row1)
 {
-    for (chain& c : chains_) {
-        c.edges.clear();
-        c.next = 0;
-        c.active = false;
-    }
+    cursors_.clear();
     for (const clipped_edge& e : edges) {
         // A vertical edge on the right border covers only what lies right of
         // every pixel (raster.cpp's walk_line skips it too).
         if (e.x0 == e.x1 && (e.x0 >> grid_bits) >= width)
             continue;
-        chains_[e.sign > 0 ? 0 : 1].edges.push_back(e);
+        cursors_.emplace_back().start(e);
     }
-    for (chain& c : chains_) {
-        // Few edges, mostly in order already (a contour's run, rotated).
-        for (std::size_t i = 1; i < c.edges.size(); ++i)
-            for (std::size_t j = i; j > 0 && c.edges[j - 1].y0 > c.edges[j].y0; --j)
-                std::swap(c.edges[j - 1], c.edges[j]);
-    }
+    col0_ = col0;
+    stride_ = static_cast<std::size_t>(col1 - col0 + 2);
+    band_rows_ = static_cast<int>(std::max<std::size_t>(1, limit_ / stride_));
+    top_ = row0;
+    rows_ = 0;
+    last_row_ = row1;
+    const std::size_t slots_needed = stride_ * static_cast<std::size_t>(std::min(band_rows_, row1 - row0 + 1));
+    if (box_.size() < slots_needed)
+        box_.resize(std::max(slots_needed, std::min(limit_, std::size_t{1} << 15)), 0);
+    const auto ranges_needed = static_cast<std::size_t>(2 * std::min(band_rows_, row1 - row0 + 1));
+    if (columns_.size() < ranges_needed)
+        columns_.resize(ranges_needed);
 }
 
-void convex_chains::walk_chain_row(chain& c, int y, std::int64_t* slots, column_range& cols)
+bool monotone_band::next()
 {
-    for (;;) {
-        if (!c.active) {
-            if (c.next == c.edges.size() || (c.edges[c.next].y0 >> grid_bits) > y)
-                return;
-            c.at.start(c.edges[c.next++]);
-            c.active = true;
-        }
-        if (!walk_cursor_row(c.at, slots, cols))
-            return;
-        c.active = false;  // ended on this row: the next edge may start on it
+    top_ += rows_;
+    if (top_ > last_row_)
+        return false;
+    rows_ = std::min(band_rows_, last_row_ - top_ + 1);
+    const int end = top_ + rows_;
+    for (edge_cursor& c : cursors_) {
+        if (c.done || c.row >= end)
+            continue;
+        column_range* cols = columns_.data() + (c.sign > 0 ? 0 : 1);
+        if (c.inc > 0)
+            walk_band<1>(c, box_.data(), stride_, col0_, top_, end, cols);
+        else if (c.inc < 0)
+            walk_band<-1>(c, box_.data(), stride_, col0_, top_, end, cols);
+        else
+            walk_band<0>(c, box_.data(), stride_, col0_, top_, end, cols);
     }
-}
-
-void convex_chains::walk_row(int y, std::int64_t* slots, column_range& a, column_range& b)
-{
-    walk_chain_row(chains_[0], y, slots, a);
-    walk_chain_row(chains_[1], y, slots, b);
+    return true;
 }
 
 }  // namespace render

@@ -1,20 +1,19 @@
-// The row-by-row walk of a y-monotone path (used by rasterizer, raster.h).
+// The band-by-band walk of a y-monotone path (used by rasterizer, raster.h).
 //
 // A contour that changes vertical direction only twice (every convex one,
 // many star-shaped ones), clipped like any path (rows cut, x clamped onto
 // the canvas borders, see raster.cpp), has its downward edges in one chain
 // and its upward edges in another, each crossing every row at most once.
-// So instead of walking each edge over the whole path box into a dense
-// buffer, the two chains are walked together, a row at a time, into one row
-// of slots; the row is summed and painted at once, and the columns between
-// the chains' pieces (the inside) become one run without being read. The
-// cells are those of the general walk (the same signed cover and area), the
-// row crossings exact, the column crossings within a row stepped by the
-// edge's rounded rise per column (see edge_cursor): the coverage agrees
-// with the general path's to a few 2^-16 px per pixel.
+// So the columns each chain touches on a row are known, and the columns
+// between the chains' pieces (the inside) become one run without being
+// read. The cells are those of the general walk (the same signed cover and
+// area), the row crossings exact, the column crossings within a row stepped
+// by the edge's rounded rise per column (see edge_cursor): the coverage
+// agrees with the general path's to a few 2^-16 px per pixel.
 #pragma once
 
 #include <cstdint>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -72,35 +71,46 @@ struct edge_cursor {
     std::int64_t rise = 0;  // y advance per whole column crossed (16.16)
     int inc = 0;            // +1 heading right, -1 left, 0 vertical
     int sign = 1;
+    bool done = false;
     exact_stepper xcross;
 
     void start(const clipped_edge& e);
-    // Adds the current row's pieces to slots (slot col gets 2*ONE*cover -
-    // area, slot col+1 area) and widens `cols`; returns true when the edge
-    // ends on this row, else steps to the next.
-    bool walk_row(std::int64_t* slots, column_range& cols);
 };
 
-class convex_chains {
+// The pieces of a y-monotone path, a band of rows at a time. Each edge is
+// walked over the band's rows on its own, its state in registers, into a
+// box of slots (slot c gets 2*ONE*cover - area, slot c+1 area, so a row's
+// prefix sum is the signed area of the cells left of a pixel); the columns
+// each chain (downward edges: chain 0, upward: chain 1) touched on a row
+// are kept per row. Integer sums do not depend on order, so walking edge by
+// edge gives the slots a row-by-row walk of both chains would.
+class monotone_band {
 public:
-    // Splits the edges into the two chains (by sign) and orders each by y;
-    // edges that deposit nothing (vertical ones on the right border) are
-    // left out.
-    void start(std::span<const clipped_edge> edges, int width);
-    // The pieces of row y of each chain into slots; a and b receive the
-    // columns touched by each.
-    void walk_row(int y, std::int64_t* slots, column_range& a, column_range& b);
+    // Edges clipped to a canvas `width` wide, their cells within columns
+    // [col0, col1] and rows [row0, row1].
+    void start(std::span<const clipped_edge> edges, int width, int col0, int col1, int row0, int row1);
+    // Walks every edge's pieces on the next band of rows; false past the last.
+    bool next();
+    int top() const { return top_; }
+    int rows() const { return rows_; }
+    // Slots of band row i, indexed by column - col0; emptied by the reader.
+    std::int64_t* slots(int i) { return box_.data() + static_cast<std::size_t>(i) * stride_; }
+    // Columns (less col0) chain k touched on band row i; reset by the reader.
+    column_range& columns(int k, int i) { return columns_[static_cast<std::size_t>(2 * i + k)]; }
+
+    // Bands hold at most this many slots (256 KiB by default), so a
+    // stroke's or a polygon's box stays in the cache and a full-screen shape
+    // is a few dozen bands; at least one row. Settable so that tests can
+    // cut paths into bands of one row.
+    void set_limit(std::size_t slots) { limit_ = slots; }
 
 private:
-    struct chain {
-        std::vector<clipped_edge> edges;
-        std::size_t next = 0;  // index of the edge after the one in `at`
-        bool active = false;
-        edge_cursor at;
-    };
-    static void walk_chain_row(chain& c, int y, std::int64_t* slots, column_range& cols);
-
-    chain chains_[2];
+    std::vector<edge_cursor> cursors_;
+    std::vector<std::int64_t> box_;       // all zero between bands
+    std::vector<column_range> columns_;  // all empty between bands
+    std::size_t limit_ = std::size_t{1} << 15;
+    std::size_t stride_ = 0;
+    int col0_ = 0, top_ = 0, rows_ = 0, band_rows_ = 0, last_row_ = -1;
 };
 
 // Whether a closed contour is y-monotone: going round it, y changes

@@ -87,6 +87,9 @@ public:
     // both chains together, with the same coverage bit for bit; tests turn
     // this off to compare.
     void set_row_walk(bool on) { row_walk_ = on; }
+    // The row walk goes a band of rows at a time (convex.h); bands hold at
+    // most this many slots. Tests make bands of one row to compare.
+    void set_band_limit(std::size_t slots) { band_.set_limit(slots); }
 
 private:
     // A clipped edge in the 16.16 grid, top to bottom, with its winding sign.
@@ -127,7 +130,8 @@ private:
     template <fill_rule rule, class Sink>
     void sweep_monotone_rows(Sink& sink);
     template <fill_rule rule, class Line>
-    static void sweep_cells(Line& line, std::int64_t* slots, int from, int to, std::int64_t& v);
+    static void sweep_cells(Line& line, std::int64_t* slots, int col0, int from, int to, std::int64_t& v);
+
 
     int width_ = 0;
     int height_ = 0;
@@ -135,8 +139,7 @@ private:
     int inputs_ = 0;         // contours and edges added since reset
     bool monotone_ = false;  // one y-monotone contour (convex.h)
     bool row_walk_ = true;
-    convex_chains chains_;
-    std::vector<std::int64_t> row_slots_;  // width + 2, all zero between rows
+    monotone_band band_;
     std::int64_t min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0;  // box of edges_ (16.16)
 
     int min_row_ = 0;
@@ -286,59 +289,63 @@ void rasterizer::sweep_monotone(fill_rule rule, Sink& sink)
 }
 
 template <fill_rule rule, class Line>
-void rasterizer::sweep_cells(Line& line, std::int64_t* slots, int from, int to, std::int64_t& v)
+void rasterizer::sweep_cells(Line& line, std::int64_t* slots, int col0, int from, int to, std::int64_t& v)
 {
     for (int x = from; x <= to; ++x) {
         v += slots[x];
         slots[x] = 0;
-        line.pixel(x, coverage(v, rule));
+        line.pixel(col0 + x, coverage(v, rule));
     }
 }
 
-// Each row: the two chains' pieces into row_slots_, then their columns
-// pixel by pixel and the columns between them (and right of them, where a
-// chain was clamped onto the left border) as runs. The two column ranges
-// merge when they touch.
+// Each band of rows: the edges' pieces into the band's slots, then on each
+// row the chains' columns pixel by pixel and the columns between them (and
+// right of them, where a chain was clamped onto the left border) as runs.
+// The two column ranges merge when they touch. Columns are counted from
+// col0 (the slots' first) until handed to the sink.
 template <fill_rule rule, class Sink>
 void rasterizer::sweep_monotone_rows(Sink& sink)
 {
-    chains_.start(edges_, width_);
-    const auto slots_needed = static_cast<std::size_t>(width_) + 2;
-    if (row_slots_.size() < slots_needed)
-        row_slots_.assign(slots_needed, 0);
-    std::int64_t* slots = row_slots_.data();
+    const int col0 = static_cast<int>(min_x_ >> 16), col1 = static_cast<int>(std::min<std::int64_t>(max_x_ >> 16, width_ - 1));
     const int first_row = static_cast<int>(min_y_ >> 16), last_row = static_cast<int>((max_y_ - 1) >> 16);
-    for (int y = first_row; y <= last_row; ++y) {
-        column_range a, b;
-        chains_.walk_row(y, slots, a, b);
-        if (a.empty())
-            std::swap(a, b);
-        if (a.empty())
-            continue;
-        if (!b.empty() && b.lo < a.lo)
-            std::swap(a, b);
-        if (!b.empty() && b.lo <= a.hi + 1) {
-            a.hi = std::max(a.hi, b.hi);
-            b = {};
-        }
-        auto line = sink.row(y);
-        std::int64_t v = 0;
-        sweep_cells<rule>(line, slots, a.lo, a.hi, v);
-        int x = a.hi + 1;
-        if (!b.empty()) {
+    if (col1 < col0)
+        return;  // only edges on the right border: nothing inside the canvas
+    band_.start(edges_, width_, col0, col1, first_row, last_row);
+    while (band_.next()) {
+        for (int i = 0; i < band_.rows(); ++i) {
+            column_range a = band_.columns(0, i), b = band_.columns(1, i);
+            band_.columns(0, i) = {};
+            band_.columns(1, i) = {};
+            if (a.empty())
+                std::swap(a, b);
+            if (a.empty())
+                continue;
+            if (!b.empty() && b.lo < a.lo)
+                std::swap(a, b);
+            if (!b.empty() && b.lo <= a.hi + 1) {
+                a.hi = std::max(a.hi, b.hi);
+                b = {};
+            }
+            std::int64_t* slots = band_.slots(i);
+            auto line = sink.row(band_.top() + i);
+            std::int64_t v = 0;
+            sweep_cells<rule>(line, slots, col0, a.lo, a.hi, v);
+            int x = a.hi + 1;
+            if (!b.empty()) {
+                v += slots[x];
+                slots[x] = 0;
+                const std::int32_t inside = coverage(v, rule);
+                if (inside)
+                    line.run(col0 + x, b.lo - x, inside);
+                sweep_cells<rule>(line, slots, col0, b.lo, b.hi, v);
+                x = b.hi + 1;
+            }
             v += slots[x];
             slots[x] = 0;
-            const std::int32_t inside = coverage(v, rule);
-            if (inside)
-                line.run(x, b.lo - x, inside);
-            sweep_cells<rule>(line, slots, b.lo, b.hi, v);
-            x = b.hi + 1;
+            const std::int32_t tail = coverage(v, rule);
+            if (tail && col0 + x < width_)
+                line.run(col0 + x, width_ - col0 - x, tail);
         }
-        v += slots[x];
-        slots[x] = 0;
-        const std::int32_t tail = coverage(v, rule);
-        if (tail && x < width_)
-            line.run(x, width_ - x, tail);
     }
 }
 
