@@ -22,27 +22,39 @@ inline std::uint32_t blend(std::uint32_t dst, std::uint32_t src, std::uint32_t a
 // 0..255 opacity to the 0..256 weight of blend().
 inline std::uint32_t weight(std::uint32_t alpha) { return alpha + (alpha >> 7); }
 
+using u32x4 = std::uint32_t __attribute__((vector_size(16)));
+using u16x8 = std::uint16_t __attribute__((vector_size(16)));
+
+// blend() of four pixels at once in 16-bit lanes (SSE2 on x86-64, NEON on
+// the Pi): the red+blue halves and the green+zero halves of a pixel hold at
+// most 255*256 each, so 16-bit products and sums never carry, and a lane's
+// >> 8 is blend()'s shift and mask. Exactly blend() on each pixel.
+inline u32x4 blend4(u32x4 dst, u16x8 src_rb_w, u16x8 src_g_w, u16x8 nw)
+{
+    const u32x4 lanes = u32x4{} + 0x00ff00ffu;
+    const u16x8 rb = (src_rb_w + reinterpret_cast<u16x8>(dst & lanes) * nw) >> 8;
+    const u16x8 g = (src_g_w + reinterpret_cast<u16x8>((dst >> 8) & lanes) * nw) >> 8;
+    return reinterpret_cast<u32x4>(rb) | (reinterpret_cast<u32x4>(g) << 8);
+}
+
 void blend_span(std::uint32_t* p, int length, std::uint32_t rgb, std::uint32_t alpha)
 {
     if (alpha >= 255) {
         fill_pixels(p, length, rgb);
         return;
     }
-    // Two pixels per 64-bit word: the red+blue lanes and the green lanes of
-    // both hold at most 255*256 and never carry into each other, so this is
-    // blend() on each pixel, exactly.
-    constexpr std::uint64_t rb_mask = 0x00ff00ff00ff00ffu, g_mask = 0x0000ff000000ff00u;
     const std::uint32_t a = weight(alpha);
-    const std::uint64_t na = 256 - a, pair = rgb | std::uint64_t{rgb} << 32;
-    const std::uint64_t src_rb = (pair & rb_mask) * a, src_g = (pair & g_mask) * a;
+    const u16x8 w = u16x8{} + static_cast<std::uint16_t>(a), nw = u16x8{} + static_cast<std::uint16_t>(256 - a);
+    const u16x8 src_rb_w = reinterpret_cast<u16x8>(u32x4{} + (rgb & 0xff00ffu)) * w;
+    const u16x8 src_g_w = reinterpret_cast<u16x8>(u32x4{} + ((rgb >> 8) & 0xffu)) * w;
     int i = 0;
-    for (; i + 2 <= length; i += 2) {
-        std::uint64_t d;
+    for (; i + 4 <= length; i += 4) {
+        u32x4 d;
         std::memcpy(&d, p + i, sizeof d);
-        d = (((src_rb + (d & rb_mask) * na) >> 8) & rb_mask) | (((src_g + (d & g_mask) * na) >> 8) & g_mask);
+        d = blend4(d, src_rb_w, src_g_w, nw);
         std::memcpy(p + i, &d, sizeof d);
     }
-    if (i < length)
+    for (; i < length; ++i)
         p[i] = blend(p[i], rgb, a);
 }
 
@@ -160,14 +172,9 @@ struct span_painter {
         {
             return static_cast<std::uint32_t>((coverage * opacity + coverage_one / 2) >> 16);
         }
-        void pixel(int x, std::int32_t coverage) const
-        {
-            const std::uint32_t a = alpha(coverage);
-            if (a >= 255)
-                p[x] = rgb;
-            else if (a)
-                p[x] = blend(p[x], rgb, weight(a));
-        }
+        // No branches on the coverage of an edge pixel, which hardly
+        // repeats from one pixel to the next.
+        void pixel(int x, std::int32_t coverage) const { p[x] = blend(p[x], rgb, weight(alpha(coverage))); }
         void run(int x, int length, std::int32_t coverage) const
         {
             const std::uint32_t a = alpha(coverage);
