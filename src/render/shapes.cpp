@@ -100,19 +100,17 @@ bool visible_arcs(double cx, double cy, double r, const box& b, std::vector<inte
 }
 
 // fixed::from_double's rounding (to nearest, ties to even) without its
-// library call, for the usual coordinates; others take from_double.
+// library call, for the usual coordinates: adding and then subtracting
+// 1.5 * 2^52 leaves a double below 2^51 in magnitude rounded to an integer
+// in the (nearest, ties to even) rounding mode, as nearbyint does. Others
+// take from_double.
 fixed rounded(double v)
 {
     const double t = v * fixed::one;
     if (!(t > -fixed::limit && t < fixed::limit))
         return fixed::from_double(v);
-    std::int64_t r = static_cast<std::int64_t>(t);  // towards zero, then fixed below
-    const double d = t - static_cast<double>(r);    // exact: |t| < 2^31
-    if (d > 0.5 || (d == 0.5 && (r & 1)))
-        ++r;
-    else if (d < -0.5 || (d == -0.5 && (r & 1)))
-        --r;
-    return fixed{static_cast<std::int32_t>(r)};
+    constexpr double shifter = 6755399441055744.0;
+    return fixed{static_cast<std::int32_t>((t + shifter) - shifter)};
 }
 
 void push(std::vector<point>& pts, double x, double y) { pts.push_back({rounded(x), rounded(y)}); }
@@ -197,15 +195,16 @@ void painter::build_capsule(point a, point b, double radius)
         append_arc(scratch_, bx, by, radius, dir - pi / 2, dir + pi / 2);
         return;
     }
-    const std::vector<double>& turn = half_turn(n);
+    const double* turn = half_turn(n).data();
     const double px = -uy * radius, py = ux * radius;  // radius towards dir + pi/2
+    scratch_.resize(2 * static_cast<std::size_t>(n + 1));
+    point* around_a = scratch_.data();
+    point* around_b = around_a + n + 1;
     for (int k = 0; k <= n; ++k) {
         const double c = turn[2 * k], s = turn[2 * k + 1];
-        push(scratch_, ax + px * c - py * s, ay + px * s + py * c);
-    }
-    for (int k = 0; k <= n; ++k) {  // from dir - pi/2: the opposite radius
-        const double c = turn[2 * k], s = turn[2 * k + 1];
-        push(scratch_, bx - px * c + py * s, by - px * s - py * c);
+        around_a[k] = {rounded(ax + px * c - py * s), rounded(ay + px * s + py * c)};
+        // From dir - pi/2: the opposite radius.
+        around_b[k] = {rounded(bx - px * c + py * s), rounded(by - px * s - py * c)};
     }
 }
 
