@@ -9,14 +9,17 @@ namespace render {
 
 namespace {
 
-// out = dst + (src - dst) * a / 256 on the red+blue and green lanes at once;
-// a in 0..256. Lanes hold at most 255*256, so nothing carries across.
+// A pixel's three channels spread into 16-bit lanes of a 64-bit word: blue
+// in bits 0..15, red in 16..31, green in 32..47.
+inline std::uint64_t spread(std::uint32_t c) { return (c & 0xff00ffu) | std::uint64_t{c & 0xff00u} << 24; }
+
+// out = (src * a + dst * (256 - a)) / 256 per channel, rounded down; a in
+// 0..256. Each lane holds at most 255*256, so nothing carries across, and
+// the three channels take two multiplications.
 inline std::uint32_t blend(std::uint32_t dst, std::uint32_t src, std::uint32_t a)
 {
-    const std::uint32_t na = 256 - a;
-    const std::uint32_t rb = ((src & 0xff00ffu) * a + (dst & 0xff00ffu) * na) >> 8;
-    const std::uint32_t g = ((src & 0x00ff00u) * a + (dst & 0x00ff00u) * na) >> 8;
-    return (rb & 0xff00ffu) | (g & 0x00ff00u);
+    const std::uint64_t x = (spread(src) * a + spread(dst) * (256 - a)) >> 8;
+    return static_cast<std::uint32_t>((x & 0xff00ffu) | ((x >> 24) & 0xff00u));
 }
 
 // 0..255 opacity to the 0..256 weight of blend().
