@@ -41,14 +41,14 @@ struct exact_stepper {
     std::int64_t q = 0, r = 0, dq = 0, dr = 0, den = 1;
 
     void start(std::int64_t num, std::int64_t step, std::int64_t denominator);
+    // The carry is taken without a branch: it comes with the fraction of the
+    // step, so it hardly repeats in a pattern a predictor could follow.
     void next()
     {
-        q += dq;
         r += dr;
-        if (r >= den) {
-            ++q;
-            r -= den;
-        }
+        const std::int64_t carry = r >= den;
+        q += dq + carry;
+        r -= den & -carry;
     }
 };
 
