@@ -36,6 +36,17 @@ bool next_utf8(std::span<const unsigned char> b, std::size_t& i, char32_t& out)
     return true;
 }
 
+// The byte with its bits in the opposite order (swapped nibbles, then pairs,
+// then neighbours).
+std::uint8_t reversed(std::uint8_t b)
+{
+    unsigned v = b;
+    v = (v & 0xf0u) >> 4 | (v & 0x0fu) << 4;
+    v = (v & 0xccu) >> 2 | (v & 0x33u) << 2;
+    v = (v & 0xaau) >> 1 | (v & 0x55u) << 1;
+    return static_cast<std::uint8_t>(v);
+}
+
 }  // namespace
 
 bool font::parse_psf(std::span<const unsigned char> bytes, font& out, std::string& error)
@@ -53,7 +64,7 @@ bool font::parse_psf(std::span<const unsigned char> bytes, font& out, std::strin
     if (!ok)
         return false;
     f.index_unicode();
-    f.find_ink();
+    f.index_rows();
     out = std::move(f);
     return true;
 }
@@ -177,15 +188,24 @@ void font::index_unicode()
     }
 }
 
-void font::find_ink()
+// The glyph rows with the low bit leftmost (the bitmaps have the top bit of
+// each byte leftmost) and the span of rows holding ink; padding bits past
+// the width are no ink.
+void font::index_rows()
 {
-    ink_.assign(static_cast<std::size_t>(count_), {0, 0});
     const int stride = row_bytes();
+    rows_.assign(static_cast<std::size_t>(count_) * static_cast<std::size_t>(height_), 0);
+    ink_.assign(static_cast<std::size_t>(count_), {0, 0});
     for (int g = 0; g < count_; ++g) {
         const std::uint8_t* bits = glyph(g);
+        std::uint64_t* rows = rows_.data() + static_cast<std::size_t>(g) * static_cast<std::size_t>(height_);
         int first = height_, last = 0;
         for (int y = 0; y < height_; ++y) {
-            if (std::any_of(bits + y * stride, bits + (y + 1) * stride, [](std::uint8_t v) { return v != 0; })) {
+            for (int i = 0; i < stride; ++i)
+                rows[y] |= std::uint64_t{reversed(bits[y * stride + i])} << (8 * i);
+            if (width_ < 64)
+                rows[y] &= (std::uint64_t{1} << width_) - 1;
+            if (rows[y]) {
                 first = std::min(first, y);
                 last = y + 1;
             }

@@ -29,6 +29,13 @@ public:
     int row_bytes() const { return (width_ + 7) / 8; }
     // The rows [first, last) of a glyph that hold any ink.
     std::pair<int, int> ink_rows(int index) const { return ink_[static_cast<std::size_t>(index)]; }
+    // The glyph's height() rows as text draws them: bit k of a row is the
+    // pixel k columns from the left (the low bit leftmost, so a row placed n
+    // pixels right is the row << n), bits past the width zero.
+    const std::uint64_t* glyph_rows(int index) const
+    {
+        return rows_.data() + static_cast<std::size_t>(index) * static_cast<std::size_t>(height_);
+    }
 
     // Parses PSF2 or PSF1 bytes. On malformed input returns false, leaves
     // `out` untouched and sets `error` to one line saying what is wrong
@@ -39,13 +46,14 @@ private:
     bool parse_psf2(std::span<const unsigned char> bytes, std::string& error);
     bool parse_psf1(std::span<const unsigned char> bytes, std::string& error);
     void index_unicode();
-    void find_ink();
+    void index_rows();
 
     int width_ = 0;
     int height_ = 0;
     int count_ = 0;
     std::size_t glyph_bytes_ = 0;
     std::vector<std::uint8_t> bitmaps_;
+    std::vector<std::uint64_t> rows_;  // glyph_rows of every glyph
     std::vector<std::pair<int, int>> ink_;
     std::vector<std::pair<char32_t, std::uint16_t>> unicode_;  // sorted by code point
     std::vector<std::int32_t> latin_;                          // glyph of U+0000..U+00FF, -1 if none
