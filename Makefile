@@ -126,7 +126,7 @@ PKGS += zlib
 # The pixel loops (fills, blends, format conversion, cell sweeps) are written
 # to be vectorised; -O3 turns that on for these files only.
 $(BUILD)/obj/src/render/painter.o $(BUILD)/obj/src/render/convert.o $(BUILD)/obj/src/render/raster.o \
-    $(BUILD)/obj/src/render/text.o $(BUILD)/obj/src/render/convex.o: CXXFLAGS += -O3
+    $(BUILD)/obj/src/render/text.o $(BUILD)/obj/src/render/convex.o $(BUILD)/obj/src/render/fill_bits.o: CXXFLAGS += -O3
 
 .PHONY: fbdump2png
 fbdump2png: $(BUILD)/fbdump2png

@@ -1,6 +1,7 @@
 // Painter: clears, rectangles, polygon fills and the blending of coverage runs.
 #include "render/painter.h"
 #include "render/fill.h"
+#include "render/fill_bits.h"
 
 #include <algorithm>
 #include <cstring>
@@ -83,55 +84,20 @@ void painter::fill_mask(int x, int y, const std::uint8_t* mask, int length, colo
         p[i] = blend(p[i], rgb, mask[i] ? a : 0);
 }
 
-namespace {
-
-// The pixel masks of the 256 patterns of eight bits, the top bit leftmost.
-struct byte_masks {
-    std::uint32_t m[256][8];
-};
-
-constexpr byte_masks make_byte_masks()
-{
-    byte_masks t{};
-    for (int n = 0; n < 256; ++n)
-        for (int k = 0; k < 8; ++k)
-            t.m[n][k] = (n >> (7 - k)) & 1 ? 0xffffffffu : 0;
-    return t;
-}
-
-constexpr byte_masks byte_patterns = make_byte_masks();
-
-}  // namespace
-
-// Eight pixels at a time: a byte of the row picks the masks of eight pixels,
-// and (p & ~m) | (colour & m) is two vector selects once compiled. Text rows
-// are mostly background, so an empty byte costs one test.
-void painter::fill_bits(int x, int y, std::uint64_t bits, int length, colour c)
+// Opaque: masked stores where the processor has them (fill_bits.cpp).
+// Translucent: each set bit blended.
+void painter::fill_bits(int x, int y, const std::uint8_t* bits, int length, colour c)
 {
     std::uint32_t* p = target_.row(y) + x;
     const std::uint32_t rgb = c.rgb & 0xffffffu;
-    if (c.alpha != 255) {
-        const std::uint32_t a = weight(c.alpha);
-        for (int i = 0; i < length; ++i, bits <<= 1)
-            if (bits >> 63)
-                p[i] = blend(p[i], rgb, a);
+    if (c.alpha == 255) {
+        detail::fill_bit_row(p, bits, length, rgb);
         return;
     }
-    int i = 0;
-    for (; i + 8 <= length; i += 8, bits <<= 8) {
-        const auto byte = static_cast<std::size_t>(bits >> 56);
-        if (byte == 0)
-            continue;
-        std::uint32_t m[8], q[8];  // copies: the compiler need not fear aliasing
-        std::memcpy(m, byte_patterns.m[byte], sizeof m);
-        std::memcpy(q, p + i, sizeof q);
-        for (int k = 0; k < 8; ++k)
-            q[k] = (q[k] & ~m[k]) | (rgb & m[k]);
-        std::memcpy(p + i, q, sizeof q);
-    }
-    for (; i < length; ++i, bits <<= 1)
-        if (bits >> 63)
-            p[i] = rgb;
+    const std::uint32_t a = weight(c.alpha);
+    for (int i = 0; i < length; ++i)
+        if (bits[i / 8] >> (i % 8) & 1)
+            p[i] = blend(p[i], rgb, a);
 }
 
 rasterizer& painter::begin_path()

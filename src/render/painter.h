@@ -61,11 +61,12 @@ public:
     // Blends one pixel run (used by text and by the sweep); no clipping.
     void blend_run(int x, int y, int length, colour c);
     // On one row from x, `length` pixels: those whose mask byte is not zero
-    // (fill_mask), or whose bit is set (fill_bits: bit 63 of `bits` is
-    // pixel x, length <= 64), get the colour, blended when alpha < 255; no
-    // clipping. Glyphs are drawn with them.
+    // (fill_mask), or whose bit is set (fill_bits: pixel x + k is bit k % 8
+    // of bits[k / 8], the low bit leftmost; (length + 7) / 8 bytes are read),
+    // get the colour, blended when alpha < 255; no clipping. Glyphs are drawn
+    // with them.
     void fill_mask(int x, int y, const std::uint8_t* mask, int length, colour c);
-    void fill_bits(int x, int y, std::uint64_t bits, int length, colour c);
+    void fill_bits(int x, int y, const std::uint8_t* bits, int length, colour c);
 
 private:
     void add_capsule(point a, point b, double radius);

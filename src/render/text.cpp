@@ -1,9 +1,11 @@
-// Bitmap text: at scale 1 the rows of consecutive glyphs are joined into
-// rows of bits (painter::fill_bits); at larger scales each glyph row is its
-// byte mask, widened, drawn by painter::fill_mask on every row it covers;
-// clipped to the canvas.
+// Bitmap text: at scale 1 the rows of consecutive glyphs (font::glyph_rows)
+// are placed side by side in rows of bits, one painter::fill_bits call per
+// row of a line; at larger scales each glyph row is widened into a byte mask
+// drawn by painter::fill_mask on every row it covers; clipped to the canvas.
 #include <algorithm>
+#include <bit>
 #include <cstdint>
+#include <cstring>
 
 #include "render/font.h"
 #include "render/painter.h"
@@ -41,14 +43,24 @@ char32_t decode(std::string_view s, std::size_t& i)
     return v;
 }
 
-// The bits of one glyph row, leftmost pixel in the top bit (fonts are at
-// most 64 pixels wide, see font.cpp).
-std::uint64_t row_bits(const std::uint8_t* bits, int bytes)
+// Bits of a row in the byte order painter::fill_bits reads: bit k of
+// `bits` goes to bit k % 8 of byte k / 8 of the eight bytes at `to`.
+void store_bits(std::uint8_t* to, std::uint64_t bits)
 {
-    std::uint64_t v = 0;
-    for (int i = 0; i < bytes; ++i)
-        v |= std::uint64_t{bits[i]} << (56 - 8 * i);
-    return v;
+    for (int i = 0; i < 8; ++i)
+        to[i] = static_cast<std::uint8_t>(bits >> (8 * i));
+}
+
+// The same, ORed into the eight bytes at `to` (one load, OR and store on a
+// little-endian processor).
+void or_bits(std::uint8_t* to, std::uint64_t bits)
+{
+    if constexpr (std::endian::native == std::endian::big)
+        bits = __builtin_bswap64(bits);
+    std::uint64_t v;
+    std::memcpy(&v, to, sizeof v);
+    v |= bits;
+    std::memcpy(to, &v, sizeof v);
 }
 
 // The rows of the glyph that hold ink, clipped to the canvas: at scale 1 each
@@ -57,97 +69,107 @@ std::uint64_t row_bits(const std::uint8_t* bits, int bytes)
 void draw_glyph(painter& p, const font& f, int glyph, int x, int y, colour c, int scale)
 {
     const image_view& t = p.target();
-    const int w = f.width(), stride = f.row_bytes();
+    const int w = f.width();
     const auto [ink_top, ink_bottom] = f.ink_rows(glyph);
     const int left = std::max(x, 0), right = std::min(x + w * scale, t.width);
     if (left >= right)
         return;
     std::uint8_t wide[max_glyph_row];
-    const std::uint8_t* bitmap = f.glyph(glyph);
+    const std::uint64_t* rows = f.glyph_rows(glyph);
     for (int row = ink_top; row < ink_bottom; ++row) {
         const int top = std::max(y + row * scale, 0), bottom = std::min(y + (row + 1) * scale, t.height);
-        if (top >= bottom)
-            continue;
-        const std::uint64_t bits = row_bits(bitmap + row * stride, stride) & (~std::uint64_t{0} << (64 - w));
-        if (bits == 0)
+        const std::uint64_t bits = rows[row];
+        if (top >= bottom || bits == 0)
             continue;
         if (scale == 1) {
-            p.fill_bits(left, top, bits << (left - x), right - left, c);
+            std::uint8_t cut[8];
+            store_bits(cut, bits >> (left - x));  // left - x < w <= 64
+            p.fill_bits(left, top, cut, right - left, c);
             continue;
         }
         for (int i = 0; i < w; ++i)
-            std::fill(wide + i * scale, wide + (i + 1) * scale, static_cast<std::uint8_t>((bits << i) >> 63));
+            std::fill(wide + i * scale, wide + (i + 1) * scale, static_cast<std::uint8_t>(bits >> i & 1));
         for (int yy = top; yy < bottom; ++yy)
             p.fill_mask(left, yy, wide + (left - x), right - left, c);
     }
 }
 
 // Glyphs at scale 1 lying wholly within the canvas's columns, side by side
-// from x: each font row of all of them is one row of bits (up to 64 pixels
-// per painter::fill_bits call) instead of a call per glyph and row. Glyphs
-// never overlap (the advance is the width), so the pixels are those of
-// draw_glyph one glyph after another.
+// from x. The n-th glyph's rows are ORed into the run's rows of bits as it
+// comes, at bit n * width: an unaligned 64-bit read, OR and write at byte
+// n * width / 8 of the row with the glyph row shifted by n * width % 8 < 8
+// (so fonts up to 57 pixels wide), on the glyph's inked rows only. Each row
+// of the run is then one painter::fill_bits call. Glyphs never overlap (the
+// advance is the width), so the pixels are those of draw_glyph one glyph
+// after another.
 class glyph_run {
 public:
-    glyph_run(painter& p, const font& f, colour c) : p_(p), f_(f), c_(c) {}
+    static bool fits(const font& f) { return f.width() <= 57; }
+
+    glyph_run(painter& p, const font& f, colour c)
+        : p_(p), f_(f), c_(c), capacity_(fits(f) ? (row_bytes - 8) * 8 / f.width() : 0)
+    {
+    }
 
     bool empty() const { return count_ == 0; }
-    bool full() const { return count_ == max_glyphs; }
+    bool full() const { return count_ == capacity_; }
     void start(int x, int y)
     {
         x_ = x;
         y_ = y;
+        top_ = std::max(0, -y);
+        bottom_ = std::min(f_.height(), p_.target().height - y);
     }
-    void add(int glyph) { glyphs_[count_++] = f_.glyph(glyph); }
+
+    void add(int glyph)
+    {
+        const int at = count_++ * f_.width(), shift = at % 8;
+        clear_to(at / 8 + 8);
+        const auto [ink_top, ink_bottom] = f_.ink_rows(glyph);
+        const int first = std::max(ink_top, top_), last = std::min(ink_bottom, bottom_);
+        const std::uint64_t* rows = f_.glyph_rows(glyph);
+        std::uint8_t* to = bits_ + at / 8;
+        for (int row = first; row < last; ++row)
+            or_bits(to + row * row_bytes, rows[row] << shift);
+        if (first < last) {
+            ink_top_ = std::min(ink_top_, first);
+            ink_bottom_ = std::max(ink_bottom_, last);
+        }
+    }
 
     void draw()
     {
-        const int w = f_.width(), stride = f_.row_bytes(), height = p_.target().height;
-        const std::uint64_t keep = ~std::uint64_t{0} << (64 - w);
-        const int top = std::max(0, -y_), bottom = std::min(f_.height(), height - y_);
-        for (int row = top; row < bottom; ++row) {
-            std::uint64_t bits = 0;
-            int x = x_, length = 0;
-            for (int i = 0; i < count_; ++i) {
-                if (length + w > 64) {
-                    flush(x, row, bits, length);
-                    x += length;
-                    bits = 0;
-                    length = 0;
-                }
-                bits |= (bits_of(glyphs_[i] + row * stride, stride) & keep) >> length;
-                length += w;
-            }
-            flush(x, row, bits, length);
-        }
+        const int length = count_ * f_.width();
+        for (int row = ink_top_; row < ink_bottom_; ++row)
+            p_.fill_bits(x_, y_ + row, bits_ + row * row_bytes, length, c_);
         count_ = 0;
+        cleared_ = 0;
+        ink_top_ = max_rows;
+        ink_bottom_ = 0;
     }
 
 private:
-    static constexpr int max_glyphs = 64;
+    // A row holds up to 1984 pixels of glyphs (and the eight bytes the
+    // last glyph's write may reach); fonts are at most 64 rows high.
+    static constexpr int row_bytes = 256, max_rows = 64, chunk = 64;
 
-    // row_bits, with the usual widths (up to 16 pixels) unrolled.
-    static std::uint64_t bits_of(const std::uint8_t* row, int bytes)
+    // Zeroes the rows on the canvas up to byte `bytes`, a chunk at a time
+    // (the bits are not cleared for each line nor for the whole buffer).
+    void clear_to(int bytes)
     {
-        if (bytes == 1)
-            return std::uint64_t{row[0]} << 56;
-        if (bytes == 2)
-            return std::uint64_t{row[0]} << 56 | std::uint64_t{row[1]} << 48;
-        return row_bits(row, bytes);
-    }
-
-    void flush(int x, int row, std::uint64_t bits, int length)
-    {
-        if (bits)
-            p_.fill_bits(x, y_ + row, bits, length, c_);
+        for (; cleared_ < bytes; cleared_ += chunk)
+            for (int row = top_; row < bottom_; ++row)
+                std::memset(bits_ + row * row_bytes + cleared_, 0, chunk);
     }
 
     painter& p_;
     const font& f_;
     colour c_;
-    int x_ = 0, y_ = 0;
-    int count_ = 0;
-    const std::uint8_t* glyphs_[max_glyphs];
+    int capacity_;
+    int x_ = 0, y_ = 0, top_ = 0, bottom_ = 0;
+    int count_ = 0, cleared_ = 0;
+    int ink_top_ = max_rows, ink_bottom_ = 0;
+    std::uint8_t bits_[max_rows * row_bytes];
 };
 
 }  // namespace
@@ -170,7 +192,7 @@ int draw_text(painter& p, const font& f, int x, int y, std::string_view text, co
         }
         if (c.alpha && pen < t.width && pen + advance > 0 && y < t.height && y + line_height > 0) {
             const int glyph = f.glyph_index(ch);
-            if (scale == 1 && pen >= 0 && pen + advance <= t.width) {
+            if (scale == 1 && glyph_run::fits(f) && pen >= 0 && pen + advance <= t.width) {
                 if (run.empty())
                     run.start(pen, y);
                 run.add(glyph);
