@@ -3,9 +3,9 @@
 //
 // AVX-512: each 16 bits of the row are directly the mask of a 16-pixel
 // store (bit k of a mask is lane k, the row's order), one instruction per
-// 16 pixels. AVX2: 32 bits are broadcast to eight lanes; lane k of group j
-// keeps bit 8j + k (an AND with 1 << (8j + k)), comparing equal to that bit
-// gives the lane mask of an eight-pixel masked store (vpmaskmovd). Masked
+// 16 pixels. AVX2: 32 bits are broadcast to eight lanes and shifted so that
+// lane k of group j has bit 8j + k on top, the lane mask of an eight-pixel
+// masked store (vpmaskmovd). Masked
 // stores neither read nor write the lanes left out, so no pixel past the
 // row is touched. Portable (the Pi's NEON, any other processor): the
 // compiler's vector extensions make the same lane masks four pixels at a
@@ -78,13 +78,14 @@ void fill_portable(std::uint32_t* p, const std::uint8_t* bits, int length, std::
 
 #if defined(__x86_64__)
 
+// vpmaskmovd reads only the top bit of each lane's mask, so lane k of group
+// j needs bit 8j + k of the word there: a shift left by 31 - 8j - k.
 __attribute__((target("avx2"))) inline void store32_avx2(std::uint32_t* p, std::uint32_t word, int length, __m256i colour)
 {
     const __m256i w = _mm256_set1_epi32(static_cast<int>(word));
-    const __m256i first = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    const __m256i first = _mm256_setr_epi32(31, 30, 29, 28, 27, 26, 25, 24);
     for (int j = 0; j < 4 && 8 * j < length; ++j) {
-        const __m256i bit = _mm256_slli_epi32(first, 8 * j);
-        const __m256i mask = _mm256_cmpeq_epi32(_mm256_and_si256(w, bit), bit);
+        const __m256i mask = _mm256_sllv_epi32(w, _mm256_sub_epi32(first, _mm256_set1_epi32(8 * j)));
         _mm256_maskstore_epi32(reinterpret_cast<int*>(p + 8 * j), mask, colour);
     }
 }
@@ -92,12 +93,12 @@ __attribute__((target("avx2"))) inline void store32_avx2(std::uint32_t* p, std::
 __attribute__((target("avx2"))) void fill_avx2(std::uint32_t* p, const std::uint8_t* bits, int length, std::uint32_t rgb)
 {
     const __m256i colour = _mm256_set1_epi32(static_cast<int>(rgb));
-    int i = 0;
-    for (; i + 32 <= length; i += 32)
-        if (const std::uint32_t word = word32(bits + i / 8))
-            store32_avx2(p + i, word, 32, colour);
-    if (i < length)
-        store32_avx2(p + i, static_cast<std::uint32_t>(tail_bits(bits, i, length, 32)), length - i, colour);
+    const int whole = length / 32;
+    for (int n = 0; n < whole; ++n, bits += 4, p += 32)
+        if (const std::uint32_t word = word32(bits))
+            store32_avx2(p, word, 32, colour);
+    if (const int rest = length % 32)
+        store32_avx2(p, static_cast<std::uint32_t>(tail_bits(bits, 0, rest, 32)), rest, colour);
 }
 
 __attribute__((target("avx512f"))) inline void store64_avx512(std::uint32_t* p, std::uint64_t word, int length, __m512i colour)

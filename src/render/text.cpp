@@ -174,11 +174,17 @@ private:
 
 }  // namespace
 
+// Per line, whether it meets the canvas's rows; per glyph, whether it meets
+// its columns, and whether it lies wholly within them at scale 1 (pens in
+// [0, run_last]: drawn in a run) or is cut by a side (draw_glyph).
 int draw_text(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale)
 {
     scale = std::clamp(scale, 1, max_scale);
     const int advance = f.width() * scale, line_height = f.height() * scale;
     const image_view& t = p.target();
+    const int run_last = scale == 1 && glyph_run::fits(f) ? t.width - advance : -1;
+    const auto on_rows = [&] { return c.alpha && y < t.height && y + line_height > 0; };
+    bool visible = on_rows();
     int pen = x, widest = 0;
     glyph_run run(p, f, c);
     for (std::size_t i = 0; i < text.size();) {
@@ -188,11 +194,12 @@ int draw_text(painter& p, const font& f, int x, int y, std::string_view text, co
             widest = std::max(widest, pen - x);
             pen = x;
             y += line_height;
+            visible = on_rows();
             continue;
         }
-        if (c.alpha && pen < t.width && pen + advance > 0 && y < t.height && y + line_height > 0) {
+        if (visible && pen < t.width && pen + advance > 0) {
             const int glyph = f.glyph_index(ch);
-            if (scale == 1 && glyph_run::fits(f) && pen >= 0 && pen + advance <= t.width) {
+            if (pen >= 0 && pen <= run_last) {
                 if (run.empty())
                     run.start(pen, y);
                 run.add(glyph);
