@@ -129,6 +129,8 @@ public:
         const int first = std::max(ink_top, top_), last = std::min(ink_bottom, bottom_);
         const std::uint64_t* rows = f_.glyph_rows(glyph);
         std::uint8_t* to = bits_ + at / 8;
+        // Four rows per turn: the loop's own counting costs as much as a row.
+#pragma GCC unroll 4
         for (int row = first; row < last; ++row)
             or_bits(to + row * row_bytes, rows[row] << shift);
         if (first < last) {
