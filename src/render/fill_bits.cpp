@@ -15,7 +15,12 @@
 // mostly background.
 #include "render/fill_bits.h"
 
-#if defined(__x86_64__)
+#include <bit>
+#include <cstring>
+
+// RH_PORTABLE_BITS builds only the portable loop, as on other processors.
+#if defined(__x86_64__) && !defined(RH_PORTABLE_BITS)
+#define RH_X86_BIT_LOOPS 1
 #include <immintrin.h>
 #endif
 
@@ -23,60 +28,61 @@ namespace render::detail {
 
 namespace {
 
-// `count` bytes of the row from `bits` as one word, little-endian (bit k of
-// the word is bit k of the row from there); count <= 8.
-std::uint64_t load_bits(const std::uint8_t* bits, int count)
+// The first `count` < 64 bits of the row from `bits`, as a word whose bit k
+// is bit k of the row there; reads only the bytes holding them.
+std::uint64_t tail_bits(const std::uint8_t* bits, int count)
 {
     std::uint64_t v = 0;
-    for (int i = 0; i < count; ++i)
+    for (int i = 0; i < (count + 7) / 8; ++i)
         v |= std::uint64_t{bits[i]} << (8 * i);
-    return v;
+    return v & ((std::uint64_t{1} << count) - 1);
 }
 
-// The bits [from, length) of the row as a word (at most `width` of them),
-// bits at and past `length` cleared.
-std::uint64_t tail_bits(const std::uint8_t* bits, int from, int length, int width)
-{
-    const int left = length - from < width ? length - from : width;
-    const std::uint64_t v = load_bits(bits + from / 8, (left + 7) / 8);
-    return left == 64 ? v : v & ((std::uint64_t{1} << left) - 1);
-}
-
+// 32 or 64 bits of the row from b: one load on a little-endian processor.
 std::uint32_t word32(const std::uint8_t* b)
 {
-    return std::uint32_t{b[0]} | std::uint32_t{b[1]} << 8 | std::uint32_t{b[2]} << 16 | std::uint32_t{b[3]} << 24;
+    std::uint32_t v;
+    std::memcpy(&v, b, sizeof v);
+    return std::endian::native == std::endian::big ? __builtin_bswap32(v) : v;
+}
+
+std::uint64_t word64(const std::uint8_t* b)
+{
+    std::uint64_t v;
+    std::memcpy(&v, b, sizeof v);
+    return std::endian::native == std::endian::big ? __builtin_bswap64(v) : v;
 }
 
 using u32x4 = std::uint32_t __attribute__((vector_size(16)));
 
-// Four pixels from four bits of `word` (from bit `shift`).
-inline void select4(std::uint32_t* p, std::uint32_t word, int shift, u32x4 colour)
+// Pixels p[0..3] from bits k..k+3 of the word broadcast in w.
+inline void select4(std::uint32_t* p, u32x4 w, int k, u32x4 colour)
 {
-    const u32x4 lane_bits = {1, 2, 4, 8};
-    const u32x4 w = {word >> shift, word >> shift, word >> shift, word >> shift};
-    const auto m = reinterpret_cast<u32x4>((w & lane_bits) == lane_bits);
+    const u32x4 bit = u32x4{1, 2, 4, 8} << k;
+    const auto m = reinterpret_cast<u32x4>((w & bit) == bit);
     u32x4 q;
-    __builtin_memcpy(&q, p, sizeof q);
+    std::memcpy(&q, p, sizeof q);
     q = (q & ~m) | (colour & m);
-    __builtin_memcpy(p, &q, sizeof q);
+    std::memcpy(p, &q, sizeof q);
 }
 
 void fill_portable(std::uint32_t* p, const std::uint8_t* bits, int length, std::uint32_t rgb)
 {
     const u32x4 colour = {rgb, rgb, rgb, rgb};
-    int i = 0;
-    for (; i + 32 <= length; i += 32) {
-        const std::uint32_t word = word32(bits + i / 8);
+    const int whole = length / 32;
+    for (int n = 0; n < whole; ++n, bits += 4, p += 32) {
+        const std::uint32_t word = word32(bits);
         if (word == 0)
             continue;
+        const u32x4 w = {word, word, word, word};
         for (int k = 0; k < 32; k += 4)
-            select4(p + i + k, word, k, colour);
+            select4(p + k, w, k, colour);
     }
-    for (std::uint64_t rest = i < length ? tail_bits(bits, i, length, 32) : 0; rest; rest &= rest - 1)
-        p[i + __builtin_ctzll(rest)] = rgb;
+    for (std::uint64_t rest = tail_bits(bits, length % 32); rest; rest &= rest - 1)
+        p[__builtin_ctzll(rest)] = rgb;
 }
 
-#if defined(__x86_64__)
+#ifdef RH_X86_BIT_LOOPS
 
 // vpmaskmovd reads only the top bit of each lane's mask, so lane k of group
 // j needs bit 8j + k of the word there: a shift left by 31 - 8j - k.
@@ -98,7 +104,7 @@ __attribute__((target("avx2"))) void fill_avx2(std::uint32_t* p, const std::uint
         if (const std::uint32_t word = word32(bits))
             store32_avx2(p, word, 32, colour);
     if (const int rest = length % 32)
-        store32_avx2(p, static_cast<std::uint32_t>(tail_bits(bits, 0, rest, 32)), rest, colour);
+        store32_avx2(p, static_cast<std::uint32_t>(tail_bits(bits, rest)), rest, colour);
 }
 
 __attribute__((target("avx512f"))) inline void store64_avx512(std::uint32_t* p, std::uint64_t word, int length, __m512i colour)
@@ -110,12 +116,12 @@ __attribute__((target("avx512f"))) inline void store64_avx512(std::uint32_t* p, 
 __attribute__((target("avx512f"))) void fill_avx512(std::uint32_t* p, const std::uint8_t* bits, int length, std::uint32_t rgb)
 {
     const __m512i colour = _mm512_set1_epi32(static_cast<int>(rgb));
-    int i = 0;
-    for (; i + 64 <= length; i += 64)
-        if (const std::uint64_t word = load_bits(bits + i / 8, 8))
-            store64_avx512(p + i, word, 64, colour);
-    if (i < length)
-        store64_avx512(p + i, tail_bits(bits, i, length, 64), length - i, colour);
+    const int whole = length / 64;
+    for (int n = 0; n < whole; ++n, bits += 8, p += 64)
+        if (const std::uint64_t word = word64(bits))
+            store64_avx512(p, word, 64, colour);
+    if (const int rest = length % 64)
+        store64_avx512(p, tail_bits(bits, rest), rest, colour);
 }
 
 bool cpu_has(bit_loop loop)
@@ -141,7 +147,7 @@ bool has_bit_loop(bit_loop loop)
 {
     if (loop == bit_loop::portable)
         return true;
-#if defined(__x86_64__)
+#ifdef RH_X86_BIT_LOOPS
     static const bool avx2 = cpu_has(bit_loop::avx2), avx512 = cpu_has(bit_loop::avx512);
     return loop == bit_loop::avx2 ? avx2 : avx512;
 #else
@@ -151,7 +157,7 @@ bool has_bit_loop(bit_loop loop)
 
 void fill_bit_row(bit_loop loop, std::uint32_t* p, const std::uint8_t* bits, int length, std::uint32_t rgb)
 {
-#if defined(__x86_64__)
+#ifdef RH_X86_BIT_LOOPS
     if (loop == bit_loop::avx512)
         return fill_avx512(p, bits, length, rgb);
     if (loop == bit_loop::avx2)
