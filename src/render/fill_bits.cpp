@@ -38,19 +38,12 @@ std::uint64_t tail_bits(const std::uint8_t* bits, int count)
     return v & ((std::uint64_t{1} << count) - 1);
 }
 
-// 32 or 64 bits of the row from b: one load on a little-endian processor.
+// 32 bits of the row from b: one load on a little-endian processor.
 std::uint32_t word32(const std::uint8_t* b)
 {
     std::uint32_t v;
     std::memcpy(&v, b, sizeof v);
     return std::endian::native == std::endian::big ? __builtin_bswap32(v) : v;
-}
-
-std::uint64_t word64(const std::uint8_t* b)
-{
-    std::uint64_t v;
-    std::memcpy(&v, b, sizeof v);
-    return std::endian::native == std::endian::big ? __builtin_bswap64(v) : v;
 }
 
 using u32x4 = std::uint32_t __attribute__((vector_size(16)));
@@ -105,6 +98,13 @@ __attribute__((target("avx2"))) void fill_avx2(std::uint32_t* p, const std::uint
             store32_avx2(p, word, 32, colour);
     if (const int rest = length % 32)
         store32_avx2(p, static_cast<std::uint32_t>(tail_bits(bits, rest)), rest, colour);
+}
+
+std::uint64_t word64(const std::uint8_t* b)
+{
+    std::uint64_t v;
+    std::memcpy(&v, b, sizeof v);
+    return v;
 }
 
 __attribute__((target("avx512f"))) inline void store64_avx512(std::uint32_t* p, std::uint64_t word, int length, __m512i colour)
