@@ -4,6 +4,7 @@
 #include "render/fill_bits.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 namespace render {
@@ -85,7 +86,8 @@ void painter::fill_mask(int x, int y, const std::uint8_t* mask, int length, colo
 }
 
 // Opaque: masked stores where the processor has them (fill_bits.cpp).
-// Translucent: each set bit blended.
+// Translucent: the set bits of each byte blended, found by counting
+// trailing zeros, so clear pixels cost nothing.
 void painter::fill_bits(int x, int y, const std::uint8_t* bits, int length, colour c)
 {
     std::uint32_t* p = target_.row(y) + x;
@@ -95,9 +97,15 @@ void painter::fill_bits(int x, int y, const std::uint8_t* bits, int length, colo
         return;
     }
     const std::uint32_t a = weight(c.alpha);
-    for (int i = 0; i < length; ++i)
-        if (bits[i / 8] >> (i % 8) & 1)
-            p[i] = blend(p[i], rgb, a);
+    for (int i = 0; i < length; i += 8) {
+        unsigned byte = bits[i / 8];
+        if (length - i < 8)
+            byte &= (1u << (length - i)) - 1;
+        for (; byte; byte &= byte - 1) {
+            std::uint32_t& q = p[i + std::countr_zero(byte)];
+            q = blend(q, rgb, a);
+        }
+    }
 }
 
 rasterizer& painter::begin_path()
