@@ -133,8 +133,9 @@ bool ink_at(const render::font& f, const std::vector<std::string>& lines, int ox
     return g[by * f.row_bytes() + bx / 8] & (0x80 >> (bx % 8));
 }
 
-// Random text on random fonts 1 to 64 pixels wide, drawn at random places
-// (cut by any side, or lines longer than one run of glyphs): every pixel
+// Random text on random fonts 1 to 64 pixels wide at scales 1 to 3, drawn at
+// random places (cut by any side, or lines longer than one run of glyphs),
+// in runs or glyph by glyph as the scaled width allows: every pixel
 // is the colour exactly where the font has ink, the background elsewhere.
 TEST(RenderTextBits, TextOfEveryFontWidthIsItsFontsBits)
 {
@@ -144,19 +145,20 @@ TEST(RenderTextBits, TextOfEveryFontWidthIsItsFontsBits)
         render::font f;
         std::string error;
         ASSERT_TRUE(render::font::parse_psf(random_psf2(rng, width, height), f, error)) << error;
-        for (int trial = 0; trial < 6; ++trial) {
+        for (int trial = 0; trial < 8; ++trial) {
             const int scale = trial < 4 ? 1 : 2 + trial % 2;
+            const bool long_line = trial == 0 || trial == 6;  // longer than a run
             std::vector<std::string> lines(1 + rng() % 3);
             std::string text;
             for (std::size_t l = 0; l < lines.size(); ++l) {
                 std::string& line = lines[l];
-                const std::size_t n = trial == 0 ? 2100 / static_cast<std::size_t>(width) + 3 : rng() % 40;
+                const std::size_t n = long_line ? 2100 / static_cast<std::size_t>(width * scale) + 3 : rng() % 40;
                 for (std::size_t k = 0; k < n; ++k)
                     line += static_cast<char>(32 + rng() % 95);
                 text += (l ? "\n" : "") + line;
             }
-            const int cw = trial == 0 ? 2200 : 300, ch = 3 * height * scale + 10;
-            const int ox = trial == 0 ? 5 : static_cast<int>(rng() % 200) - 100, oy = static_cast<int>(rng() % ch) - ch / 2;
+            const int cw = long_line ? 2200 : 300, ch = 3 * height * scale + 10;
+            const int ox = long_line ? 5 : static_cast<int>(rng() % 200) - 100, oy = static_cast<int>(rng() % ch) - ch / 2;
             render::canvas c(cw, ch, cw + 3);
             render::painter p(c.view());
             p.clear(0x102030);

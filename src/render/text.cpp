@@ -1,7 +1,8 @@
-// Bitmap text: at scale 1 the rows of consecutive glyphs (font::glyph_rows)
-// are placed side by side in rows of bits, one painter::fill_bits call per
-// row of a line; at larger scales each glyph row is widened into a byte mask
-// drawn by painter::fill_mask on every row it covers; clipped to the canvas.
+// Bitmap text: the rows of consecutive glyphs (font::glyph_rows, widened at
+// larger scales) are placed side by side in rows of bits, one
+// painter::fill_bits call per canvas row of a line; glyphs cut by a side of
+// the canvas, or wider than a run allows, are drawn one by one (at larger
+// scales through byte masks and painter::fill_mask); clipped to the canvas.
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -94,45 +95,64 @@ void draw_glyph(painter& p, const font& f, int glyph, int x, int y, colour c, in
     }
 }
 
-// Glyphs at scale 1 lying wholly within the canvas's columns, side by side
-// from x. The n-th glyph's rows are ORed into the run's rows of bits as it
-// comes, at bit n * width: an unaligned 64-bit read, OR and write at byte
-// n * width / 8 of the row with the glyph row shifted by n * width % 8 < 8
-// (so fonts up to 57 pixels wide), on the glyph's inked rows only. Each row
-// of the run is then one painter::fill_bits call. Glyphs never overlap (the
-// advance is the width), so the pixels are those of draw_glyph one glyph
-// after another.
+// Each font pixel of a glyph row as `scale` pixels: bit k becomes bits
+// [k * scale, (k + 1) * scale); the result fits in 64 bits (glyph_run::fits).
+std::uint64_t widened(std::uint64_t bits, int scale)
+{
+    const std::uint64_t block = (std::uint64_t{1} << scale) - 1;
+    std::uint64_t wide = 0;
+    for (; bits; bits &= bits - 1)
+        wide |= block << (std::countr_zero(bits) * scale);
+    return wide;
+}
+
+// Glyphs lying wholly within the canvas's columns, side by side from x, each
+// `scale` times the font's width W. The n-th glyph's rows are ORed into the
+// run's rows of bits as it comes, at bit n * W: an unaligned 64-bit read, OR
+// and write at byte n * W / 8 of the row with the glyph row (widened at
+// larger scales) shifted by n * W % 8 < 8, so for W up to 57 pixels; on the
+// glyph's inked rows only. Each font row of the run is then one
+// painter::fill_bits call per canvas row it covers. Glyphs never overlap
+// (the advance is the width), so the pixels are those of draw_glyph one
+// glyph after another.
 class glyph_run {
 public:
-    static bool fits(const font& f) { return f.width() <= 57; }
+    static bool fits(const font& f, int scale) { return f.width() * scale <= 57; }
 
-    glyph_run(painter& p, const font& f, colour c)
-        : p_(p), f_(f), c_(c), capacity_(fits(f) ? (row_bytes - 8) * 8 / f.width() : 0)
+    glyph_run(painter& p, const font& f, colour c, int scale)
+        : p_(p), f_(f), c_(c), scale_(scale), width_(f.width() * scale),
+          capacity_(fits(f, scale) ? (row_bytes - 8) * 8 / width_ : 0)
     {
     }
 
     bool empty() const { return count_ == 0; }
     bool full() const { return count_ == capacity_; }
+    // The font rows [top_, bottom_) are those on the canvas's rows.
     void start(int x, int y)
     {
         x_ = x;
         y_ = y;
-        top_ = std::max(0, -y);
-        bottom_ = std::min(f_.height(), p_.target().height - y);
+        top_ = y < 0 ? -y / scale_ : 0;
+        bottom_ = std::min(f_.height(), (p_.target().height - y + scale_ - 1) / scale_);
     }
 
     void add(int glyph)
     {
-        const int at = count_++ * f_.width(), shift = at % 8;
+        const int at = count_++ * width_, shift = at % 8;
         clear_to(at / 8 + 8);
         const auto [ink_top, ink_bottom] = f_.ink_rows(glyph);
         const int first = std::max(ink_top, top_), last = std::min(ink_bottom, bottom_);
         const std::uint64_t* rows = f_.glyph_rows(glyph);
         std::uint8_t* to = bits_ + at / 8;
-        // Four rows per turn: the loop's own counting costs as much as a row.
+        if (scale_ == 1) {
+            // Four rows per turn: the loop's own counting costs as much as a row.
 #pragma GCC unroll 4
-        for (int row = first; row < last; ++row)
-            or_bits(to + row * row_bytes, rows[row] << shift);
+            for (int row = first; row < last; ++row)
+                or_bits(to + row * row_bytes, rows[row] << shift);
+        } else {
+            for (int row = first; row < last; ++row)
+                or_bits(to + row * row_bytes, widened(rows[row], scale_) << shift);
+        }
         if (first < last) {
             ink_top_ = std::min(ink_top_, first);
             ink_bottom_ = std::max(ink_bottom_, last);
@@ -141,9 +161,12 @@ public:
 
     void draw()
     {
-        const int length = count_ * f_.width();
-        for (int row = ink_top_; row < ink_bottom_; ++row)
-            p_.fill_bits(x_, y_ + row, bits_ + row * row_bytes, length, c_);
+        const int length = count_ * width_, height = p_.target().height;
+        for (int row = ink_top_; row < ink_bottom_; ++row) {
+            const int top = std::max(y_ + row * scale_, 0), bottom = std::min(y_ + (row + 1) * scale_, height);
+            for (int y = top; y < bottom; ++y)
+                p_.fill_bits(x_, y, bits_ + row * row_bytes, length, c_);
+        }
         count_ = 0;
         cleared_ = 0;
         ink_top_ = max_rows;
@@ -167,7 +190,7 @@ private:
     painter& p_;
     const font& f_;
     colour c_;
-    int capacity_;
+    int scale_, width_, capacity_;
     int x_ = 0, y_ = 0, top_ = 0, bottom_ = 0;
     int count_ = 0, cleared_ = 0;
     int ink_top_ = max_rows, ink_bottom_ = 0;
@@ -177,18 +200,19 @@ private:
 }  // namespace
 
 // Per line, whether it meets the canvas's rows; per glyph, whether it meets
-// its columns, and whether it lies wholly within them at scale 1 (pens in
-// [0, run_last]: drawn in a run) or is cut by a side (draw_glyph).
+// its columns, and whether it lies wholly within them (pens in
+// [0, run_last]: drawn in a run, when the scaled glyph fits one) or is cut
+// by a side (draw_glyph).
 int draw_text(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale)
 {
     scale = std::clamp(scale, 1, max_scale);
     const int advance = f.width() * scale, line_height = f.height() * scale;
     const image_view& t = p.target();
-    const int run_last = scale == 1 && glyph_run::fits(f) ? t.width - advance : -1;
+    const int run_last = glyph_run::fits(f, scale) ? t.width - advance : -1;
     const auto on_rows = [&] { return c.alpha && y < t.height && y + line_height > 0; };
     bool visible = on_rows();
     int pen = x, widest = 0;
-    glyph_run run(p, f, c);
+    glyph_run run(p, f, c, scale);
     for (std::size_t i = 0; i < text.size();) {
         const char32_t ch = decode(text, i);
         if (ch == '\n') {
