@@ -85,18 +85,14 @@ void painter::fill_mask(int x, int y, const std::uint8_t* mask, int length, colo
         p[i] = blend(p[i], rgb, mask[i] ? a : 0);
 }
 
-// Opaque: masked stores where the processor has them (fill_bits.cpp).
-// Translucent: the set bits of each byte blended, found by counting
-// trailing zeros, so clear pixels cost nothing.
-void painter::fill_bits(int x, int y, const std::uint8_t* bits, int length, colour c)
+namespace {
+
+// The set bits of each byte, found by counting trailing zeros, blended
+// (clear pixels cost nothing). Out of line, so that fill_bits's opaque path
+// saves no registers for this loop.
+[[gnu::noinline]] void blend_bits(std::uint32_t* p, const std::uint8_t* bits, int length, std::uint32_t rgb, std::uint32_t alpha)
 {
-    std::uint32_t* p = target_.row(y) + x;
-    const std::uint32_t rgb = c.rgb & 0xffffffu;
-    if (c.alpha == 255) {
-        detail::fill_bit_row(p, bits, length, rgb);
-        return;
-    }
-    const std::uint32_t a = weight(c.alpha);
+    const std::uint32_t a = weight(alpha);
     for (int i = 0; i < length; i += 8) {
         unsigned byte = bits[i / 8];
         if (length - i < 8)
@@ -106,6 +102,18 @@ void painter::fill_bits(int x, int y, const std::uint8_t* bits, int length, colo
             q = blend(q, rgb, a);
         }
     }
+}
+
+}  // namespace
+
+// Opaque: masked stores where the processor has them (fill_bits.cpp).
+void painter::fill_bits(int x, int y, const std::uint8_t* bits, int length, colour c)
+{
+    std::uint32_t* p = target_.row(y) + x;
+    if (c.alpha == 255)
+        detail::fill_bit_row(p, bits, length, c.rgb & 0xffffffu);
+    else
+        blend_bits(p, bits, length, c.rgb & 0xffffffu, c.alpha);
 }
 
 rasterizer& painter::begin_path()
