@@ -214,7 +214,7 @@ void font::index_rows()
     }
 }
 
-int font::glyph_index(char32_t c) const
+int font::lookup_glyph(char32_t c) const
 {
     std::int32_t g = -1;
     if (c < 256) {

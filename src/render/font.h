@@ -23,7 +23,8 @@ public:
 
     // The glyph showing code point c: through the Unicode table when the
     // font has one, else glyph c itself; '?' (or glyph 0) when missing.
-    int glyph_index(char32_t c) const;
+    // Latin-1 with a glyph of its own is one lookup, inline (text is mostly that).
+    int glyph_index(char32_t c) const { return c < 256 && latin_[c] >= 0 ? latin_[c] : lookup_glyph(c); }
     // Row-major bitmap, row_bytes() bytes per row, most significant bit left.
     const std::uint8_t* glyph(int index) const { return bitmaps_.data() + static_cast<std::size_t>(index) * glyph_bytes_; }
     int row_bytes() const { return (width_ + 7) / 8; }
@@ -45,6 +46,7 @@ public:
 private:
     bool parse_psf2(std::span<const unsigned char> bytes, std::string& error);
     bool parse_psf1(std::span<const unsigned char> bytes, std::string& error);
+    int lookup_glyph(char32_t c) const;  // glyph_index past the inline case
     void index_unicode();
     void index_rows();
 
