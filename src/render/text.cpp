@@ -114,13 +114,14 @@ std::uint64_t widened(std::uint64_t bits, int scale)
 // glyph's inked rows only. Each font row of the run is then one
 // painter::fill_bits call per canvas row it covers. Glyphs never overlap
 // (the advance is the width), so the pixels are those of draw_glyph one
-// glyph after another.
+// glyph after another. `scaled` false is scale 1, known when compiling.
+template <bool scaled>
 class glyph_run {
 public:
     static bool fits(const font& f, int scale) { return f.width() * scale <= 57; }
 
     glyph_run(painter& p, const font& f, colour c, int scale)
-        : p_(p), f_(f), c_(c), scale_(scale), width_(f.width() * scale),
+        : p_(p), f_(f), c_(c), scale_(scaled ? scale : 1), width_(f.width() * scale_),
           capacity_(fits(f, scale) ? (row_bytes - 8) * 8 / width_ : 0)
     {
     }
@@ -132,8 +133,8 @@ public:
     {
         x_ = x;
         y_ = y;
-        top_ = y < 0 ? -y / scale_ : 0;
-        bottom_ = std::min(f_.height(), (p_.target().height - y + scale_ - 1) / scale_);
+        top_ = y < 0 ? -y / scale() : 0;
+        bottom_ = std::min(f_.height(), (p_.target().height - y + scale() - 1) / scale());
     }
 
     void add(int glyph)
@@ -144,14 +145,14 @@ public:
         const int first = std::max(ink_top, top_), last = std::min(ink_bottom, bottom_);
         const std::uint64_t* rows = f_.glyph_rows(glyph);
         std::uint8_t* to = bits_ + at / 8;
-        if (scale_ == 1) {
+        if constexpr (!scaled) {
             // Four rows per turn: the loop's own counting costs as much as a row.
 #pragma GCC unroll 4
             for (int row = first; row < last; ++row)
                 or_bits(to + row * row_bytes, rows[row] << shift);
         } else {
             for (int row = first; row < last; ++row)
-                or_bits(to + row * row_bytes, widened(rows[row], scale_) << shift);
+                or_bits(to + row * row_bytes, widened(rows[row], scale()) << shift);
         }
         if (first < last) {
             ink_top_ = std::min(ink_top_, first);
@@ -163,7 +164,7 @@ public:
     {
         const int length = count_ * width_, height = p_.target().height;
         for (int row = ink_top_; row < ink_bottom_; ++row) {
-            const int top = std::max(y_ + row * scale_, 0), bottom = std::min(y_ + (row + 1) * scale_, height);
+            const int top = std::max(y_ + row * scale(), 0), bottom = std::min(y_ + (row + 1) * scale(), height);
             for (int y = top; y < bottom; ++y)
                 p_.fill_bits(x_, y, bits_ + row * row_bytes, length, c_);
         }
@@ -174,6 +175,8 @@ public:
     }
 
 private:
+    int scale() const { return scaled ? scale_ : 1; }
+
     // A row holds up to 1984 pixels of glyphs (and the eight bytes the
     // last glyph's write may reach); fonts are at most 64 rows high.
     static constexpr int row_bytes = 256, max_rows = 64, chunk = 64;
@@ -197,24 +200,25 @@ private:
     std::uint8_t bits_[max_rows * row_bytes];
 };
 
-}  // namespace
-
 // Per line, whether it meets the canvas's rows; per glyph, whether it meets
 // its columns, and whether it lies wholly within them (pens in
 // [0, run_last]: drawn in a run, when the scaled glyph fits one) or is cut
 // by a side (draw_glyph).
-int draw_text(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale)
+template <bool scaled>
+int draw_lines(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale)
 {
-    scale = std::clamp(scale, 1, max_scale);
+    if constexpr (!scaled)
+        scale = 1;  // a constant for the compiler
     const int advance = f.width() * scale, line_height = f.height() * scale;
     const image_view& t = p.target();
-    const int run_last = glyph_run::fits(f, scale) ? t.width - advance : -1;
+    const int run_last = glyph_run<scaled>::fits(f, scale) ? t.width - advance : -1;
     const auto on_rows = [&] { return c.alpha && y < t.height && y + line_height > 0; };
     bool visible = on_rows();
     int pen = x, widest = 0;
-    glyph_run run(p, f, c, scale);
+    glyph_run<scaled> run(p, f, c, scale);
     for (std::size_t i = 0; i < text.size();) {
-        const char32_t ch = decode(text, i);
+        const auto byte = static_cast<unsigned char>(text[i]);
+        const char32_t ch = byte < 0x80 ? (++i, byte) : decode(text, i);  // ASCII, the usual case, inline
         if (ch == '\n') {
             run.draw();
             widest = std::max(widest, pen - x);
@@ -242,6 +246,14 @@ int draw_text(painter& p, const font& f, int x, int y, std::string_view text, co
     }
     run.draw();
     return std::max(widest, pen - x);
+}
+
+}  // namespace
+
+int draw_text(painter& p, const font& f, int x, int y, std::string_view text, colour c, int scale)
+{
+    scale = std::clamp(scale, 1, max_scale);
+    return scale == 1 ? draw_lines<false>(p, f, x, y, text, c, 1) : draw_lines<true>(p, f, x, y, text, c, scale);
 }
 
 std::pair<int, int> text_extent(const font& f, std::string_view text, int scale)
