@@ -107,11 +107,11 @@ std::uint64_t widened(std::uint64_t bits, int scale)
 }
 
 // Glyphs lying wholly within the canvas's columns, side by side from x, each
-// `scale` times the font's width W. The n-th glyph's rows are ORed into the
-// run's rows of bits as it comes, at bit n * W: an unaligned 64-bit read, OR
-// and write at byte n * W / 8 of the row with the glyph row (widened at
-// larger scales) shifted by n * W % 8 < 8, so for W up to 57 pixels; on the
-// glyph's inked rows only. Each font row of the run is then one
+// W = font width * scale pixels wide. The n-th glyph's rows are ORed into
+// the run's rows of bits as it comes, at bit n * W: an unaligned 64-bit
+// read, OR and write at byte n * W / 8 of the row with the glyph row
+// (widened at larger scales) shifted by n * W % 8 < 8, so for W up to 57
+// pixels; on the glyph's inked rows only. Each font row of the run is then one
 // painter::fill_bits call per canvas row it covers. Glyphs never overlap
 // (the advance is the width), so the pixels are those of draw_glyph one
 // glyph after another. `scaled` false is scale 1, known when compiling.
