@@ -16,7 +16,8 @@ void fill_bit_row(std::uint32_t* p, const std::uint8_t* bits, int length, std::u
 
 // The loops fill_bit_row chooses from, once per process: AVX-512 or AVX2
 // masked stores on x86-64 when the processor has them, else the portable
-// loop (the only one elsewhere). Named so that the tests can run each.
+// loop (the only one elsewhere). Named so that the tests can run each of
+// those has_bit_loop reports (another would be an illegal instruction).
 enum class bit_loop { portable, avx2, avx512 };
 bool has_bit_loop(bit_loop loop);
 void fill_bit_row(bit_loop loop, std::uint32_t* p, const std::uint8_t* bits, int length, std::uint32_t rgb);
