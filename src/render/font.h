@@ -23,12 +23,20 @@ public:
 
     // The glyph showing code point c: through the Unicode table when the
     // font has one, else glyph c itself; '?' (or glyph 0) when missing.
-    int glyph_index(char32_t c) const;
+    // Latin-1 with a glyph of its own is one lookup, inline (text is mostly that).
+    int glyph_index(char32_t c) const { return c < 256 && latin_[c] >= 0 ? latin_[c] : lookup_glyph(c); }
     // Row-major bitmap, row_bytes() bytes per row, most significant bit left.
     const std::uint8_t* glyph(int index) const { return bitmaps_.data() + static_cast<std::size_t>(index) * glyph_bytes_; }
     int row_bytes() const { return (width_ + 7) / 8; }
     // The rows [first, last) of a glyph that hold any ink.
     std::pair<int, int> ink_rows(int index) const { return ink_[static_cast<std::size_t>(index)]; }
+    // The glyph's height() rows as text draws them: bit k of a row is the
+    // pixel k columns from the left (the low bit leftmost, so a row placed n
+    // pixels right is the row << n), bits past the width zero.
+    const std::uint64_t* glyph_rows(int index) const
+    {
+        return rows_.data() + static_cast<std::size_t>(index) * static_cast<std::size_t>(height_);
+    }
 
     // Parses PSF2 or PSF1 bytes. On malformed input returns false, leaves
     // `out` untouched and sets `error` to one line saying what is wrong
@@ -38,14 +46,16 @@ public:
 private:
     bool parse_psf2(std::span<const unsigned char> bytes, std::string& error);
     bool parse_psf1(std::span<const unsigned char> bytes, std::string& error);
+    int lookup_glyph(char32_t c) const;  // glyph_index past the inline case
     void index_unicode();
-    void find_ink();
+    void index_rows();
 
     int width_ = 0;
     int height_ = 0;
     int count_ = 0;
     std::size_t glyph_bytes_ = 0;
     std::vector<std::uint8_t> bitmaps_;
+    std::vector<std::uint64_t> rows_;  // glyph_rows of every glyph
     std::vector<std::pair<int, int>> ink_;
     std::vector<std::pair<char32_t, std::uint16_t>> unicode_;  // sorted by code point
     std::vector<std::int32_t> latin_;                          // glyph of U+0000..U+00FF, -1 if none
