@@ -140,7 +140,7 @@ void monotone_band::start(std::span<const clipped_edge> edges, int width, int co
     last_row_ = row1;
     const std::size_t slots_needed = stride_ * static_cast<std::size_t>(std::min(band_rows_, row1 - row0 + 1));
     if (box_.size() < slots_needed)
-        box_.resize(std::max(slots_needed, std::min(limit_, std::size_t{1} << 15)), 0);
+        box_.resize(slots_needed, 0);  // grows geometrically: a few times per painter
     const auto ranges_needed = static_cast<std::size_t>(2 * std::min(band_rows_, row1 - row0 + 1));
     if (columns_.size() < ranges_needed)
         columns_.resize(ranges_needed);
