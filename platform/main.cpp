@@ -171,13 +171,16 @@ int run_game(const platform::options& o, platform::opened_output& out, app::appl
              std::FILE* trace)
 {
     render::canvas canvas;
+    // One painter for the whole run: its scratch memory (the rasterizer's
+    // buffers, the capsules' direction tables) is made once, not every frame.
+    render::painter p(canvas.view());
     bool cleared = false;  // the canvas holds the frame background (cleared behind the last present)
     auto draw = [&] {
         if (!out.sink->visible()) return;
         host::video_mode mode = out.sink->mode();
         if (canvas.width() != mode.width || canvas.height() != mode.height)
             canvas = render::canvas(mode.width, mode.height), cleared = false;
-        render::painter p(canvas.view());
+        p.set_target(canvas.view());
         a.draw(p, cleared);
         out.sink->present_and_clear(canvas.view(), app::application::frame_background());
         cleared = true;
@@ -281,6 +284,7 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
     if (trace) io.trace = [&](std::string_view line) { std::fwrite(line.data(), 1, line.size(), trace); };
     io.log = [](std::string_view m) { std::fprintf(stderr, "relhell: %.*s\n", static_cast<int>(m.size()), m.data()); };
     long long frames = 0;
+    render::painter painter(canvas.view());  // kept for the run, as in run_game
     gif_export gif;
     if (!p.export_gif.empty()) {
         if (std::string e = gif.start(p.export_gif, so.replay_file, o); !e.empty()) {
@@ -289,14 +293,12 @@ int run_headless(const shell::shell_options& so, const program_options& p, const
         }
         io.after_tick = [&](std::int64_t ticks) {
             if (!current || ticks % o.dump_every != 0) return;
-            render::painter painter(canvas.view());
             app::draw_game_frame(painter, *current);
             gif.add(canvas.view());
         };
     }
     if (sink) io.after_tick = [&](std::int64_t ticks) {
         if (!current || ticks % o.dump_every != 0) return;
-        render::painter painter(canvas.view());
         app::draw_game_frame(painter, *current);
         sink->present(canvas.view());
         ++frames;

@@ -146,15 +146,15 @@ void per_pixel_background(render::canvas& c, const ds::texture& t, const ds::wor
 
 // A frame as the game's loop makes it on a framebuffer or DRM screen: the view drawn over the
 // frame background, which the last copy of the frame before (convert_and_clear) left in the
-// canvas, and that copy.
+// canvas, and that copy; one painter for all frames, as the game keeps.
 struct frame_target {
     render::canvas frame{width, height};
     std::vector<std::uint8_t> out = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 4);
+    render::painter p{frame.view()};
 
-    frame_target() { render::painter(frame.view()).clear(shell::frame_background); }
+    frame_target() { p.clear(shell::frame_background); }
     void draw(const scene& s, const ds::texture* background = nullptr)
     {
-        render::painter p(frame.view());
         ds::view_options v;
         v.background = background;
         v.space = shell::frame_background, v.cleared = true;
