@@ -40,50 +40,45 @@ void rasterizer::reset(int width, int height)
     monotone_ = false;
 }
 
-// A contour inside the canvas (the usual case) needs no clipping: its edges
-// go straight in, the box kept in registers; anything else goes through
-// add_edge. Both give the same edges and box.
+// A contour inside the canvas (the usual case) needs no clipping: one pass
+// over its points gives their box, which says whether they all lie inside
+// and is the path's box (the points of a closed contour span what its
+// edges span), and its edges go straight in; anything else goes through
+// add_edge's clipping.
 void rasterizer::add_contour(std::span<const point> contour)
 {
     const std::size_t n = contour.size();
     monotone_ = inputs_++ == 0 && is_y_monotone(contour);
     if (n < 2)
         return;
-    const std::int32_t right = width_ << fixed::frac_bits, bottom = height_ << fixed::frac_bits;
-    bool inside = true;
-    for (const point& p : contour)
-        inside &= p.x.raw >= 0 && p.x.raw <= right && p.y.raw >= 0 && p.y.raw <= bottom;
-    if (!inside) {
+    std::int32_t x_lo = contour[0].x.raw, x_hi = x_lo, y_lo = contour[0].y.raw, y_hi = y_lo;
+    for (const point& p : contour) {
+        x_lo = std::min(x_lo, p.x.raw);
+        x_hi = std::max(x_hi, p.x.raw);
+        y_lo = std::min(y_lo, p.y.raw);
+        y_hi = std::max(y_hi, p.y.raw);
+    }
+    if (x_lo < 0 || y_lo < 0 || x_hi > width_ << fixed::frac_bits || y_hi > height_ << fixed::frac_bits) {
         for (std::size_t i = 0; i < n; ++i)
             cut_edge(contour[i], contour[i + 1 == n ? 0 : i + 1]);
         return;
     }
-    bool any = !edges_.empty();
-    std::int64_t x_lo = min_x_, x_hi = max_x_, y_lo = min_y_, y_hi = max_y_;
+    const bool first = edges_.empty();
     for (std::size_t i = 0; i < n; ++i) {
         const point a = contour[i], b = contour[i + 1 == n ? 0 : i + 1];
         if (a.y.raw == b.y.raw)
             continue;
         const bool down = a.y.raw < b.y.raw;
         const point top = down ? a : b, end = down ? b : a;
-        const std::int64_t x0 = std::int64_t{top.x.raw} << up_shift, y0 = std::int64_t{top.y.raw} << up_shift;
-        const std::int64_t x1 = std::int64_t{end.x.raw} << up_shift, y1 = std::int64_t{end.y.raw} << up_shift;
-        if (!any) {
-            x_lo = x_hi = x0;
-            y_lo = y0;
-            y_hi = y1;
-            any = true;
-        }
-        x_lo = std::min({x_lo, x0, x1});
-        x_hi = std::max({x_hi, x0, x1});
-        y_lo = std::min(y_lo, y0);
-        y_hi = std::max(y_hi, y1);
-        edges_.push_back({x0, y0, x1, y1, down ? 1 : -1});
+        edges_.push_back({std::int64_t{top.x.raw} << up_shift, std::int64_t{top.y.raw} << up_shift,
+                          std::int64_t{end.x.raw} << up_shift, std::int64_t{end.y.raw} << up_shift, down ? 1 : -1});
     }
-    min_x_ = x_lo;
-    max_x_ = x_hi;
-    min_y_ = y_lo;
-    max_y_ = y_hi;
+    const std::int64_t bx0 = std::int64_t{x_lo} << up_shift, bx1 = std::int64_t{x_hi} << up_shift;
+    const std::int64_t by0 = std::int64_t{y_lo} << up_shift, by1 = std::int64_t{y_hi} << up_shift;
+    min_x_ = first ? bx0 : std::min(min_x_, bx0);
+    max_x_ = first ? bx1 : std::max(max_x_, bx1);
+    min_y_ = first ? by0 : std::min(min_y_, by0);
+    max_y_ = first ? by1 : std::max(max_y_, by1);
 }
 
 void rasterizer::add_edge(point a, point b)
