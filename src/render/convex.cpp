@@ -49,6 +49,60 @@ void edge_cursor::start(const clipped_edge& e)
 
 namespace {
 
+// The column an edge heading `step` ends a row in, from the column it
+// entered in and where it leaves the row (heading right a position on a
+// column boundary belongs to the column on its left, heading left to the
+// one on its right).
+template <int step>
+std::int64_t last_column(std::int64_t c0, std::int64_t xe)
+{
+    return step > 0 ? std::max(c0, (xe - 1) >> grid_bits) : step < 0 ? std::min(c0, xe >> grid_bits) : c0;
+}
+
+// An edge's pieces on one row, from (x, y) in column c0 to (xe, ye) in
+// column c1, into the row's slots s (slot c gets 2*ONE*cover - area, slot
+// c+1 area). Each column crossed whole gets the edge's rise per column
+// (divided out, from the edge's end (x1, y1), on the first row that needs
+// it), the last the rest.
+template <int step>
+[[gnu::always_inline]] inline void row_pieces(std::int64_t* __restrict s, std::int64_t sg, std::int64_t x, std::int64_t y, std::int64_t xe, std::int64_t ye,
+                       std::int64_t x1, std::int64_t y1, std::int64_t c0, std::int64_t c1, std::int64_t& rise)
+{
+    auto deposit = [s, sg](std::int64_t c, std::int64_t fx0, std::int64_t fx1, std::int64_t dy) {
+        const std::int64_t cover = sg * dy, area = cover * (fx0 + fx1);
+        s[c] += 2 * grid_one * cover - area;
+        s[c + 1] += area;
+    };
+    const std::int64_t base0 = c0 << grid_bits;
+    if (c1 == c0) {
+        deposit(c0, x - base0, xe - base0, ye - y);
+        return;
+    }
+    if (rise < 0)
+        rise = (y1 - y) * grid_one / (step * (x1 - x));  // (y1 - y) / (x1 - x) is the edge's slope
+    constexpr std::int64_t in = step > 0 ? 0 : grid_one, out = grid_one - in;
+    std::int64_t left = ye - y;
+    std::int64_t d = std::min(((out - (x - base0)) * step * rise) >> grid_bits, left);
+    deposit(c0, x - base0, out, d);
+    left -= d;
+    for (std::int64_t c = c0 + step; c != c1; c += step) {
+        d = std::min(rise, left);
+        deposit(c, in, out, d);
+        left -= d;
+    }
+    deposit(c1, in, xe - (c1 << grid_bits), left);
+}
+
+// The columns an edge's pieces on a row span, into the row's range.
+template <int step>
+inline void widen(column_range& cols, std::int64_t c0, std::int64_t c1)
+{
+    // Heading right the row's columns run from c0 to c1, heading left
+    // from c1 to c0.
+    cols.lo = std::min(cols.lo, static_cast<int>(step < 0 ? c1 : c0));
+    cols.hi = std::max(cols.hi, static_cast<int>(step < 0 ? c0 : c1));
+}
+
 // One edge over band rows [edge row, end): its pieces into the band's slots
 // (row i of the band at slots + i * stride) and its columns into chain_cols
 // (two per band row, this chain's first). Columns and x are taken relative
@@ -68,39 +122,12 @@ void walk_band(edge_cursor& e, std::int64_t* __restrict slots, std::size_t strid
     std::int64_t* s = slots + static_cast<std::size_t>(row - top) * stride;
     column_range* cols = chain_cols + 2 * (row - top);
     for (; row < end; ++row, s += stride, cols += 2) {
-        auto deposit = [s, sg](std::int64_t c, std::int64_t fx0, std::int64_t fx1, std::int64_t dy) {
-            const std::int64_t cover = sg * dy, area = cover * (fx0 + fx1);
-            s[c] += 2 * grid_one * cover - area;
-            s[c + 1] += area;
-        };
         const bool last = row == last_row;
         const std::int64_t xe = last ? x1 : xcross.q, ye = last ? y1 : next_y;
-        const std::int64_t c0 = col;
-        const std::int64_t c1 = step > 0 ? std::max(c0, (xe - 1) >> grid_bits) : step < 0 ? std::min(c0, xe >> grid_bits) : c0;
-        const std::int64_t base0 = c0 << grid_bits;
-        if (c1 == c0) {
-            deposit(c0, x - base0, xe - base0, ye - y);
-        } else {
-            // Entering side and leaving side of a whole column crossed.
-            if (rise < 0)
-                rise = (y1 - y) * grid_one / (step * (x1 - x));  // (y1 - y) / (x1 - x) is the edge's slope
-            constexpr std::int64_t in = step > 0 ? 0 : grid_one, out = grid_one - in;
-            std::int64_t left = ye - y;
-            std::int64_t d = std::min(((out - (x - base0)) * step * rise) >> grid_bits, left);
-            deposit(c0, x - base0, out, d);
-            left -= d;
-            for (std::int64_t c = c0 + step; c != c1; c += step) {
-                d = std::min(rise, left);
-                deposit(c, in, out, d);
-                left -= d;
-            }
-            deposit(c1, in, xe - (c1 << grid_bits), left);
-        }
+        const std::int64_t c0 = col, c1 = last_column<step>(c0, xe);
+        row_pieces<step>(s, sg, x, y, xe, ye, x1, y1, c0, c1, rise);
         col = c1;
-        // Heading right the row's columns run from c0 to c1, heading left
-        // from c1 to c0.
-        cols->lo = std::min(cols->lo, static_cast<int>(step < 0 ? c1 : c0));
-        cols->hi = std::max(cols->hi, static_cast<int>(step < 0 ? c0 : c1));
+        widen<step>(*cols, c0, c1);
         if (last) {
             e.done = true;
             return;
@@ -122,28 +149,58 @@ void walk_band(edge_cursor& e, std::int64_t* __restrict slots, std::size_t strid
 
 }  // namespace
 
+// The pieces of an edge that lies within one row of the first band go in at
+// once; other edges get a cursor that next() walks band by band.
 void monotone_band::start(std::span<const clipped_edge> edges, int width, int col0, int col1, int row0, int row1)
 {
-    cursors_.clear();
-    for (const clipped_edge& e : edges) {
-        // A vertical edge on the right border covers only what lies right of
-        // every pixel (raster.cpp's walk_line skips it too).
-        if (e.x0 == e.x1 && (e.x0 >> grid_bits) >= width)
-            continue;
-        cursors_.emplace_back().start(e);
-    }
     col0_ = col0;
     stride_ = static_cast<std::size_t>(col1 - col0 + 2);
     band_rows_ = static_cast<int>(std::max<std::size_t>(1, limit_ / stride_));
     top_ = row0;
     rows_ = 0;
     last_row_ = row1;
-    const std::size_t slots_needed = stride_ * static_cast<std::size_t>(std::min(band_rows_, row1 - row0 + 1));
+    const int first_rows = std::min(band_rows_, row1 - row0 + 1);
+    const std::size_t slots_needed = stride_ * static_cast<std::size_t>(first_rows);
     if (box_.size() < slots_needed)
         box_.resize(slots_needed, 0);  // grows geometrically: a few times per painter
-    const auto ranges_needed = static_cast<std::size_t>(2 * std::min(band_rows_, row1 - row0 + 1));
-    if (columns_.size() < ranges_needed)
-        columns_.resize(ranges_needed);
+    if (columns_.size() < static_cast<std::size_t>(2 * first_rows))
+        columns_.resize(static_cast<std::size_t>(2 * first_rows));
+    cursors_.clear();
+    for (const clipped_edge& e : edges) {
+        // A vertical edge on the right border covers only what lies right of
+        // every pixel (raster.cpp's walk_line skips it too).
+        if (e.x0 == e.x1 && (e.x0 >> grid_bits) >= width)
+            continue;
+        const std::int64_t row = e.y0 >> grid_bits;
+        if (((e.y1 - 1) >> grid_bits) == row && row < row0 + first_rows)
+            one_row(e, static_cast<int>(row - row0));
+        else
+            cursors_.emplace_back().start(e);
+    }
+}
+
+// An edge within band row i: one row of the walk, with no cursor (the
+// rows of a stroke's round caps are mostly such short edges).
+void monotone_band::one_row(const clipped_edge& e, int i)
+{
+    const std::int64_t shift = std::int64_t{col0_} << grid_bits;
+    const std::int64_t x0 = e.x0 - shift, x1 = e.x1 - shift, sg = e.sign;
+    std::int64_t* s = box_.data() + static_cast<std::size_t>(i) * stride_;
+    column_range& cols = columns_[static_cast<std::size_t>(2 * i + (e.sign > 0 ? 0 : 1))];
+    std::int64_t rise = -1;
+    if (x1 > x0) {
+        const std::int64_t c0 = x0 >> grid_bits, c1 = last_column<1>(c0, x1);
+        row_pieces<1>(s, sg, x0, e.y0, x1, e.y1, x1, e.y1, c0, c1, rise);
+        widen<1>(cols, c0, c1);
+    } else if (x1 < x0) {
+        const std::int64_t c0 = (x0 - 1) >> grid_bits, c1 = last_column<-1>(c0, x1);
+        row_pieces<-1>(s, sg, x0, e.y0, x1, e.y1, x1, e.y1, c0, c1, rise);
+        widen<-1>(cols, c0, c1);
+    } else {
+        const std::int64_t c0 = x0 >> grid_bits;
+        row_pieces<0>(s, sg, x0, e.y0, x1, e.y1, x1, e.y1, c0, c0, rise);
+        widen<0>(cols, c0, c0);
+    }
 }
 
 bool monotone_band::next()
