@@ -149,8 +149,8 @@ void walk_band(edge_cursor& e, std::int64_t* __restrict slots, std::size_t strid
 
 }  // namespace
 
-// The pieces of an edge that lies within one row of the first band go in at
-// once; other edges get a cursor that next() walks band by band.
+// The pieces of an edge that lies within one or two rows of the first band
+// go in at once; other edges get a cursor that next() walks band by band.
 void monotone_band::start(std::span<const clipped_edge> edges, int width, int col0, int col1, int row0, int row1)
 {
     col0_ = col0;
@@ -171,36 +171,49 @@ void monotone_band::start(std::span<const clipped_edge> edges, int width, int co
         // every pixel (raster.cpp's walk_line skips it too).
         if (e.x0 == e.x1 && (e.x0 >> grid_bits) >= width)
             continue;
-        const std::int64_t row = e.y0 >> grid_bits;
-        if (((e.y1 - 1) >> grid_bits) == row && row < row0 + first_rows)
-            one_row(e, static_cast<int>(row - row0));
-        else
+        const std::int64_t row = e.y0 >> grid_bits, rows = ((e.y1 - 1) >> grid_bits) - row + 1;
+        if (rows > 2 || row + rows > row0 + first_rows) {
             cursors_.emplace_back().start(e);
+            continue;
+        }
+        const int i = static_cast<int>(row - row0), n = static_cast<int>(rows);
+        if (e.x1 > e.x0)
+            short_edge<1>(e, i, n);
+        else if (e.x1 < e.x0)
+            short_edge<-1>(e, i, n);
+        else
+            short_edge<0>(e, i, n);
     }
 }
 
-// An edge within band row i: one row of the walk, with no cursor (the
-// rows of a stroke's round caps are mostly such short edges).
-void monotone_band::one_row(const clipped_edge& e, int i)
+// An edge within band rows i and i + rows - 1 (rows 1 or 2): the walk's rows
+// with no cursor (a stroke's round caps are mostly such short edges). Two
+// rows meet where the exact floor of the crossing puts them, as the
+// cursor's stepper would.
+template <int step>
+void monotone_band::short_edge(const clipped_edge& e, int i, int rows)
 {
     const std::int64_t shift = std::int64_t{col0_} << grid_bits;
     const std::int64_t x0 = e.x0 - shift, x1 = e.x1 - shift, sg = e.sign;
     std::int64_t* s = box_.data() + static_cast<std::size_t>(i) * stride_;
-    column_range& cols = columns_[static_cast<std::size_t>(2 * i + (e.sign > 0 ? 0 : 1))];
-    std::int64_t rise = -1;
-    if (x1 > x0) {
-        const std::int64_t c0 = x0 >> grid_bits, c1 = last_column<1>(c0, x1);
-        row_pieces<1>(s, sg, x0, e.y0, x1, e.y1, x1, e.y1, c0, c1, rise);
-        widen<1>(cols, c0, c1);
-    } else if (x1 < x0) {
-        const std::int64_t c0 = (x0 - 1) >> grid_bits, c1 = last_column<-1>(c0, x1);
-        row_pieces<-1>(s, sg, x0, e.y0, x1, e.y1, x1, e.y1, c0, c1, rise);
-        widen<-1>(cols, c0, c1);
-    } else {
-        const std::int64_t c0 = x0 >> grid_bits;
-        row_pieces<0>(s, sg, x0, e.y0, x1, e.y1, x1, e.y1, c0, c0, rise);
-        widen<0>(cols, c0, c0);
+    column_range* cols = columns_.data() + 2 * i + (e.sign > 0 ? 0 : 1);
+    std::int64_t rise = -1, x = x0, y = e.y0;
+    std::int64_t c0 = step < 0 ? (x0 - 1) >> grid_bits : x0 >> grid_bits;
+    if (rows == 2) {
+        const std::int64_t yb = (e.y0 | (grid_one - 1)) + 1;  // the next row's top
+        const std::int64_t xb = x0 + floor_div((yb - e.y0) * (e.x1 - e.x0), e.y1 - e.y0);
+        const std::int64_t c1 = last_column<step>(c0, xb);
+        row_pieces<step>(s, sg, x, y, xb, yb, x1, e.y1, c0, c1, rise);
+        widen<step>(*cols, c0, c1);
+        s += stride_;
+        cols += 2;
+        x = xb;
+        y = yb;
+        c0 = c1;
     }
+    const std::int64_t c1 = last_column<step>(c0, x1);
+    row_pieces<step>(s, sg, x, y, x1, e.y1, x1, e.y1, c0, c1, rise);
+    widen<step>(*cols, c0, c1);
 }
 
 bool monotone_band::next()

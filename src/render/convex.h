@@ -105,7 +105,8 @@ public:
     void set_limit(std::size_t slots) { limit_ = slots; }
 
 private:
-    void one_row(const clipped_edge& e, int i);
+    template <int step>
+    void short_edge(const clipped_edge& e, int i, int rows);
 
     std::vector<edge_cursor> cursors_;
     std::vector<std::int64_t> box_;       // all zero between bands
