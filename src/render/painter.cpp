@@ -13,7 +13,7 @@ namespace {
 
 // A pixel's three channels spread into 16-bit lanes of a 64-bit word: blue
 // in bits 0..15, red in 16..31, green in 32..47.
-inline std::uint64_t spread(std::uint32_t c) { return (c & 0xff00ffu) | std::uint64_t{c & 0xff00u} << 24; }
+inline std::uint64_t spread(std::uint32_t c) { return (c | std::uint64_t{c} << 24) & 0x000000ff00ff00ffu; }
 
 // out = (src * a + dst * (256 - a)) / 256 per channel, rounded down; a in
 // 0..256. Each lane holds at most 255*256, so nothing carries across, and
