@@ -11,33 +11,21 @@
 #include <vector>
 
 #include "../platform/font_file.h"
+#include "psf2_support.h"
 #include "render/font.h"
 #include "render/painter.h"
 
 namespace {
 
 using bytes = std::vector<unsigned char>;
-
-void put32(bytes& b, std::size_t at, std::uint32_t v)
-{
-    for (int i = 0; i < 4; ++i)
-        b[at + static_cast<std::size_t>(i)] = static_cast<unsigned char>(v >> (8 * i));
-}
+using psf2_support::put32;
 
 // A PSF2 font of `count` glyphs, 12x3, glyph g filled with byte g; with a
 // Unicode table mapping glyph g to U+0041+g and glyph 1 also to U+263A.
 bytes make_psf2(std::uint32_t count)
 {
     const std::uint32_t size = 3 * 2;
-    bytes b(32 + count * size, 0);
-    const unsigned char magic[4] = {0x72, 0xb5, 0x4a, 0x86};
-    std::copy(magic, magic + 4, b.begin());
-    put32(b, 8, 32);
-    put32(b, 12, 1);
-    put32(b, 16, count);
-    put32(b, 20, size);
-    put32(b, 24, 3);
-    put32(b, 28, 12);
+    bytes b = psf2_support::blank_font(count, 12, 3, true);
     for (std::uint32_t g = 0; g < count; ++g)
         std::fill_n(b.begin() + 32 + g * size, size, static_cast<unsigned char>(g));
     for (std::uint32_t g = 0; g < count; ++g) {

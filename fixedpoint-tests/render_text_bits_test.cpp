@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "psf2_support.h"
 #include "render/fill_bits.h"
 #include "render/font.h"
 #include "render/painter.h"
@@ -93,26 +94,11 @@ TEST(RenderTextBits, TranslucentBitsBlendAsPixels)
         ASSERT_EQ(a.row(0)[x], b.row(0)[x]) << "at " << x;
 }
 
-void put32(std::vector<unsigned char>& b, std::size_t at, std::uint32_t v)
-{
-    for (int i = 0; i < 4; ++i)
-        b[at + static_cast<std::size_t>(i)] = static_cast<unsigned char>(v >> (8 * i));
-}
-
 // A PSF2 font of 128 random glyphs (glyph c shows code point c: no Unicode
 // table), padding bits past the width random too.
 std::vector<unsigned char> random_psf2(std::mt19937& rng, int width, int height)
 {
-    const std::uint32_t count = 128, size = static_cast<std::uint32_t>(height * ((width + 7) / 8));
-    std::vector<unsigned char> b(32 + count * size);
-    const unsigned char magic[4] = {0x72, 0xb5, 0x4a, 0x86};
-    std::copy(magic, magic + 4, b.begin());
-    put32(b, 8, 32);
-    put32(b, 12, 0);
-    put32(b, 16, count);
-    put32(b, 20, size);
-    put32(b, 24, static_cast<std::uint32_t>(height));
-    put32(b, 28, static_cast<std::uint32_t>(width));
+    std::vector<unsigned char> b = psf2_support::blank_font(128, width, height, false);
     for (std::size_t i = 32; i < b.size(); ++i)
         b[i] = static_cast<unsigned char>(rng() & rng());  // a quarter of the bits: some rows and glyphs empty
     return b;
