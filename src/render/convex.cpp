@@ -121,21 +121,24 @@ void walk_band(edge_cursor& e, std::int64_t* __restrict slots, std::size_t strid
     xcross.q -= shift;
     std::int64_t* s = slots + static_cast<std::size_t>(row - top) * stride;
     column_range* cols = chain_cols + 2 * (row - top);
-    for (; row < end; ++row, s += stride, cols += 2) {
-        const bool last = row == last_row;
-        const std::int64_t xe = last ? x1 : xcross.q, ye = last ? y1 : next_y;
-        const std::int64_t c0 = col, c1 = last_column<step>(c0, xe);
-        row_pieces<step>(s, sg, x, y, xe, ye, x1, y1, c0, c1, rise);
+    // Whole rows up to the edge's last one or the band's end, then the last
+    // row if it lies in the band.
+    for (const std::int64_t through = std::min<std::int64_t>(end, last_row); row < through; ++row, s += stride, cols += 2) {
+        const std::int64_t xe = xcross.q, c0 = col, c1 = last_column<step>(c0, xe);
+        row_pieces<step>(s, sg, x, y, xe, next_y, x1, y1, c0, c1, rise);
         col = c1;
         widen<step>(*cols, c0, c1);
-        if (last) {
-            e.done = true;
-            return;
-        }
         x = xe;
-        y = ye;
+        y = next_y;
         next_y += grid_one;
         xcross.next();
+    }
+    if (row == last_row && row < end) {
+        const std::int64_t c1 = last_column<step>(col, x1);
+        row_pieces<step>(s, sg, x, y, x1, y1, x1, y1, col, c1, rise);
+        widen<step>(*cols, col, c1);
+        e.done = true;
+        return;
     }
     e.x = x + shift;
     e.y = y;
