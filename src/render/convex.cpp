@@ -121,18 +121,27 @@ void walk_band(edge_cursor& e, std::int64_t* __restrict slots, std::size_t strid
     xcross.q -= shift;
     std::int64_t* s = slots + static_cast<std::size_t>(row - top) * stride;
     column_range* cols = chain_cols + 2 * (row - top);
-    // Whole rows up to the edge's last one or the band's end, then the last
-    // row if it lies in the band.
-    for (const std::int64_t through = std::min<std::int64_t>(end, last_row); row < through; ++row, s += stride, cols += 2) {
+    // Rows the edge leaves at their bottom, up to its last row or the band's
+    // end, then the last row if it lies in the band. Past the edge's first
+    // row those rows are whole: y is the row's top, their height ONE.
+    const std::int64_t through = std::min<std::int64_t>(end, last_row);
+    auto leave_row = [&](std::int64_t top_y) {
         const std::int64_t xe = xcross.q, c0 = col, c1 = last_column<step>(c0, xe);
-        row_pieces<step>(s, sg, x, y, xe, next_y, x1, y1, c0, c1, rise);
+        row_pieces<step>(s, sg, x, top_y, xe, next_y, x1, y1, c0, c1, rise);
         col = c1;
         widen<step>(*cols, c0, c1);
         x = xe;
         y = next_y;
         next_y += grid_one;
         xcross.next();
-    }
+        ++row;
+        s += stride;
+        cols += 2;
+    };
+    if (row < through && y != next_y - grid_one)
+        leave_row(y);
+    while (row < through)
+        leave_row(next_y - grid_one);
     if (row == last_row && row < end) {
         const std::int64_t c1 = last_column<step>(col, x1);
         row_pieces<step>(s, sg, x, y, x1, y1, x1, y1, col, c1, rise);
