@@ -86,15 +86,10 @@ TEST(AdsFar, AMissileStopsAtAWallBeyondTheNearTiles)
         ads::step(w, ads_test::command({action::fire}));
         auto missile = static_cast<std::int32_t>(w.objects.size() - 1);
         for (int t = 0; t < 4000 && w.events.empty(); ++t) ads::step(w, {});
-        ASSERT_EQ(w.events.size(), 1u) << rate;
-        const ads::event& e = w.events[0];
-        EXPECT_EQ(e.what, ads::event::type::wall_hit);
-        EXPECT_EQ(e.a, missile);
-        EXPECT_EQ(e.b, wall);
-        EXPECT_NEAR(e.time_a, enter, 1e-9) << rate;
+        ads_test::expect_wall_hit(w, missile, wall, enter, rate);
+        if (HasFatalFailure()) return;
         EXPECT_EQ(ads::near_frame(w, wall), nullptr) << "beyond the near tiles";
-        EXPECT_EQ(w.objects[missile].life_end, e.time_a);
-        EXPECT_LT(e.time_a, std::numbers::pi / 2);
+        EXPECT_LT(w.events[0].time_a, std::numbers::pi / 2);
     }
 }
 

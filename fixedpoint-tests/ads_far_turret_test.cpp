@@ -161,13 +161,7 @@ TEST(AdsFarTurret, AMissileHomedFarStopsAtAWallBeyondTheNearTiles)
             home_near = ads::near_frame(w, tiling::origin_tile) != nullptr;
             wall_near = ads::near_frame(w, wall) != nullptr;
         }
-        ASSERT_EQ(w.events.size(), 1u) << rate;
-        const ads::event& e = w.events[0];
-        EXPECT_EQ(e.what, ads::event::type::wall_hit);
-        EXPECT_EQ(e.a, missile);
-        EXPECT_EQ(e.b, wall);
-        EXPECT_NEAR(e.time_a, enter, 1e-9) << rate;
-        EXPECT_EQ(w.objects[missile].life_end, e.time_a);
+        ads_test::expect_wall_hit(w, missile, wall, enter, rate);
         EXPECT_FALSE(home_near) << rate;
         EXPECT_FALSE(wall_near) << rate;
     }

@@ -87,4 +87,17 @@ inline wall_on_path solid_wall_on_path(ads::world& w, tiling::tile_id start, con
     return found;
 }
 
+// The game's only event is `missile` stopped by the solid `wall` where its path enters it
+// (to 1e-9), its life ending there; `label` names the case in failures.
+inline void expect_wall_hit(const ads::world& w, std::int32_t missile, tiling::tile_id wall, double enter, const std::string& label)
+{
+    ASSERT_EQ(w.events.size(), 1u) << label;
+    const ads::event& e = w.events[0];
+    EXPECT_EQ(e.what, ads::event::type::wall_hit) << label;
+    EXPECT_EQ(e.a, missile) << label;
+    EXPECT_EQ(e.b, wall) << label;
+    EXPECT_NEAR(e.time_a, enter, 1e-9) << label;
+    EXPECT_EQ(w.objects[missile].life_end, e.time_a) << label;
+}
+
 }  // namespace ads_test
