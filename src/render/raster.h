@@ -14,8 +14,9 @@
 // sums to full coverage with no seam and no double coverage.
 //
 // A path of one y-monotone contour (strokes, convex and most star-shaped
-// polygons) is walked a row at a time from its two chains of edges instead
-// (convex.h), into one row of slots painted at once. Other small paths need
+// polygons) is walked a band of rows at a time instead (convex.h), each
+// chain's columns kept per row, and each row painted at once with the
+// inside between the chains as one run. Other small paths need
 // no cells either: pieces are added into a dense buffer over the path's box
 // as two slot increments whose prefix sum along the row is v (the
 // signed-area accumulation of font rasterizers). Integer sums do not depend
@@ -83,9 +84,9 @@ public:
     // dense buffer, larger ones in sorted cells; both give identical runs
     // (the limit is settable so tests can compare the two).
     void set_dense_limit(std::size_t pixels) { dense_limit_ = pixels; }
-    // A path of one y-monotone contour (convex.h) is walked a row at a time,
-    // both chains together, with the same coverage bit for bit; tests turn
-    // this off to compare.
+    // A path of one y-monotone contour (convex.h) is walked in bands of
+    // rows, each row painted at once; its coverage agrees with the general
+    // path's within 1/1024 (36/65536 seen). Tests turn this off to compare.
     void set_row_walk(bool on) { row_walk_ = on; }
     // The row walk goes a band of rows at a time (convex.h); bands hold at
     // most this many slots. Tests make bands of one row to compare.
@@ -131,7 +132,6 @@ private:
     void sweep_monotone_rows(Sink& sink);
     template <fill_rule rule, class Line>
     static void sweep_cells(Line& line, std::int64_t* slots, int col0, int from, int to, std::int64_t& v);
-
 
     int width_ = 0;
     int height_ = 0;
